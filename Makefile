@@ -1,0 +1,59 @@
+# The two commands of README.md: `make demo` (the paper's example end to end) and
+# `make test` (the whole suite, docs included). Both set themselves up; running them again
+# does not redo finished work.
+SHELL := /bin/bash
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+DEB_PACKAGES := libcdd-dev libgmp-dev build-essential python3-dev python3-venv spin lbt
+STAMP := $(VENV)/.ltlcomm-installed
+JOBS ?= 2
+
+.PHONY: all setup system-packages demo test lint typecheck pytest docs bench clean
+
+all: test
+
+# Debian packages: install only the missing ones (as root, or through sudo when present).
+system-packages:
+	@missing=""; for p in $(DEB_PACKAGES); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing; \
+	fi
+
+# pycddlib is built from its sdist against Debian's libcdd and libgmp, which gives cdd.gmp.
+$(STAMP): pyproject.toml | system-packages
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip
+	$(BIN)/python -m pip install -q --no-binary pycddlib -e ".[dev,spot]"
+	touch $(STAMP)
+
+setup: system-packages $(STAMP)
+
+demo: setup
+	$(BIN)/ltlcomm translate "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))" --format text
+
+lint: setup
+	$(BIN)/ruff check .
+	$(BIN)/ruff format --check .
+
+typecheck: setup
+	$(BIN)/mypy
+
+pytest: setup
+	$(BIN)/python -m pytest -n $(JOBS)
+
+docs: setup
+	$(BIN)/python -m sphinx -W --keep-going -q -b html docs docs/_build/html
+
+test: lint typecheck pytest docs
+
+bench: setup
+	for b in bench/*.py; do $(BIN)/python $$b || exit 1; done
+
+clean:
+	rm -rf docs/_build build dist *.egg-info out
