@@ -4,7 +4,7 @@ from __future__ import annotations
 
 project = "ltlcomm"
 author = "ltlcomm developers"
-copyright = "2026, ltlcomm developers"  # noqa: A001
+copyright = "2026, ltlcomm developers"
 
 extensions = [
     "myst_parser",

@@ -14,8 +14,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 
-from sybil import Sybil  # noqa: E402
-from sybil.parsers.myst import PythonCodeBlockParser, SkipParser  # noqa: E402
+from sybil import Sybil
+from sybil.parsers.myst import PythonCodeBlockParser, SkipParser
 
 _ROOT = Path(__file__).resolve().parents[1]
 
