@@ -30,6 +30,7 @@ __all__ = [
     "NonFiniteError",
     "NotSupportedError",
     "ProblemError",
+    "SimulationError",
     "StabilityError",
     "TransitionSystemError",
     "UnboundedSetError",
@@ -135,6 +136,14 @@ class CertificationError(LtlcommError, RuntimeError):
 
 class CheckpointError(LtlcommError, ValueError):
     """A checkpoint file is corrupt or belongs to another problem."""
+
+
+# --- control ---------------------------------------------------------------------------
+
+
+class SimulationError(LtlcommError, ValueError):
+    """Bad input to the closed-loop simulation (a plan without trajectories, x0 outside
+    the initial region, a disturbance outside W); the message names it."""
 
 
 # --- problem files ---------------------------------------------------------------------
