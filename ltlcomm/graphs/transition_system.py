@@ -1,0 +1,452 @@
+"""Weighted transition systems: the abstraction T of the paper (Definition 4, (30)).
+
+A state of T is a region of interest; an edge ``s -> s'`` means that the controller can
+drive every state of ``s`` into ``s'`` and carries two weights: ``w1`` communications
+(the paper's M) and ``w2`` time steps (k_M), plus an optional payload (the trajectory that
+realises the edge). The labelling ``g`` gives the propositions true in each state.
+
+Examples
+--------
+>>> from ltlcomm.graphs import TransitionSystem
+>>> ts = TransitionSystem(
+...     states=["R1", "R2"],
+...     initial="R1",
+...     labels={"R1": {"R1"}, "R2": {"R2"}},
+...     edges=[("R1", "R2", 3, 30), ("R2", "R1", 2, 25)],
+... )
+>>> ts.graph.edges["R1", "R2"]["w1"], ts.graph.edges["R1", "R2"]["w2"]
+(3, 30)
+>>> TransitionSystem.from_json(ts.to_json()) == ts
+True
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Hashable, Iterable, Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+
+from ltlcomm.errors import TransitionSystemError
+
+__all__ = ["FORMAT", "VERSION", "TransitionSystem"]
+
+FORMAT = "ltlcomm.transition-system"
+VERSION = 1
+
+State = Hashable
+EdgeTuple = tuple[Any, Any, int, int, "dict[str, Any] | None"]
+
+
+def _check_weight(value: object, name: str, minimum: int, where: str) -> int:
+    # bool is an int subclass; True as a weight is a bug in the caller, not a 1.
+    if isinstance(value, bool) or not isinstance(value, int):
+        raise TransitionSystemError(
+            f"{where}: {name} must be an integer >= {minimum}, got {value!r} "
+            f"({type(value).__name__}); {name} counts "
+            f"{'communications' if name == 'w1' else 'time steps'}"
+        )
+    if value < minimum:
+        raise TransitionSystemError(
+            f"{where}: {name} must be an integer >= {minimum}, got {value}"
+            + (
+                "; every transition takes at least one time step"
+                if name == "w2"
+                else "; a transition cannot use a negative number of communications"
+            )
+        )
+    return int(value)
+
+
+class TransitionSystem:
+    """A labelled transition system whose edges carry communications and time steps.
+
+    Parameters
+    ----------
+    states : sequence of hashable
+        The states (region names in practice), in a fixed order. Duplicates are an error.
+    initial : hashable
+        The initial state ``s_init``; must be one of `states`.
+    labels : mapping state -> iterable of str
+        The propositions true in each state (``g(s)``). Every state needs an entry; in the
+        paper's T each state satisfies exactly its own region proposition, but any set
+        (also the empty set) is allowed.
+    edges : iterable of tuples
+        ``(src, dst, w1, w2)`` or ``(src, dst, w1, w2, payload)``: ``w1`` an int >= 0 (the
+        number of communications M), ``w2`` an int >= 1 (the number of time steps k_M),
+        ``payload`` a JSON-serialisable dict or None (the trajectory behind the edge). At
+        most one edge per ordered pair of states.
+    allow_self_loops : bool, default False
+        The paper's T has no self-loops (a region is never "reached from itself"); set True
+        for general transition systems.
+
+    Attributes
+    ----------
+    graph : networkx.DiGraph
+        A frozen view of the system: node attribute ``"label"`` (frozenset of str), edge
+        attributes ``"w1"``, ``"w2"``, ``"payload"``.
+
+    Raises
+    ------
+    TransitionSystemError
+        Naming the bad state or edge: unknown or duplicate state, missing label, unknown
+        initial state, negative ``w1``, ``w2 < 1``, non-integer weights, duplicate edge,
+        self-loop when `allow_self_loops` is False, payload that is not a dict.
+
+    Examples
+    --------
+    >>> ts = TransitionSystem(["a", "b"], "a", {"a": {"p"}, "b": set()},
+    ...                       [("a", "b", 1, 4), ("b", "a", 0, 2)])
+    >>> ts.successors("a")
+    ('b',)
+    >>> sorted(ts.label("a")), ts.is_exclusive
+    (['p'], True)
+    """
+
+    __slots__ = ("_allow_self_loops", "_edges", "_graph", "_initial", "_labels", "_states")
+
+    def __init__(
+        self,
+        states: Sequence[State],
+        initial: State,
+        labels: Mapping[State, Iterable[str]],
+        edges: Iterable[Sequence[Any]] = (),
+        *,
+        allow_self_loops: bool = False,
+    ) -> None:
+        if isinstance(states, str | bytes):
+            raise TransitionSystemError(
+                f"states must be a sequence of state names, got the string {states!r}"
+            )
+        state_list = list(states)
+        if not state_list:
+            raise TransitionSystemError("a transition system needs at least one state")
+        seen: set[State] = set()
+        for s in state_list:
+            try:
+                hash(s)
+            except TypeError:
+                raise TransitionSystemError(
+                    f"state {s!r} is not hashable; use strings as state names"
+                ) from None
+            if s in seen:
+                raise TransitionSystemError(f"state {s!r} is listed twice in states")
+            seen.add(s)
+        if initial not in seen:
+            raise TransitionSystemError(
+                f"the initial state {initial!r} is not one of the states {_preview(state_list)}"
+            )
+        if not isinstance(labels, Mapping):
+            raise TransitionSystemError(
+                f"labels must map each state to its set of propositions, got "
+                f"{type(labels).__name__}"
+            )
+        for s in labels:
+            if s not in seen:
+                raise TransitionSystemError(
+                    f"labels names the state {s!r}, which is not one of the states "
+                    f"{_preview(state_list)}"
+                )
+        label_map: dict[State, frozenset[str]] = {}
+        for s in state_list:
+            if s not in labels:
+                raise TransitionSystemError(
+                    f"state {s!r} has no label: give labels[{s!r}] = the set of propositions "
+                    "true there (an empty set if none)"
+                )
+            raw = labels[s]
+            if isinstance(raw, str):
+                raise TransitionSystemError(
+                    f"labels[{s!r}] must be a set of proposition names, got the string "
+                    f"{raw!r}; write {{{raw!r}}}"
+                )
+            try:
+                label = frozenset(raw)
+            except TypeError:
+                raise TransitionSystemError(
+                    f"labels[{s!r}] must be a set of proposition names, got {raw!r}"
+                ) from None
+            for atom in label:
+                if not isinstance(atom, str) or not atom:
+                    raise TransitionSystemError(
+                        f"labels[{s!r}] contains {atom!r}; propositions are non-empty strings"
+                    )
+            label_map[s] = label
+
+        graph = nx.DiGraph()
+        for s in state_list:
+            graph.add_node(s, label=label_map[s])
+        edge_list: list[EdgeTuple] = []
+        for i, e in enumerate(edges):
+            where = f"edge {i}"
+            if isinstance(e, str | bytes) or not isinstance(e, Sequence) or len(e) not in (4, 5):
+                raise TransitionSystemError(
+                    f"{where}: expected (src, dst, w1, w2) or (src, dst, w1, w2, payload), "
+                    f"got {e!r}"
+                )
+            src, dst, w1, w2 = e[0], e[1], e[2], e[3]
+            payload = e[4] if len(e) == 5 else None
+            where = f"edge {i} ({src!r} -> {dst!r})"
+            for end, name in ((src, "source"), (dst, "target")):
+                if end not in seen:
+                    raise TransitionSystemError(
+                        f"{where}: the {name} {end!r} is not one of the states "
+                        f"{_preview(state_list)}"
+                    )
+            if src == dst and not allow_self_loops:
+                raise TransitionSystemError(
+                    f"{where}: self-loop; the transition system of the paper has none (a region "
+                    "is not reached from itself). Pass allow_self_loops=True if you mean it"
+                )
+            w1 = _check_weight(w1, "w1", 0, where)
+            w2 = _check_weight(w2, "w2", 1, where)
+            if payload is not None and not isinstance(payload, dict):
+                raise TransitionSystemError(
+                    f"{where}: the payload must be a JSON-serialisable dict or None, got "
+                    f"{type(payload).__name__}"
+                )
+            if graph.has_edge(src, dst):
+                raise TransitionSystemError(
+                    f"{where}: a second edge between the same states; keep one edge per "
+                    "ordered pair (the best trajectory)"
+                )
+            graph.add_edge(src, dst, w1=w1, w2=w2, payload=payload)
+            edge_list.append((src, dst, w1, w2, payload))
+
+        self._states: tuple[State, ...] = tuple(state_list)
+        self._initial = initial
+        self._labels = label_map
+        self._edges: tuple[EdgeTuple, ...] = tuple(edge_list)
+        self._allow_self_loops = bool(allow_self_loops)
+        self._graph: nx.DiGraph = nx.freeze(graph)
+
+    # --- read access ----------------------------------------------------------------------
+
+    @property
+    def states(self) -> tuple[State, ...]:
+        """The states, in the order given."""
+        return self._states
+
+    @property
+    def initial(self) -> State:
+        """The initial state ``s_init``."""
+        return self._initial
+
+    @property
+    def labels(self) -> Mapping[State, frozenset[str]]:
+        """State -> frozenset of the propositions true there (a copy)."""
+        return dict(self._labels)
+
+    @property
+    def edges(self) -> tuple[EdgeTuple, ...]:
+        """The edges as ``(src, dst, w1, w2, payload)`` tuples, in the order given."""
+        return self._edges
+
+    @property
+    def allow_self_loops(self) -> bool:
+        """Whether self-loops were allowed at construction."""
+        return self._allow_self_loops
+
+    @property
+    def graph(self) -> nx.DiGraph:
+        """The frozen networkx DiGraph (node attr ``label``; edge attrs ``w1 w2 payload``)."""
+        return self._graph
+
+    @property
+    def atoms(self) -> frozenset[str]:
+        """Every proposition that labels some state."""
+        return frozenset().union(*self._labels.values())
+
+    @property
+    def is_exclusive(self) -> bool:
+        """True when each state satisfies at most one proposition (as in the paper's T)."""
+        return all(len(label) <= 1 for label in self._labels.values())
+
+    def label(self, state: State) -> frozenset[str]:
+        """Return ``g(state)``, the propositions true in `state`."""
+        try:
+            return self._labels[state]
+        except KeyError:
+            raise TransitionSystemError(f"{state!r} is not a state of this system") from None
+
+    def successors(self, state: State) -> tuple[State, ...]:
+        """Return the successors of `state`, in edge order."""
+        if state not in self._labels:
+            raise TransitionSystemError(f"{state!r} is not a state of this system")
+        return tuple(self._graph.successors(state))
+
+    def edge(self, src: State, dst: State) -> tuple[int, int, dict[str, Any] | None]:
+        """Return ``(w1, w2, payload)`` of the edge ``src -> dst``."""
+        try:
+            d = self._graph.edges[src, dst]
+        except KeyError:
+            raise TransitionSystemError(f"there is no edge {src!r} -> {dst!r}") from None
+        return d["w1"], d["w2"], d["payload"]
+
+    def __len__(self) -> int:
+        return len(self._states)
+
+    def __repr__(self) -> str:
+        return (
+            f"TransitionSystem({len(self._states)} states, {len(self._edges)} edges, "
+            f"initial={self._initial!r})"
+        )
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, TransitionSystem):
+            return NotImplemented
+        return (
+            self._states == other._states
+            and self._initial == other._initial
+            and self._labels == other._labels
+            and set(self._edges_key()) == set(other._edges_key())
+            and self._allow_self_loops == other._allow_self_loops
+        )
+
+    __hash__ = None  # type: ignore[assignment]
+
+    def _edges_key(self) -> Iterable[tuple[Any, ...]]:
+        for src, dst, w1, w2, payload in self._edges:
+            yield (src, dst, w1, w2, json.dumps(payload, sort_keys=True))
+
+    # --- JSON -----------------------------------------------------------------------------
+
+    def to_dict(self) -> dict[str, Any]:
+        """Return the JSON-ready form (see :meth:`to_json`)."""
+        for s in self._states:
+            if isinstance(s, bool) or not isinstance(s, str | int):
+                raise TransitionSystemError(
+                    f"state {s!r} cannot be written to JSON: state names must be str or int"
+                )
+        return {
+            "format": FORMAT,
+            "version": VERSION,
+            "initial": self._initial,
+            "allow_self_loops": self._allow_self_loops,
+            "states": [{"name": s, "label": sorted(self._labels[s])} for s in self._states],
+            "edges": [
+                {"src": src, "dst": dst, "w1": w1, "w2": w2, "payload": payload}
+                for src, dst, w1, w2, payload in self._edges
+            ],
+        }
+
+    def to_json(self, *, indent: int | None = 1) -> str:
+        """Return the system as JSON text.
+
+        The document is ``{"format": "ltlcomm.transition-system", "version": 1,
+        "initial": ..., "allow_self_loops": ..., "states": [{"name", "label"}, ...],
+        "edges": [{"src", "dst", "w1", "w2", "payload"}, ...]}``.
+
+        Raises
+        ------
+        TransitionSystemError
+            If a state name is not a str or int, or a payload is not JSON-serialisable.
+        """
+        data = self.to_dict()
+        try:
+            return json.dumps(data, indent=indent, allow_nan=False)
+        except (TypeError, ValueError) as exc:
+            raise TransitionSystemError(
+                f"the transition system cannot be written as JSON: {exc}; edge payloads must "
+                "hold only dicts, lists, str, int, finite float, bool and None"
+            ) from None
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> TransitionSystem:
+        """Build a system from the form :meth:`to_dict` returns; validates everything."""
+        if not isinstance(data, Mapping):
+            raise TransitionSystemError(
+                f"a transition-system document must be a JSON object, got {type(data).__name__}"
+            )
+        fmt = data.get("format")
+        if fmt != FORMAT:
+            raise TransitionSystemError(
+                f"'format' must be {FORMAT!r}, got {fmt!r}: this is not an ltlcomm "
+                "transition-system file"
+            )
+        version = data.get("version")
+        if version != VERSION:
+            raise TransitionSystemError(
+                f"'version' {version!r} is not supported; this ltlcomm reads version {VERSION}"
+            )
+        for key in ("initial", "states", "edges"):
+            if key not in data:
+                raise TransitionSystemError(f"the document has no {key!r} entry")
+        raw_states = data["states"]
+        if not isinstance(raw_states, list):
+            raise TransitionSystemError("'states' must be a list of {name, label} objects")
+        names: list[Any] = []
+        labels: dict[Any, Any] = {}
+        for i, entry in enumerate(raw_states):
+            if not isinstance(entry, Mapping) or "name" not in entry or "label" not in entry:
+                raise TransitionSystemError(
+                    f"states[{i}] must be an object with 'name' and 'label', got {entry!r}"
+                )
+            if not isinstance(entry["label"], list):
+                raise TransitionSystemError(
+                    f"states[{i}].label must be a list of proposition names, got {entry['label']!r}"
+                )
+            names.append(entry["name"])
+            if entry["name"] in labels:
+                raise TransitionSystemError(f"states[{i}]: state {entry['name']!r} listed twice")
+            labels[entry["name"]] = entry["label"]
+        raw_edges = data["edges"]
+        if not isinstance(raw_edges, list):
+            raise TransitionSystemError("'edges' must be a list of {src, dst, w1, w2} objects")
+        edges = []
+        for i, entry in enumerate(raw_edges):
+            if not isinstance(entry, Mapping) or not {"src", "dst", "w1", "w2"} <= set(entry):
+                raise TransitionSystemError(
+                    f"edges[{i}] must be an object with 'src', 'dst', 'w1', 'w2' "
+                    f"(and optionally 'payload'), got {entry!r}"
+                )
+            edges.append(
+                (entry["src"], entry["dst"], entry["w1"], entry["w2"], entry.get("payload"))
+            )
+        allow = data.get("allow_self_loops", False)
+        if not isinstance(allow, bool):
+            raise TransitionSystemError(f"'allow_self_loops' must be true or false, got {allow!r}")
+        return cls(names, data["initial"], labels, edges, allow_self_loops=allow)
+
+    @classmethod
+    def from_json(cls, text: str | bytes) -> TransitionSystem:
+        """Read a system from JSON text written by :meth:`to_json`.
+
+        Raises
+        ------
+        TransitionSystemError
+            If the text is not JSON, has the wrong ``format``/``version``, or describes an
+            invalid system (the message names the bad state or edge).
+        """
+        try:
+            data = json.loads(text)
+        except json.JSONDecodeError as exc:
+            raise TransitionSystemError(
+                f"not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
+            ) from None
+        return cls.from_dict(data)
+
+    def write(self, path: str | os.PathLike[str]) -> None:
+        """Write the system as JSON to `path` (atomically: a temporary file, then rename)."""
+        target = Path(path)
+        text = self.to_json()
+        tmp = target.with_name(target.name + ".tmp")
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, target)
+
+    @classmethod
+    def read(cls, path: str | os.PathLike[str]) -> TransitionSystem:
+        """Read a system from a JSON file written by :meth:`write`."""
+        text = Path(path).read_text(encoding="utf-8")
+        try:
+            return cls.from_json(text)
+        except TransitionSystemError as exc:
+            raise TransitionSystemError(f"{path}: {exc}") from None
+
+
+def _preview(items: Sequence[Any], limit: int = 6) -> str:
+    shown = ", ".join(repr(x) for x in items[:limit])
+    return "[" + shown + (", ..." if len(items) > limit else "") + "]"
