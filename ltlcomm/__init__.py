@@ -36,6 +36,7 @@ _EXPORTS: dict[str, str] = {
     "BackendUnavailable": "ltlcomm.errors",
     "BackendTimeout": "ltlcomm.errors",
     "TransitionSystemError": "ltlcomm.errors",
+    "GraphError": "ltlcomm.errors",
     "GeometryError": "ltlcomm.errors",
     "DimensionError": "ltlcomm.errors",
     "NonFiniteError": "ltlcomm.errors",

@@ -24,6 +24,7 @@ __all__ = [
     "DimensionError",
     "EmptySetError",
     "GeometryError",
+    "GraphError",
     "LinearSystemError",
     "LtlSyntaxError",
     "LtlcommError",
@@ -92,7 +93,11 @@ class BackendTimeout(BackendError, TimeoutError):
 # --- graphs ----------------------------------------------------------------------------
 
 
-class TransitionSystemError(LtlcommError, ValueError):
+class GraphError(LtlcommError, ValueError):
+    """A graph algorithm got a graph it cannot handle (missing weight, no cycle, ...)."""
+
+
+class TransitionSystemError(GraphError):
     """A transition system is malformed; names the bad state or edge."""
 
 
