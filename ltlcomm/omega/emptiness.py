@@ -15,7 +15,7 @@ Examples
 >>> accepts(a_until_b, [{"a"}, {"a"}], [{"b"}]), accepts(a_until_b, [], [{"a"}])
 (True, False)
 >>> accepting_lasso(a_until_b)
-((), (frozenset({'b'}),))
+((frozenset({'b'}),), (frozenset(),))
 """
 
 from __future__ import annotations
