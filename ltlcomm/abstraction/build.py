@@ -1,0 +1,608 @@
+"""Building the transition system T over all ordered pairs of regions (Section 4.3).
+
+For every ordered pair ``(R_i, R_j)``, ``i != j`` (all ``N_I (N_I - 1)`` of them, PAPER_NOTES
+point 5), Algorithm 1 (:func:`ltlcomm.reach.find_transition`) searches a certified
+trajectory from the initial set of ``R_i`` into the initial set of ``R_j``; a found pair
+becomes the edge ``(s_i, s_j)`` of T with ``w1 = M`` (communications), ``w2 = k_M`` (time
+steps) and the trajectory (:meth:`Trajectory.to_dict`) as payload (30).
+
+The pairs are independent jobs (:class:`PairJob`, plain arrays and strings, so they pickle
+cheaply and carry no cdd objects) on an injected :class:`concurrent.futures.Executor`.
+Each pair's seed is derived from the build's seed and the pair's names
+(:func:`pair_seed`), so the result does not depend on which worker runs which pair, or in
+which order. With a checkpoint directory, each finished pair is written at once (see
+:mod:`ltlcomm.abstraction.checkpoints`), and a restarted build recomputes only the pairs
+without a valid checkpoint.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import time
+from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint
+from ltlcomm.abstraction.executors import make_executor
+from ltlcomm.abstraction.progress import BuildProgress
+from ltlcomm.errors import CheckpointError, LtlcommError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.problem import Problem
+
+__all__ = [
+    "BuildReport",
+    "PairJob",
+    "PairResult",
+    "build_transition_system",
+    "make_jobs",
+    "pair_seed",
+    "solve_pair",
+]
+
+FloatArray = NDArray[np.float64]
+Halfspaces = tuple[FloatArray, FloatArray]
+Solver = Callable[["PairJob"], "PairResult"]
+
+
+def pair_seed(seed: int, source: str, target: str) -> int:
+    """The seed of the pair ``(source, target)`` in a build with seed ``seed``.
+
+    A hash of the three, so it is the same in every process and for every scheduling
+    order, and different pairs get unrelated streams.
+
+    Examples
+    --------
+    >>> pair_seed(0, "p1", "p2") == pair_seed(0, "p1", "p2")
+    True
+    >>> len({pair_seed(0, "p1", "p2"), pair_seed(0, "p2", "p1"), pair_seed(1, "p1", "p2")})
+    3
+    """
+    text = json.dumps([int(seed), source, target])
+    return int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:8], "big") >> 1
+
+
+@dataclass(frozen=True, eq=False)
+class PairJob:
+    """Everything one worker needs for one ordered pair, as plain arrays.
+
+    Sets are ``(A, b)`` pairs of the H-representation ``{x : A x <= b}`` in the state space.
+    """
+
+    source: str
+    target: str
+    seed: int
+    A: FloatArray
+    B: FloatArray
+    dt: float | None
+    W: Halfspaces
+    X: Halfspaces
+    U: Halfspaces | None
+    obstacles: tuple[Halfspaces, ...]
+    regions: tuple[tuple[str, Halfspaces], ...]
+    initial_set: Halfspaces
+    target_set: Halfspaces
+    K: FloatArray
+    rrt: Mapping[str, Any]
+
+
+@dataclass(frozen=True)
+class PairResult:
+    """The outcome of Algorithm 1 on one ordered pair.
+
+    Attributes
+    ----------
+    source, target : str
+        The pair.
+    seed : int
+        The pair's seed (:func:`pair_seed`).
+    found : bool
+        Whether a certified trajectory was found (the edge exists in T).
+    communications, steps : int or None
+        ``M`` and ``k_M`` of the trajectory (the edge weights ``w1``, ``w2``).
+    trajectory : dict or None
+        :meth:`ltlcomm.reach.Trajectory.to_dict` of the trajectory.
+    stats : dict
+        Statistics of the search (nodes, iterations, rejections, as the reach layer
+        reports them).
+    seconds : float
+        Wall time of the search in the worker.
+    from_checkpoint : bool
+        The result was read from a checkpoint file.
+    """
+
+    source: str
+    target: str
+    seed: int
+    found: bool
+    communications: int | None
+    steps: int | None
+    trajectory: dict[str, Any] | None = field(repr=False)
+    stats: dict[str, Any]
+    seconds: float
+    from_checkpoint: bool = False
+
+    @property
+    def nodes(self) -> int:
+        """Tree nodes grown (``stats["nodes"]``, 0 if not reported)."""
+        v = self.stats.get("nodes", 0)
+        return int(v) if isinstance(v, int | float) and not isinstance(v, bool) else 0
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready form (as stored in checkpoints; ``from_checkpoint`` is not stored)."""
+        d = dataclasses.asdict(self)
+        d.pop("from_checkpoint")
+        return d
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any], *, from_checkpoint: bool = False) -> PairResult:
+        """Inverse of :meth:`to_dict`; raises :class:`CheckpointError` on a malformed dict."""
+        try:
+            found = d["found"]
+            res = cls(
+                source=d["source"],
+                target=d["target"],
+                seed=d["seed"],
+                found=found,
+                communications=d["communications"],
+                steps=d["steps"],
+                trajectory=d["trajectory"],
+                stats=dict(d["stats"]),
+                seconds=float(d["seconds"]),
+                from_checkpoint=from_checkpoint,
+            )
+        except (KeyError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"malformed pair result: {exc!r}") from None
+        ok = (
+            isinstance(res.source, str)
+            and isinstance(res.target, str)
+            and isinstance(res.seed, int)
+            and isinstance(found, bool)
+            and math.isfinite(res.seconds)
+        )
+        if ok and found:
+            ok = (
+                isinstance(res.communications, int)
+                and isinstance(res.steps, int)
+                and res.communications >= 0
+                and res.steps >= 1
+                and isinstance(res.trajectory, dict)
+            )
+        if not ok:
+            raise CheckpointError(
+                "malformed pair result: wrong types or a found pair without weights and trajectory"
+            )
+        return res
+
+
+@dataclass(frozen=True)
+class BuildReport:
+    """What a build did: every pair's result, in the order of the pairs, and totals.
+
+    Attributes
+    ----------
+    pairs : tuple of PairResult
+        All ordered pairs, in region order (``(R1, R2), (R1, R3), ..., (R2, R1), ...``).
+    seconds : float
+        Wall time of the whole build.
+    seed : int
+        The build's seed.
+    fingerprint : str
+        The fingerprint of the problem (what the checkpoints are checked against).
+    warnings : tuple of str
+        Checkpoints that were ignored, and why.
+    """
+
+    pairs: tuple[PairResult, ...]
+    seconds: float
+    seed: int
+    fingerprint: str
+    warnings: tuple[str, ...] = ()
+
+    @property
+    def found(self) -> tuple[PairResult, ...]:
+        """The pairs that became edges of T."""
+        return tuple(p for p in self.pairs if p.found)
+
+    @property
+    def computed(self) -> int:
+        """Pairs computed in this run (not read from checkpoints)."""
+        return sum(not p.from_checkpoint for p in self.pairs)
+
+    @property
+    def nodes(self) -> int:
+        """Tree nodes grown over all pairs."""
+        return sum(p.nodes for p in self.pairs)
+
+    def table(self) -> str:
+        """A plain-text table of the pairs: found, M, k_M, nodes, time.
+
+        Examples
+        --------
+        >>> r = PairResult("p1", "p2", 7, True, 3, 25, {}, {"nodes": 40}, 0.5)
+        >>> print(BuildReport((r,), 0.6, 0, "f").table())
+        source  target  found  M  k_M  nodes  time [s]
+        p1      p2      yes    3   25     40      0.50
+        1 of 1 pairs found, 0 from checkpoints, 40 nodes, 0.6 s
+        """
+        head = ("source", "target", "found", "M", "k_M", "nodes", "time [s]")
+        rows = []
+        for p in self.pairs:
+            rows.append(
+                (
+                    p.source,
+                    p.target,
+                    "yes" if p.found else "no",
+                    "-" if p.communications is None else str(p.communications),
+                    "-" if p.steps is None else str(p.steps),
+                    str(p.nodes),
+                    f"{p.seconds:.2f}" + (" (checkpoint)" if p.from_checkpoint else ""),
+                )
+            )
+        widths = [
+            max(len(h), *(len(r[i]) for r in rows)) if rows else len(h) for i, h in enumerate(head)
+        ]
+        left = (True, True, True, False, False, False, False)
+
+        def fmt(cells: Sequence[str]) -> str:
+            out = [
+                c.ljust(w) if lj else c.rjust(w)
+                for c, w, lj in zip(cells, widths, left, strict=True)
+            ]
+            return "  ".join(out).rstrip()
+
+        lines = [fmt(head), *(fmt(r) for r in rows)]
+        reused = len(self.pairs) - self.computed
+        lines.append(
+            f"{len(self.found)} of {len(self.pairs)} pairs found, {reused} from "
+            f"checkpoints, {self.nodes} nodes, {self.seconds:.1f} s"
+        )
+        return "\n".join(lines)
+
+    def to_dict(self) -> dict[str, Any]:
+        """JSON-ready summary (trajectories left out: they are the payloads of T)."""
+        return {
+            "seconds": self.seconds,
+            "seed": self.seed,
+            "fingerprint": self.fingerprint,
+            "warnings": list(self.warnings),
+            "pairs": [
+                {k: v for k, v in p.to_dict().items() if k != "trajectory"}
+                | {"from_checkpoint": p.from_checkpoint}
+                for p in self.pairs
+            ],
+        }
+
+
+# --- the jobs --------------------------------------------------------------------------
+
+
+def _hs(P: Any) -> Halfspaces:
+    A = np.array(P.A, dtype=float)
+    b = np.array(P.b, dtype=float)
+    return A, b
+
+
+def make_jobs(problem: Problem, seed: int | None = None) -> list[PairJob]:
+    """The jobs of all ordered pairs of ``problem``'s regions, in region order."""
+    s = problem.seed if seed is None else int(seed)
+    sys = problem.system
+    ws = problem.workspace
+    regions = tuple((name, _hs(ws.regions[name])) for name in problem.region_names)
+    obstacles = tuple(_hs(o) for o in problem.lifted_obstacles)
+    common: dict[str, Any] = {
+        "A": np.array(sys.A, dtype=float),
+        "B": np.array(sys.B, dtype=float),
+        "dt": sys.dt,
+        "W": _hs(sys.W),
+        "X": _hs(sys.X),
+        "U": None if sys.U is None else _hs(sys.U),
+        "obstacles": obstacles,
+        "regions": regions,
+        "K": np.array(problem.K, dtype=float),
+        "rrt": dict(problem.rrt_options),
+    }
+    jobs = []
+    for src in problem.region_names:
+        for dst in problem.region_names:
+            if src == dst:
+                continue
+            jobs.append(
+                PairJob(
+                    source=src,
+                    target=dst,
+                    seed=pair_seed(s, src, dst),
+                    initial_set=_hs(problem.initial_set(src)),
+                    target_set=_hs(problem.initial_set(dst)),
+                    **common,
+                )
+            )
+    return jobs
+
+
+def _jsonable(value: Any) -> Any:
+    if dataclasses.is_dataclass(value) and not isinstance(value, type):
+        value = dataclasses.asdict(value)
+    if isinstance(value, Mapping):
+        return {str(k): _jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return _jsonable(value.tolist())
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating | float):
+        f = float(value)
+        return f if math.isfinite(f) else None
+    if value is None or isinstance(value, bool | int | str):
+        return value
+    return str(value)
+
+
+def solve_pair(job: PairJob) -> PairResult:
+    """Run Algorithm 1 on one pair (the default solver; runs in a worker process).
+
+    Rebuilds the system and the workspace from the job's arrays and calls
+    :func:`ltlcomm.reach.find_transition` with the pair's seed, the source's initial set
+    and the target's initial set.
+    """
+    from ltlcomm.dynamics import LinearSystem
+    from ltlcomm.geometry import HPolytope, Workspace
+    from ltlcomm.reach import RRTParams, find_transition
+
+    start = time.perf_counter()
+
+    def poly(hs: Halfspaces) -> HPolytope:
+        return HPolytope(hs[0], hs[1])
+
+    system = LinearSystem(
+        job.A,
+        job.B,
+        poly(job.W),
+        poly(job.X),
+        None if job.U is None else poly(job.U),
+        dt=job.dt,
+        require_controllable=False,
+    )
+    workspace = Workspace(
+        poly(job.X),
+        obstacles=[poly(o) for o in job.obstacles],
+        regions={name: poly(hs) for name, hs in job.regions},
+    )
+    res = find_transition(
+        system,
+        workspace,
+        source=job.source,
+        target=job.target,
+        K=job.K,
+        params=RRTParams(**job.rrt),
+        seed=job.seed,
+        initial_set=poly(job.initial_set),
+        target_set=poly(job.target_set),
+    )
+    seconds = time.perf_counter() - start
+    traj = res.trajectory if res.found else None
+    return PairResult(
+        source=job.source,
+        target=job.target,
+        seed=job.seed,
+        found=traj is not None,
+        communications=None if traj is None else int(traj.M),
+        steps=None if traj is None else int(traj.k_M),
+        trajectory=None if traj is None else _jsonable(traj.to_dict()),
+        stats=_jsonable(res.stats) if res.stats is not None else {},
+        seconds=seconds,
+    )
+
+
+# --- the build -------------------------------------------------------------------------
+
+
+def problem_fingerprint(problem: Problem, seed: int, solver: Solver) -> str:
+    """The fingerprint that checkpoints of this build must carry."""
+    from ltlcomm import __version__
+
+    return fingerprint(
+        {
+            "problem": problem.fingerprint_data(),
+            "seed": int(seed),
+            "solver": f"{solver.__module__}.{solver.__qualname__}",
+            "ltlcomm": __version__,
+        }
+    )
+
+
+def _check_result(result: PairResult, job: PairJob) -> None:
+    if (result.source, result.target, result.seed) != (job.source, job.target, job.seed):
+        raise CheckpointError(
+            f"the result is for ({result.source}, {result.target}, seed {result.seed}), "
+            f"not ({job.source}, {job.target}, seed {job.seed})"
+        )
+    if result.found:
+        from ltlcomm.reach import Trajectory
+
+        try:
+            traj = Trajectory.from_dict(result.trajectory)
+        except (LtlcommError, KeyError, TypeError, ValueError) as exc:
+            raise CheckpointError(f"its trajectory cannot be read: {exc}") from None
+        if (int(traj.M), int(traj.k_M)) != (result.communications, result.steps):
+            raise CheckpointError("its weights do not match its trajectory")
+
+
+def build_transition_system(
+    problem: Problem,
+    *,
+    executor: Executor | None = None,
+    progress: Callable[[BuildProgress], None] | None = None,
+    checkpoint_dir: str | Path | None = None,
+    seed: int | None = None,
+    jobs: int | None = None,
+    solver: Solver | None = None,
+) -> tuple[TransitionSystem, BuildReport]:
+    """Build T: run Algorithm 1 on every ordered pair of regions, in parallel.
+
+    Parameters
+    ----------
+    problem : Problem
+        The validated problem file.
+    executor : concurrent.futures.Executor, optional
+        Where the pairs run (a process pool, a Dask ``Client.get_executor()``, ...); it is
+        not shut down. By default one is made from the problem's ``[executor]`` section (or
+        `jobs`): a local process pool with ``os.cpu_count()`` workers, or the Dask
+        scheduler it names.
+    progress : callable, optional
+        Called with a :class:`BuildProgress` after every finished pair and for every
+        warning.
+    checkpoint_dir : path, optional
+        Write one checkpoint file per finished pair there, and reuse valid ones.
+    seed : int, optional
+        Overrides the problem's ``rrt.seed``.
+    jobs : int, optional
+        Overrides the problem's ``executor.jobs`` (when no `executor` is given).
+    solver : callable, optional
+        ``PairJob -> PairResult``; defaults to :func:`solve_pair` (Algorithm 1). Must be
+        picklable (a module-level function) for process pools. Part of the fingerprint.
+
+    Returns
+    -------
+    (TransitionSystem, BuildReport)
+        T (states = region names, each labelled with its own name; edges with ``w1 = M``,
+        ``w2 = k_M`` and the trajectory as payload) and the per-pair report.
+
+    Raises
+    ------
+    CheckpointError
+        The checkpoint directory is not usable.
+    LtlcommError
+        A pair's job failed (the error is re-raised here).
+    """
+    from ltlcomm.graphs import TransitionSystem
+
+    start = time.perf_counter()
+    solve = solve_pair if solver is None else solver
+    s = problem.seed if seed is None else int(seed)
+    all_jobs = make_jobs(problem, s)
+    total = len(all_jobs)
+    fp = problem_fingerprint(problem, s, solve)
+    store = CheckpointStore(checkpoint_dir, fp) if checkpoint_dir is not None else None
+    results: dict[tuple[str, str], PairResult] = {}
+    warnings: list[str] = []
+    nodes = 0
+
+    def report(result: PairResult | None, message: str | None) -> None:
+        if progress is not None:
+            progress(
+                BuildProgress(
+                    pairs_done=len(results),
+                    pairs_total=total,
+                    nodes=nodes,
+                    pair=None if result is None else (result.source, result.target),
+                    found=None if result is None else result.found,
+                    from_checkpoint=False if result is None else result.from_checkpoint,
+                    message=message,
+                )
+            )
+
+    def finish(result: PairResult) -> None:
+        nonlocal nodes
+        results[(result.source, result.target)] = result
+        nodes += result.nodes
+        report(result, None)
+
+    todo: list[PairJob] = []
+    for job in all_jobs:
+        if store is not None:
+            data, warning = store.load(job.source, job.target)
+            if data is not None:
+                try:
+                    cached = PairResult.from_dict(data, from_checkpoint=True)
+                    _check_result(cached, job)
+                except CheckpointError as exc:
+                    warning = (
+                        f"checkpoint {store.path(job.source, job.target)} is not "
+                        f"usable ({exc}); ignoring it, recomputing the pair"
+                    )
+                else:
+                    finish(cached)
+                    continue
+            if warning is not None:
+                warnings.append(warning)
+                report(None, warning)
+        todo.append(job)
+
+    def collect(future: Future[PairResult], job: PairJob) -> None:
+        result = future.result()
+        if (result.source, result.target) != (job.source, job.target):
+            raise LtlcommError(  # a solver bug, not a user error
+                f"the solver returned the pair ({result.source}, {result.target}) for "
+                f"({job.source}, {job.target})"
+            )
+        if store is not None:
+            store.save(job.source, job.target, result.to_dict())
+        finish(result)
+
+    if todo:
+        ctx = (
+            make_executor(problem.jobs if jobs is None else jobs, problem.scheduler)
+            if executor is None
+            else _borrowed(executor)
+        )
+        with ctx as ex:
+            pending: dict[Future[PairResult], PairJob] = {}
+            try:
+                for job in todo:
+                    pending[ex.submit(solve, job)] = job
+                    # A serial executor has finished already: save its checkpoint now.
+                    for f in [f for f in pending if f.done()]:
+                        collect(f, pending.pop(f))
+                while pending:
+                    done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                    for f in done:
+                        collect(f, pending.pop(f))
+            finally:
+                for f in pending:
+                    f.cancel()
+
+    ordered = tuple(results[(j.source, j.target)] for j in all_jobs)
+    names = problem.region_names
+    ts = TransitionSystem(
+        states=list(names),
+        initial=problem.initial_region,
+        labels={name: frozenset({name}) for name in names},
+        edges=[
+            (r.source, r.target, r.communications, r.steps, r.trajectory)
+            for r in ordered
+            if r.found
+        ],
+    )
+    report_ = BuildReport(
+        pairs=ordered,
+        seconds=time.perf_counter() - start,
+        seed=s,
+        fingerprint=fp,
+        warnings=tuple(warnings),
+    )
+    return ts, report_
+
+
+class _borrowed:
+    """Context manager that hands out an executor without shutting it down."""
+
+    def __init__(self, executor: Executor) -> None:
+        self._executor = executor
+
+    def __enter__(self) -> Executor:
+        return self._executor
+
+    def __exit__(self, *exc: object) -> None:
+        return None
