@@ -1,0 +1,367 @@
+"""Negation normal form and a simplifier with sound rewrite rules.
+
+:func:`nnf` pushes negations down to the atoms with the dualities of LTL and expands
+``->``, ``<->`` and ``xor``. :func:`simplify` rewrites bottom-up with the rules of
+:data:`RULES`, each an equivalence written in the formula syntax itself, with the atoms
+``a`` and ``b`` standing for any subformulas (``"F F a" -> "F a"``). Every rule makes the
+formula strictly smaller, so rewriting stops; tests check each rule for equivalence with
+the semantics on random lasso words.
+
+Neither function recurses on the depth of the formula.
+
+Examples
+--------
+>>> from ltlcomm.logic import parse
+>>> str(nnf(parse("!(a U (b -> G c))")))
+'!a R (b & F !c)'
+>>> str(simplify(parse("F G F p & (true U q) & (q | q)")))
+'G F p & F q & q'
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from ltlcomm.logic.ast import (
+    FALSE,
+    TRUE,
+    And,
+    Atom,
+    BinaryOperator,
+    Constant,
+    Equiv,
+    Finally,
+    Formula,
+    Globally,
+    Implies,
+    Not,
+    Or,
+    Release,
+    StrongRelease,
+    Until,
+    WeakUntil,
+    Xor,
+    fold,
+)
+from ltlcomm.logic.parser import as_formula, parse
+
+__all__ = ["RULES", "Rule", "is_nnf", "nnf", "simplify"]
+
+# the negation of each operator in negation normal form
+_DUAL: dict[type[BinaryOperator], type[BinaryOperator]] = {
+    And: Or,
+    Or: And,
+    Until: Release,
+    Release: Until,
+    WeakUntil: StrongRelease,
+    StrongRelease: WeakUntil,
+}
+
+_NNF_CLASSES = (
+    Constant,
+    Atom,
+    And,
+    Or,
+    Until,
+    Release,
+    WeakUntil,
+    StrongRelease,
+    Finally,
+    Globally,
+)
+
+
+def is_nnf(formula: Formula) -> bool:
+    """True when negations apply only to atoms and no ``->``, ``<->``, ``xor`` occurs.
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> is_nnf(parse("!a U G b")), is_nnf(parse("!F a")), is_nnf(parse("a -> b"))
+    (True, False, False)
+    """
+
+    def ok(node: Formula, kids: tuple[bool, ...]) -> bool:
+        if isinstance(node, Not):
+            return isinstance(node.operand, Atom)
+        return isinstance(node, _NNF_CLASSES) and all(kids)
+
+    return fold(formula, ok)
+
+
+def nnf(formula: Formula | str) -> Formula:
+    """The negation normal form of a formula.
+
+    The result uses only constants, atoms, negated atoms, ``& | U R W M F G``; it is
+    equivalent to the input. ``a -> b`` becomes ``!a | b``, ``a <-> b`` becomes
+    ``(a & b) | (!a & !b)`` and ``a xor b`` becomes ``(a & !b) | (!a & b)``; the two copies
+    of ``a`` and ``b`` are the same objects, so memory stays linear in the input, although
+    :attr:`Formula.size` and the printed text can grow exponentially with nested ``<->``.
+
+    Parameters
+    ----------
+    formula
+        A formula, or its text.
+
+    Returns
+    -------
+    Formula
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> str(nnf(parse("!G(a -> F b)")))
+    'F(a & G !b)'
+    >>> str(nnf(parse("!(a W b)")))
+    '!a M !b'
+    """
+    root = as_formula(formula)
+    # (node, negated) -> result; iterative depth-first evaluation with an explicit stack
+    done: dict[tuple[int, bool], Formula] = {}
+    stack: list[tuple[Formula, bool]] = [(root, False)]
+
+    def needs(node: Formula, neg: bool) -> list[tuple[Formula, bool]]:
+        if isinstance(node, Not):
+            return [(node.operand, not neg)]
+        if isinstance(node, (Finally, Globally)):
+            return [(node.operand, neg)]
+        if isinstance(node, Implies):
+            return [(node.left, not neg), (node.right, neg)]
+        if isinstance(node, (Equiv, Xor)):
+            return [(node.left, False), (node.right, False), (node.left, True), (node.right, True)]
+        if isinstance(node, BinaryOperator):
+            return [(node.left, neg), (node.right, neg)]
+        return []
+
+    while stack:
+        node, neg = stack[-1]
+        key = (id(node), neg)
+        if key in done:
+            stack.pop()
+            continue
+        deps = needs(node, neg)
+        pending = [d for d in deps if (id(d[0]), d[1]) not in done]
+        if pending:
+            stack.extend(pending)
+            continue
+        stack.pop()
+        r = [done[(id(d[0]), d[1])] for d in deps]
+        result: Formula
+        if isinstance(node, Atom):
+            result = Not(node) if neg else node
+        elif isinstance(node, Constant):
+            result = (FALSE if node.value else TRUE) if neg else node
+        elif isinstance(node, Not):
+            result = r[0]
+        elif isinstance(node, Finally):
+            result = Globally(r[0]) if neg else Finally(r[0])
+        elif isinstance(node, Globally):
+            result = Finally(r[0]) if neg else Globally(r[0])
+        elif isinstance(node, Implies):  # a -> b == !a | b;  !(a -> b) == a & !b
+            result = And(r[0], r[1]) if neg else Or(r[0], r[1])
+        elif isinstance(node, (Equiv, Xor)):
+            pa, pb, na, nb = r
+            equal = Or(And(pa, pb), And(na, nb))
+            differ = Or(And(pa, nb), And(na, pb))
+            positive = isinstance(node, Equiv)
+            result = equal if positive != neg else differ
+        else:
+            assert isinstance(node, BinaryOperator)
+            cls = _DUAL[type(node)] if neg else type(node)
+            result = cls(r[0], r[1])
+        done[key] = result
+    return done[(id(root), False)]
+
+
+# --- simplification ----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Rule:
+    """A rewrite rule ``lhs -> rhs``; the atoms ``a`` and ``b`` match any subformula.
+
+    The same letter twice in ``lhs`` matches equal subformulas only.
+    """
+
+    name: str
+    lhs: str
+    rhs: str
+
+    @property
+    def patterns(self) -> tuple[Formula, Formula]:
+        """The parsed left- and right-hand sides."""
+        return parse(self.lhs), parse(self.rhs)
+
+
+def _rules(*triples: tuple[str, str, str]) -> tuple[Rule, ...]:
+    return tuple(Rule(name, lhs, rhs) for name, lhs, rhs in triples)
+
+
+#: The simplifier's rewrite rules. Each one is an equivalence of LTL and makes the formula
+#: strictly smaller (the metavariables ``a``, ``b`` occur at most as often on the right).
+RULES: tuple[Rule, ...] = _rules(
+    # negation
+    ("not-true", "!true", "false"),
+    ("not-false", "!false", "true"),
+    ("double-negation", "!!a", "a"),
+    # conjunction and disjunction
+    ("and-true", "a & true", "a"),
+    ("true-and", "true & a", "a"),
+    ("and-false", "a & false", "false"),
+    ("false-and", "false & a", "false"),
+    ("or-true", "a | true", "true"),
+    ("true-or", "true | a", "true"),
+    ("or-false", "a | false", "a"),
+    ("false-or", "false | a", "a"),
+    ("and-idempotent", "a & a", "a"),
+    ("or-idempotent", "a | a", "a"),
+    ("and-contradiction", "a & !a", "false"),
+    ("contradiction-and", "!a & a", "false"),
+    ("or-excluded-middle", "a | !a", "true"),
+    ("excluded-middle-or", "!a | a", "true"),
+    ("and-absorb-or", "a & (a | b)", "a"),
+    ("or-absorb-and", "a | (a & b)", "a"),
+    # implication, equivalence, exclusive or
+    ("false-implies", "false -> a", "true"),
+    ("true-implies", "true -> a", "a"),
+    ("implies-true", "a -> true", "true"),
+    ("implies-false", "a -> false", "!a"),
+    ("implies-self", "a -> a", "true"),
+    ("true-equiv", "true <-> a", "a"),
+    ("equiv-true", "a <-> true", "a"),
+    ("false-equiv", "false <-> a", "!a"),
+    ("equiv-false", "a <-> false", "!a"),
+    ("equiv-self", "a <-> a", "true"),
+    ("false-xor", "false xor a", "a"),
+    ("xor-false", "a xor false", "a"),
+    ("true-xor", "true xor a", "!a"),
+    ("xor-true", "a xor true", "!a"),
+    ("xor-self", "a xor a", "false"),
+    # F and G
+    ("F-true", "F true", "true"),
+    ("F-false", "F false", "false"),
+    ("G-true", "G true", "true"),
+    ("G-false", "G false", "false"),
+    ("FF", "F F a", "F a"),
+    ("GG", "G G a", "G a"),
+    ("FGF", "F G F a", "G F a"),
+    ("GFG", "G F G a", "F G a"),
+    ("F-until", "F (a U b)", "F b"),
+    ("G-release", "G (a R b)", "G b"),
+    ("F-or", "F a | F b", "F (a | b)"),
+    ("G-and", "G a & G b", "G (a & b)"),
+    ("GF-or", "G F a | G F b", "G F (a | b)"),
+    ("FG-and", "F G a & F G b", "F G (a & b)"),
+    # U, R, W, M
+    ("until-true", "a U true", "true"),
+    ("until-false", "a U false", "false"),
+    ("false-until", "false U a", "a"),
+    ("true-until", "true U a", "F a"),
+    ("until-self", "a U a", "a"),
+    ("until-F", "a U F b", "F b"),
+    ("release-false", "a R false", "false"),
+    ("release-true", "a R true", "true"),
+    ("true-release", "true R a", "a"),
+    ("false-release", "false R a", "G a"),
+    ("release-self", "a R a", "a"),
+    ("release-G", "a R G b", "G b"),
+    ("weak-until-true", "a W true", "true"),
+    ("false-weak-until", "false W a", "a"),
+    ("true-weak-until", "true W a", "true"),
+    ("weak-until-false", "a W false", "G a"),
+    ("weak-until-self", "a W a", "a"),
+    ("strong-release-false", "a M false", "false"),
+    ("true-strong-release", "true M a", "a"),
+    ("false-strong-release", "false M a", "false"),
+    ("strong-release-true", "a M true", "F a"),
+    ("strong-release-self", "a M a", "a"),
+)
+
+_METAVARIABLES = frozenset({"a", "b"})
+
+
+def _match(pattern: Formula, node: Formula, binding: dict[str, Formula]) -> bool:
+    # patterns are at most four levels deep, so this recursion is bounded
+    if isinstance(pattern, Atom) and pattern.name in _METAVARIABLES:
+        bound = binding.get(pattern.name)
+        if bound is None:
+            binding[pattern.name] = node
+            return True
+        return bound == node
+    if type(pattern) is not type(node):
+        return False
+    if isinstance(pattern, (Atom, Constant)):
+        return pattern == node
+    return all(_match(p, c, binding) for p, c in zip(pattern.children, node.children, strict=True))
+
+
+def _instantiate(
+    pattern: Formula, binding: dict[str, Formula], normalize: Callable[[Formula], Formula]
+) -> Formula:
+    if isinstance(pattern, Atom) and pattern.name in _METAVARIABLES:
+        return binding[pattern.name]
+    if isinstance(pattern, (Atom, Constant)):
+        return pattern
+    kids = [_instantiate(p, binding, normalize) for p in pattern.children]
+    return normalize(type(pattern)(*kids))
+
+
+class _Simplifier:
+    def __init__(self, rules: tuple[Rule, ...]):
+        self.by_class: dict[type[Formula], list[tuple[Formula, Formula]]] = {}
+        for rule in rules:
+            lhs, rhs = rule.patterns
+            self.by_class.setdefault(type(lhs), []).append((lhs, rhs))
+
+    def node(self, node: Formula) -> Formula:
+        """Rewrite at the root of ``node``, whose children are already simplified."""
+        while True:
+            for lhs, rhs in self.by_class.get(type(node), ()):
+                binding: dict[str, Formula] = {}
+                if _match(lhs, node, binding):
+                    node = _instantiate(rhs, binding, self.node)
+                    break
+            else:
+                return node
+
+
+_SIMPLIFIER: _Simplifier | None = None
+
+
+def simplify(formula: Formula | str) -> Formula:
+    """Simplify a formula with the sound rewrite rules of :data:`RULES`.
+
+    Rules apply bottom-up until none matches: constants are folded (``a & true`` is
+    ``a``), repeated operands merge (``a | a``), and temporal operators collapse
+    (``F F a`` is ``F a``, ``F G F a`` is ``G F a``, ``true U a`` is ``F a``, ``F a | F b``
+    is ``F(a | b)``, ...). The result is equivalent to the input and never larger.
+
+    Parameters
+    ----------
+    formula
+        A formula, or its text.
+
+    Returns
+    -------
+    Formula
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> str(simplify(parse("G G (a | false) R (b U true)")))
+    'true'
+    >>> str(simplify(parse("F F a | F b")))
+    'F(a | b)'
+    """
+    global _SIMPLIFIER
+    if _SIMPLIFIER is None:
+        _SIMPLIFIER = _Simplifier(RULES)
+    simplifier = _SIMPLIFIER
+
+    def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
+        if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
+            node = type(node)(*kids)
+        return simplifier.node(node)
+
+    return fold(as_formula(formula), combine)
