@@ -168,16 +168,17 @@ class Schedule:
     Attributes
     ----------
     prefix, cycle
-        The segments of the plan's prefix edges and cycle edges.
+        The segments of the plan's prefix edges and cycle edges. The cycle may be empty
+        for a finite sequence of transitions (``Schedule((segment,), ())`` runs one edge).
     """
 
     prefix: tuple[Segment, ...]
     cycle: tuple[Segment, ...]
 
     def __post_init__(self) -> None:
-        if not self.cycle:
-            raise SimulationError("a plan's cycle must have at least one edge")
-        chain = [*self.prefix, *self.cycle, self.cycle[0]]
+        if not self.cycle and not self.prefix:
+            raise SimulationError("nothing to execute: the schedule has no edges")
+        chain = [*self.prefix, *self.cycle, *self.cycle[:1]]
         for a, b in _pairs(chain):
             if a.target != b.source:
                 raise SimulationError(
@@ -208,6 +209,8 @@ class Schedule:
     @property
     def rate(self) -> Fraction:
         """The asymptotic rate (51), ``M_suf / K_suf`` over all edges of the cycle."""
+        if not self.cycle:
+            raise SimulationError("a schedule without a cycle has no asymptotic rate")
         return Fraction(self.cycle_communications, self.cycle_steps)
 
     @property
@@ -225,7 +228,7 @@ class Schedule:
             raise SimulationError(f"periods must be >= 0, got {periods}")
         for seg in self.prefix:
             yield -1, seg
-        for p in range(periods):
+        for p in range(periods if self.cycle else 0):
             for seg in self.cycle:
                 yield p, seg
 
@@ -262,7 +265,9 @@ def schedule(plan: Any) -> Schedule:
     Parameters
     ----------
     plan
-        A plan whose ``prefix_edges`` and ``cycle_edges`` carry trajectories.
+        A plan whose ``prefix_edges`` and ``cycle_edges`` carry trajectories; or a single
+        :class:`Segment` or :class:`~ltlcomm.reach.Trajectory`, which gives the one-edge
+        schedule without a cycle (for simulating one transition of T).
 
     Raises
     ------
@@ -271,6 +276,10 @@ def schedule(plan: Any) -> Schedule:
     """
     if isinstance(plan, Schedule):
         return plan
+    if isinstance(plan, Segment):
+        return Schedule((plan,), ())
+    if hasattr(plan, "comm_times") and hasattr(plan, "source"):
+        return Schedule((_from_payload(plan, str(plan.source), str(plan.target)),), ())
     if not hasattr(plan, "cycle_edges"):
         reason = getattr(plan, "reason", None)
         raise SimulationError(

@@ -136,8 +136,10 @@ class SimulationResult:
         return self.inputs.shape[0]
 
     @property
-    def plan_rate(self) -> Fraction:
-        """``M_suf / K_suf`` of the executed plan (51)."""
+    def plan_rate(self) -> Fraction | None:
+        """``M_suf / K_suf`` of the executed plan (51); None without a cycle."""
+        if self.cycle_steps == 0:
+            return None
         return Fraction(self.cycle_communications, self.cycle_steps)
 
     @property
@@ -167,7 +169,7 @@ class SimulationResult:
             "satisfied": self.satisfied,
             "follows_plan": self.follows_plan,
             "measured_rate": None if self.measured_rate is None else str(self.measured_rate),
-            "plan_rate": str(self.plan_rate),
+            "plan_rate": None if self.plan_rate is None else str(self.plan_rate),
             "steps": self.steps,
             "periods": self.periods,
             "communications": len(self.comm_times),
@@ -296,6 +298,8 @@ def simulate_runs(
         raise SimulationError(f"x0 has {X0.shape[0]} rows but runs = {runs}")
     if periods < 0:
         raise SimulationError(f"periods must be >= 0, got {periods}")
+    if not sch.cycle:
+        periods = 0
     ctl = LowLevelController(sch, K, periods=periods)
     if B.shape != (n, ctl.m):
         raise SimulationError(

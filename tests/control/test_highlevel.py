@@ -73,8 +73,10 @@ def test_schedule_errors_name_the_problem():
     c = seg("R3", "R1", (0, 3))
     with pytest.raises(SimulationError, match="do not chain: R1 -> R2 is followed by R3 -> R1"):
         Schedule((), (a, c))
-    with pytest.raises(SimulationError, match="at least one edge"):
-        Schedule((a,), ())
+    with pytest.raises(SimulationError, match="has no edges"):
+        Schedule((), ())
+    with pytest.raises(SimulationError, match="no asymptotic rate"):
+        _ = Schedule((a,), ()).rate
     with pytest.raises(SimulationError, match="w1 = 5, w2 = 3 but its trajectory has M = 1"):
         segment_from_edge(edge(a, w1=5))
     with pytest.raises(SimulationError, match="carries no trajectory"):

@@ -252,3 +252,17 @@ def test_theorem_1_on_random_feasible_plans(integrator, make_plan, problem, seed
             assert sim.lasso == (tuple(prefix), tuple(cycle))
             assert sim.satisfied is expected
             assert sim.measured_rate == Fraction(M_suf, K_suf)
+
+
+def test_one_transition_alone(integrator, make_plan):
+    # Fig. 3(c): many runs of one edge of T from random initial states in its source region
+    sys, centers, regions, plan = simple_plan(integrator, make_plan)
+    seg = plan.cycle_edges[0].payload
+    rng = np.random.default_rng(0)
+    x0s = centers["R1"] + rng.uniform(-H, H, size=(50, 2))
+    sims = simulate_runs(seg, sys, sys.K, x0s, disturbance="vertex", seed=1, regions=regions)
+    assert len(sims) == 50
+    for sim in sims:
+        assert sim.violations == () and sim.trace == ("R1", "R2")
+        assert sim.steps == seg.steps and sim.periods == 0
+        assert sim.measured_rate is None and sim.plan_rate is None and sim.lasso is None
