@@ -166,12 +166,17 @@ _NAME = re.compile(r"[a-z_][A-Za-z0-9_]*\Z")
 _RESERVED = frozenset({"true", "false"})
 
 _RRT_KEYS: dict[str, str] = {
-    # key -> kind ("int", "float", "str"); all optional, defaults are RRTParams' defaults
+    # key -> kind; all optional, the defaults are RRTParams' defaults (a test checks that
+    # these are exactly the fields of ltlcomm.reach.RRTParams)
     "L_max": "int",
     "N_max": "int",
     "epsilon": "float",
     "sampling": "str",
-    "near_radius": "float",
+    "sample_radius": "float",
+    "goal_bias": "fraction",
+    "max_sample_tries": "int",
+    "stop_when_found": "bool",
+    "lp_tol": "fraction",
 }
 _SAMPLING = ("uniform", "near")
 _DISTURBANCES = ("uniform", "vertex", "zero")
@@ -603,6 +608,14 @@ def _hpoly(A: FloatArray, b: FloatArray, path: str) -> HPolytope:
         raise _err(path, str(exc)) from None
 
 
+def _reduced(P: HPolytope, path: str) -> HPolytope:
+    # Lifting and intersecting with X leaves redundant rows; fewer rows, faster LPs later.
+    try:
+        return P.remove_redundancy()
+    except LtlcommError as exc:
+        raise _err(path, str(exc)) from None
+
+
 def _halfspaces(spec: SetSpec, path: str) -> tuple[FloatArray, FloatArray]:
     try:
         return spec.halfspaces()
@@ -783,6 +796,15 @@ def _build(data: Mapping[str, Any], source: str | None) -> Problem:
             rrt_options[key] = _integer(rrt_t[key], path, minimum=1)
         elif kind == "float":
             rrt_options[key] = _number(rrt_t[key], path, positive=True)
+        elif kind == "fraction":
+            value = _number(rrt_t[key], path, nonneg=True)
+            if value >= 1:
+                raise _err(path, f"expected a number in [0, 1), got {value:g}")
+            rrt_options[key] = value
+        elif kind == "bool":
+            if not isinstance(rrt_t[key], bool):
+                raise _err(path, f"expected true or false, got {_describe(rrt_t[key])}")
+            rrt_options[key] = rrt_t[key]
         else:
             rrt_options[key] = _string(rrt_t[key], path, choices=_SAMPLING)
     seed = _integer(rrt_t.get("seed", 0), "rrt.seed", minimum=0)
@@ -1022,6 +1044,7 @@ def _assemble(
         region = _hpoly(RA, Rb, path)
         if region.is_empty():
             raise _err(path, "the region does not meet constraints.state")
+        region = _reduced(region, path)
         region_polys[r.name] = region
         if r.velocity is not None:
             vpath = _join(path, "velocity")
@@ -1030,14 +1053,17 @@ def _assemble(
             init = _hpoly(np.vstack([RA, la]), np.concatenate([Rb, lb]), vpath)
             if init.is_empty():
                 raise _err(vpath, "the initial set (region x velocity) is empty")
-            initial_sets[r.name] = init
+            initial_sets[r.name] = _reduced(init, vpath)
         else:
             initial_sets[r.name] = region
     obstacle_polys = []
     for i, o in enumerate(obstacles):
         path = _join("workspace.obstacles", i)
         oa, ob = lifted(o, path)
-        obstacle_polys.append(_hpoly(np.vstack([oa, XA]), np.concatenate([ob, Xb]), path))
+        obstacle = _hpoly(np.vstack([oa, XA]), np.concatenate([ob, Xb]), path)
+        if obstacle.is_empty():
+            raise _err(path, "the obstacle does not meet constraints.state")
+        obstacle_polys.append(_reduced(obstacle, path))
     try:
         workspace = Workspace(X_poly, obstacles=obstacle_polys, regions=region_polys)
     except LtlcommError as exc:
@@ -1270,7 +1296,11 @@ def problem_schema() -> dict[str, Any]:
                     "N_max": pos_int,
                     "epsilon": {"type": "number", "exclusiveMinimum": 0},
                     "sampling": {"enum": list(_SAMPLING)},
-                    "near_radius": {"type": "number", "exclusiveMinimum": 0},
+                    "sample_radius": {"type": "number", "exclusiveMinimum": 0},
+                    "goal_bias": {"type": "number", "minimum": 0, "exclusiveMaximum": 1},
+                    "max_sample_tries": pos_int,
+                    "stop_when_found": {"type": "boolean"},
+                    "lp_tol": {"type": "number", "minimum": 0, "exclusiveMaximum": 1},
                     "seed": nonneg_int,
                 }
             ),

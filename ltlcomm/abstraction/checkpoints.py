@@ -14,11 +14,11 @@ Examples
 >>> import tempfile
 >>> with tempfile.TemporaryDirectory() as d:
 ...     store = CheckpointStore(d, fingerprint="abc")
-...     store.save("p1", "p2", {"found": False})
-...     store.load("p1", "p2")
-({'found': False}, None)
+...     path = store.save("p1", "p2", {"found": False})
+...     path.name, store.load("p1", "p2")
+('pair-p1--p2.json', ({'found': False}, None))
 >>> with tempfile.TemporaryDirectory() as d:
-...     CheckpointStore(d, fingerprint="abc").save("p1", "p2", {"found": False})
+...     _ = CheckpointStore(d, fingerprint="abc").save("p1", "p2", {"found": False})
 ...     result, warning = CheckpointStore(d, fingerprint="xyz").load("p1", "p2")
 ...     result is None, "another problem" in warning
 (True, True)

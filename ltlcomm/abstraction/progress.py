@@ -7,10 +7,9 @@ as a tqdm bar; the CLI uses it when standard error is a terminal.
 
 Examples
 --------
->>> events = []
->>> events.append(BuildProgress(1, 12, 40, ("p1", "p2"), True, False, None))
->>> events[0].fraction
-0.08333333333333334
+>>> event = BuildProgress(3, 12, 40, ("p1", "p2"), True, False, None)
+>>> event.fraction
+0.25
 """
 
 from __future__ import annotations
