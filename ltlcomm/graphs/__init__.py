@@ -3,13 +3,14 @@ exact minimum cycle ratio.
 
 Examples
 --------
->>> from ltlcomm.graphs import TransitionSystem
+>>> from ltlcomm.graphs import TransitionSystem, min_cycle_ratio
 >>> ts = TransitionSystem(["a", "b"], "a", {"a": {"a"}, "b": {"b"}},
-...                       [("a", "b", 1, 10), ("b", "a", 1, 10)])
->>> len(ts.graph.edges)
-2
+...                       [("a", "b", 1, 10), ("b", "a", 2, 10)])
+>>> min_cycle_ratio(ts.graph)
+(Fraction(3, 20), ['a', 'b'])
 """
 
+from ltlcomm.graphs.cycle_ratio import CycleRatio, min_cycle_ratio, scc_cycle_ratios, walk_ratio
 from ltlcomm.graphs.transition_system import TransitionSystem
 
-__all__ = ["TransitionSystem"]
+__all__ = ["CycleRatio", "TransitionSystem", "min_cycle_ratio", "scc_cycle_ratios", "walk_ratio"]
