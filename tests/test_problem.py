@@ -300,7 +300,7 @@ def test_schema_agrees_on_structural_errors(path, value, message):
             "hold: missing",
         )
     )
-    if structural and "duplicate" not in message and "true" != value:
+    if structural and "duplicate" not in message:
         assert not VALIDATOR.is_valid(data), message
     with pytest.raises(ProblemError):
         Problem.from_dict(data)

@@ -432,7 +432,7 @@ def _check_result(result: PairResult, job: PairJob) -> None:
         from ltlcomm.reach import Trajectory
 
         try:
-            traj = Trajectory.from_dict(result.trajectory)
+            traj = Trajectory.from_dict(result.trajectory or {})
         except (LtlcommError, KeyError, TypeError, ValueError) as exc:
             raise CheckpointError(f"its trajectory cannot be read: {exc}") from None
         if (int(traj.M), int(traj.k_M)) != (result.communications, result.steps):
