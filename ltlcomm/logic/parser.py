@@ -92,19 +92,22 @@ def split_word(word: str) -> tuple[str, str]:
     """Split a bare word into its leading prefix operators and an atom, as Spot does.
 
     Returns ``(prefix, atom)``: ``prefix`` is a run of the letters F, G, X (possibly empty)
-    and ``atom`` the atom name; ``("", word)`` when the word is an atom as a whole.
-    Call it only on words for which :func:`classify_word` is None.
+    and ``atom`` the atom name, or ``""`` when the word is operators only (``"FG"`` is
+    ``F G``, as in Spot's ``FG a``). Call it only on words for which :func:`classify_word`
+    is None.
 
     Examples
     --------
     >>> split_word("GFp1"), split_word("R1"), split_word("FG"), split_word("F1"), split_word("GFU")
-    (('GF', 'p1'), ('', 'R1'), ('', 'FG'), ('', 'F1'), ('', 'GFU'))
+    (('GF', 'p1'), ('', 'R1'), ('FG', ''), ('', 'F1'), ('', 'GFU'))
     """
     m = _PREFIX_RUN.match(word)
     if m is None:
         return "", word
     rest = word[m.end() :]
-    if rest and (rest[0].isalpha() or rest[0] == "_") and classify_word(rest) is None:
+    if not rest:
+        return word, ""
+    if (rest[0].isalpha() or rest[0] == "_") and classify_word(rest) is None:
         return m.group(), rest
     return "", word
 
@@ -184,7 +187,8 @@ class _PostLexer(PostLex):
                     + f' To use "{word}" as an atomic proposition, quote it: "{word}".',
                 )
             yield Token.new_borrow_pos(_KEYWORDS[letter], letter, here)
-        yield _shifted(tok, len(prefix), atom, "IDENT")
+        if atom:
+            yield _shifted(tok, len(prefix), atom, "IDENT")
 
 
 def _shifted(tok: Token, offset: int, value: str, kind: str | None = None) -> Token:
@@ -462,6 +466,11 @@ def _from_lark(text: str, exc: UnexpectedInput) -> LtlSyntaxError:
             f"An operator at the end has no right operand: expected {_expected_words(expected)}.",
         )
     pos = tok.start_pos or 0
+    # LALR merges states, so its lists can offer ')' with no '(' open, or the end inside one
+    if _open_parentheses(text[:pos]):
+        expected.discard("$END")
+    else:
+        expected.discard("_RPAR")
     if expected >= _OPERAND_START and tok.type in _BINARY:
         shown = str(tok)
         if shown.isalpha():
@@ -478,7 +487,7 @@ def _from_lark(text: str, exc: UnexpectedInput) -> LtlSyntaxError:
             f"unexpected {_describe(tok)} where {_OPERAND_WORDS} was expected",
             advice,
         )
-    if "$END" in expected and tok.type in _OPERAND_START:
+    if expected >= set(_BINARY) and tok.type in _OPERAND_START:
         return _ltl_error(
             text,
             pos,
