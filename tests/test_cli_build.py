@@ -1,0 +1,202 @@
+"""Tests of `ltlcomm build`: output files, table, progress bar, errors, and resuming a build
+killed with SIGKILL."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from ltlcomm.cli import main
+from ltlcomm.graphs import TransitionSystem
+
+PROBLEM = """\
+name = "cli-small"
+
+[system]
+time = "discrete"
+A = [[1, 0], [0, 1]]
+B = [[1, 0], [0, 1]]
+
+[disturbance]
+radius = 0.01
+
+[constraints]
+state = { lo = [0, 0], hi = [10, 10] }
+
+[[workspace.obstacles]]
+lo = [4, 0]
+hi = [6, 6]
+
+[[regions]]
+name = "a"
+lo = [1, 1]
+hi = [2, 2]
+
+[[regions]]
+name = "b"
+lo = [8, 1]
+hi = [9, 2]
+
+[[regions]]
+name = "c"
+vertices = [[5, 7], [6, 9], [4, 9]]
+
+[initial]
+region = "a"
+x0 = [1.5, 1.5]
+
+[gain]
+K = [[-0.2, 0], [0, -0.2]]
+
+[rrt]
+L_max = 5
+N_max = {n_max}
+sampling = "near"
+seed = 3
+
+[executor]
+jobs = 1
+"""
+
+
+def write_problem(tmp_path: Path, n_max: int = 200) -> Path:
+    path = tmp_path / "problem.toml"
+    path.write_text(PROBLEM.format(n_max=n_max))
+    return path
+
+
+def test_build_writes_ts_and_prints_table(tmp_path, capsys):
+    problem = write_problem(tmp_path)
+    out = tmp_path / "out"
+    code = main(["build", str(problem), "--out", str(out), "--jobs", "1", "--seed", "5"])
+    captured = capsys.readouterr()
+    assert code == 0
+    ts = TransitionSystem.read(out / "ts.json")
+    assert ts.states == ("a", "b", "c") and ts.initial == "a"
+    report = json.loads((out / "build.json").read_text())
+    assert report["seed"] == 5 and len(report["pairs"]) == 6
+    lines = captured.out.splitlines()
+    assert lines[0].split()[:5] == ["source", "target", "found", "M", "k_M"]
+    for line, pair in zip(lines[1:7], report["pairs"], strict=True):
+        cells = line.split()
+        assert cells[:3] == [pair["source"], pair["target"], "yes" if pair["found"] else "no"]
+        if pair["found"]:
+            assert ts.edge(pair["source"], pair["target"])[:2] == (int(cells[3]), int(cells[4]))
+    assert sum(p["found"] for p in report["pairs"]) == len(ts.edges) > 0
+    assert f"wrote {out / 'ts.json'}" in captured.out
+    assert captured.err == ""  # not a terminal: no progress bar
+
+
+def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):
+    problem = write_problem(tmp_path)
+    monkeypatch.setattr(sys.stderr, "isatty", lambda: True)
+    assert main(["build", str(problem), "--out", str(tmp_path / "o")]) == 0
+    err = capsys.readouterr().err
+    assert "building T" in err and "6/6" in err
+
+
+def test_no_transition_gives_exit_code_1(tmp_path, capsys):
+    problem = write_problem(tmp_path, n_max=1)
+    assert main(["build", str(problem), "--out", str(tmp_path / "o")]) == 1
+    assert "0 of 6 pairs found" in capsys.readouterr().out
+
+
+@pytest.mark.parametrize(
+    ("edit", "message"),
+    [
+        (lambda t: t.replace('name = "c"', 'name = "C"'), "regions[2].name: expected a lowercase"),
+        (lambda t: t.replace("seed = 3", "seed = 3\nNmax = 4"), "rrt.Nmax: unknown key"),
+        (lambda t: t + "[[regions\n", "not valid TOML"),
+    ],
+)
+def test_bad_problem_files_one_line_exit_2(tmp_path, capsys, edit, message):
+    path = tmp_path / "bad.toml"
+    path.write_text(edit(PROBLEM.format(n_max=10)))
+    assert main(["build", str(path), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("ltlcomm: error: ") and message in err
+    assert err.count("\n") == 1
+
+
+def test_bad_arguments_exit_2(tmp_path, capsys):
+    problem = write_problem(tmp_path)
+    with pytest.raises(SystemExit) as info:
+        main(["build", str(problem), "--out", str(tmp_path), "--jobs", "0"])
+    assert info.value.code == 2
+    assert "expected a positive integer" in capsys.readouterr().err
+    assert main(["build", str(tmp_path / "missing.toml"), "--out", str(tmp_path)]) == 2
+
+
+def _build_cmd(problem: Path, out: Path, *extra: str) -> list[str]:
+    return [
+        sys.executable,
+        "-m",
+        "ltlcomm.cli",
+        "build",
+        str(problem),
+        "--out",
+        str(out),
+        "--jobs",
+        "1",
+        *extra,
+    ]
+
+
+def test_sigkill_then_resume_gives_the_same_t(tmp_path):
+    problem = write_problem(tmp_path, n_max=400)
+    env = {**os.environ, "PYTHONHASHSEED": "0"}
+    # the reference: one uninterrupted build, no checkpoints
+    ref = subprocess.run(
+        _build_cmd(problem, tmp_path / "ref"), env=env, capture_output=True, text=True, timeout=300
+    )
+    assert ref.returncode == 0, ref.stderr
+    ck = tmp_path / "ck"
+    proc = subprocess.Popen(
+        _build_cmd(problem, tmp_path / "out", "--checkpoint", str(ck)),
+        env=env,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+    )
+    deadline = time.monotonic() + 120
+    try:
+        while time.monotonic() < deadline:
+            if ck.is_dir() and len(list(ck.glob("pair-*.json"))) >= 2:
+                proc.send_signal(signal.SIGKILL)
+                break
+            if proc.poll() is not None:
+                break
+            time.sleep(0.005)
+    finally:
+        proc.wait(timeout=60)
+        proc.stderr.close()
+    assert proc.returncode == -signal.SIGKILL, "the build finished before it could be killed"
+    done = {p.name: p.read_bytes() for p in ck.glob("pair-*.json")}
+    assert 2 <= len(done) < 6, done.keys()
+    assert not (tmp_path / "out" / "ts.json").exists()
+    # restart: only the unfinished pairs are computed, the result is the same T
+    again = subprocess.run(
+        _build_cmd(problem, tmp_path / "out", "--checkpoint", str(ck)),
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert again.returncode == 0, again.stderr
+    report = json.loads((tmp_path / "out" / "build.json").read_text())
+    reused = {
+        f"pair-{p['source']}--{p['target']}.json" for p in report["pairs"] if p["from_checkpoint"]
+    }
+    assert reused == set(done)
+    for name, content in done.items():
+        assert (ck / name).read_bytes() == content  # finished pairs were not rewritten
+    assert (tmp_path / "out" / "ts.json").read_text() == (tmp_path / "ref" / "ts.json").read_text()
+    assert TransitionSystem.read(tmp_path / "out" / "ts.json") == TransitionSystem.read(
+        tmp_path / "ref" / "ts.json"
+    )
