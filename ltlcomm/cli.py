@@ -8,10 +8,13 @@ and bad files print one line on standard error, never a traceback.
 Exit codes
 ----------
 0
-    success (for ``check``: the word satisfies the formula; for ``plan``: a plan exists).
+    success (for ``check``: the word satisfies the formula; for ``plan``: a plan exists;
+    for ``run`` and ``simulate``: a plan exists and every simulated run satisfies the
+    formula without violating a constraint).
 1
     a well-posed question whose answer is no: the word does not satisfy the formula, no
-    plan meets the rate bound, no transition was found.
+    plan meets the rate bound, no transition was found, a simulated run broke a promise
+    of Theorem 1.
 2
     bad input: a syntax error, an invalid file, a missing backend, bad arguments.
 130
@@ -89,6 +92,45 @@ def _cmd_check(args: argparse.Namespace) -> int:
     result = holds(f, prefix, cycle)
     print("satisfied" if result else "not satisfied")
     return EXIT_OK if result else EXIT_NO
+
+
+# --- omega -------------------------------------------------------------------------------
+
+
+def _add_translate(sub: argparse._SubParsersAction) -> None:
+    from ltlcomm.omega.translate import BACKENDS
+
+    p = sub.add_parser("translate", help="translate a formula into a Büchi automaton")
+    p.add_argument("formula", help="a next-free LTL formula in Spot syntax")
+    p.add_argument(
+        "--backend",
+        default="auto",
+        choices=BACKENDS,
+        help="translator (default: auto = Spot if installed, else the built-in tableau)",
+    )
+    p.add_argument("--format", default="hoa", choices=("hoa", "dot", "text"), help="output format")
+    p.add_argument(
+        "--exclusive",
+        action="store_true",
+        help="letters are exclusive (at most one proposition true): smaller guards",
+    )
+    p.add_argument("--timeout", type=float, default=30.0, help="seconds for external tools")
+    p.set_defaults(handler=_cmd_translate)
+
+
+def _cmd_translate(args: argparse.Namespace) -> int:
+    from ltlcomm.omega import translate
+
+    aut = translate(
+        args.formula, backend=args.backend, exclusive=args.exclusive, timeout=args.timeout
+    )
+    if args.format == "hoa":
+        print(aut.to_hoa(), end="")
+    elif args.format == "dot":
+        print(aut.to_dot())
+    else:
+        print(aut.to_text())
+    return EXIT_OK
 
 
 # --- abstraction -------------------------------------------------------------------------
@@ -181,11 +223,181 @@ def _cmd_build(args: argparse.Namespace) -> int:
     return EXIT_OK if report.found else EXIT_NO
 
 
+# --- end to end ----------------------------------------------------------------------------
+
+
+def _add_run(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "run",
+        help="everything: build T, plan, simulate, draw the figures, write a report",
+        description="Build the transition system T of PROBLEM.toml, synthesize the plan for "
+        "its formula and rate bound, simulate the plan in closed loop (Algorithm 2) and write "
+        "DIR/ts.json, DIR/plan.json, DIR/simulation.json, the figures DIR/*.png and "
+        "DIR/report.md. Exit code 0 when a plan exists and every simulated run keeps "
+        "Theorem 1 (formula satisfied, no violation); 1 when there is no plan (or a run "
+        "broke a promise); 2 for bad input.",
+    )
+    p.add_argument("problem", metavar="PROBLEM.toml", help="a problem file")
+    p.add_argument("--out", required=True, metavar="DIR", help="output directory")
+    p.add_argument(
+        "--jobs",
+        type=_positive_int,
+        metavar="N",
+        help="worker processes for the build (default: the file's executor.jobs)",
+    )
+    p.add_argument(
+        "--seed", type=_nonneg_int, metavar="S", help="seed of the build (default: rrt.seed)"
+    )
+    p.add_argument(
+        "--checkpoint",
+        metavar="DIR",
+        help="write one checkpoint per finished pair there and reuse valid ones",
+    )
+    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
+    p.set_defaults(handler=_cmd_run)
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from ltlcomm.abstraction import BuildProgress, TqdmProgress
+    from ltlcomm.pipeline import run
+    from ltlcomm.problem import Problem
+
+    problem = Problem.from_toml(args.problem)
+    n = len(problem.region_names)
+    bar = TqdmProgress(n * (n - 1), file=sys.stderr) if sys.stderr.isatty() else None
+
+    def progress(event: BuildProgress) -> None:
+        if bar is not None:
+            bar(event)
+        elif event.message is not None:
+            print(f"ltlcomm: warning: {event.message}", file=sys.stderr)
+
+    try:
+        result = run(
+            problem,
+            Path(args.out),
+            jobs=args.jobs,
+            seed=args.seed,
+            checkpoint_dir=args.checkpoint,
+            progress=progress,
+            figures=not args.no_figures,
+        )
+    finally:
+        if bar is not None:
+            bar.close()
+    print(_run_summary(result))
+    return EXIT_OK if result.ok else EXIT_NO
+
+
+def _run_summary(result: object) -> str:
+    from ltlcomm.pipeline import RunResult
+
+    assert isinstance(result, RunResult)
+    plan = result.plan
+    lines = [
+        f"T: {result.ts.graph.number_of_nodes()} states, "
+        f"{result.ts.graph.number_of_edges()} transitions, built in "
+        f"{result.seconds['build']:.1f} s"
+    ]
+    if result.has_plan:
+        lines.append(
+            f"plan: prefix {' '.join(plan.prefix) or '(empty)'}, cycle {' '.join(plan.cycle)}, "
+            f"rate {plan.rate} = {float(plan.rate):.4f} (rho_bar {result.problem.rho_bar})"
+        )
+        lines.append(
+            f"simulation: {len(result.simulations)} runs, {result.satisfied} satisfy the "
+            f"formula, {result.violations} violations"
+        )
+    else:
+        lines.append(f"no plan: {getattr(plan, 'reason', plan)}")
+    if result.out_dir is not None:
+        lines.append(f"wrote {len(result.files)} files to {result.out_dir}/ (report.md, *.png)")
+    return "\n".join(lines)
+
+
+def _add_simulate(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "simulate",
+        help="simulate the plan of DIR (from `ltlcomm run` or `build`) in closed loop",
+        description="Read DIR/ts.json (and the plan of DIR/plan.json, or synthesize one for "
+        "the problem's formula), simulate it with Algorithm 2 and write "
+        "DIR/simulation.json. Exit code 0 when every run satisfies the formula without "
+        "violations, 1 when there is no plan or a run does not, 2 for bad input.",
+    )
+    p.add_argument("problem", metavar="PROBLEM.toml", help="the problem file T was built from")
+    p.add_argument("--out", required=True, metavar="DIR", help="directory with ts.json")
+    p.add_argument("--runs", type=_positive_int, metavar="N", help="runs (default: the file's)")
+    p.add_argument(
+        "--periods", type=_nonneg_int, metavar="P", help="suffix periods (default: the file's)"
+    )
+    p.add_argument(
+        "--disturbance",
+        choices=("uniform", "vertex", "zero"),
+        help="disturbance model (default: the file's)",
+    )
+    p.add_argument("--seed", type=_nonneg_int, metavar="S", help="seed (default: the file's)")
+    p.set_defaults(handler=_cmd_simulate)
+
+
+def _cmd_simulate(args: argparse.Namespace) -> int:
+    import json
+    from pathlib import Path
+
+    from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.pipeline import schedule_of_walk, simulate_stage, simulation_dict
+    from ltlcomm.problem import Problem
+
+    problem = Problem.from_toml(args.problem)
+    out = Path(args.out)
+    ts = TransitionSystem.read(out / "ts.json")
+    plan_file = out / "plan.json"
+    if plan_file.exists():
+        saved = json.loads(plan_file.read_text())
+        if not saved.get("found"):
+            print(f"no plan: {saved.get('reason')}")
+            return EXIT_NO
+        plan: object = schedule_of_walk(ts, saved["prefix"], saved["cycle"])
+    else:
+        from ltlcomm.synthesis import synthesize
+
+        kwargs: dict[str, object] = {"objective": problem.objective}
+        if problem.rho_bar is not None:
+            kwargs["rho_bar"] = problem.rho_bar
+        plan = synthesize(ts, problem.formula, **kwargs)
+        if not hasattr(plan, "cycle_edges"):
+            print(f"no plan: {getattr(plan, 'reason', plan)}")
+            return EXIT_NO
+    sims, timing = simulate_stage(
+        problem,
+        plan,
+        runs=args.runs,
+        periods=args.periods,
+        disturbance=args.disturbance,
+        seed=args.seed,
+    )
+    (out / "simulation.json").write_text(
+        json.dumps(simulation_dict(sims, timing, problem), indent=1) + "\n"
+    )
+    bad = sum(1 for s in sims if not s.ok)
+    rates = sorted({str(s.measured_rate) for s in sims})
+    print(
+        f"{len(sims)} runs: {sum(bool(s.satisfied) for s in sims)} satisfy the formula, "
+        f"{sum(len(s.violations) for s in sims)} violations; measured rate "
+        f"{', '.join(rates)}; wrote {out / 'simulation.json'}"
+    )
+    return EXIT_OK if bad == 0 else EXIT_NO
+
+
 # Subcommands, in the order `ltlcomm --help` lists them. Each layer adds its own.
 _SUBCOMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
     _add_parse,
     _add_check,
     _add_build,
+    _add_run,
+    _add_simulate,
+    _add_translate,
 ]
 
 

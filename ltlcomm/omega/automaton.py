@@ -173,7 +173,7 @@ class _Common:
         return self.names[q] if self.names is not None else str(q)
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=True)
+@dataclass(frozen=True, slots=True, init=False, eq=True)
 class BuchiAutomaton(_Common):
     """A nondeterministic Büchi automaton with state-based acceptance.
 
@@ -212,6 +212,29 @@ class BuchiAutomaton(_Common):
     metadata: Mapping[str, object] = field(default_factory=dict, compare=False)
     _out: Any = field(init=False, repr=False, compare=False, default=None)
 
+    def __init__(
+        self,
+        *,
+        num_states: int,
+        initial: Iterable[int],
+        edges: Iterable[Edge],
+        accepting: Iterable[int],
+        atoms: Sequence[str],
+        names: Sequence[str] | None = None,
+        metadata: Mapping[str, object] | None = None,
+    ) -> None:
+        for key, value in (
+            ("num_states", num_states),
+            ("initial", initial),
+            ("edges", edges),
+            ("accepting", accepting),
+            ("atoms", atoms),
+            ("names", names),
+            ("metadata", metadata),
+        ):
+            object.__setattr__(self, key, value)
+        self.__post_init__()
+
     def __post_init__(self) -> None:
         atoms, names = _check_common(self.num_states, self.atoms, self.names)
         object.__setattr__(self, "atoms", atoms)
@@ -220,7 +243,9 @@ class BuchiAutomaton(_Common):
         object.__setattr__(
             self, "accepting", _as_states(self.accepting, self.num_states, "accepting")
         )
-        object.__setattr__(self, "edges", _check_edges(self.edges, self.num_states, atoms))
+        edges = _check_edges(self.edges, self.num_states, atoms)
+        # edges grouped by source (stable), the order every writer and reader uses
+        object.__setattr__(self, "edges", tuple(sorted(edges, key=lambda e: e.src)))
         object.__setattr__(self, "metadata", _freeze_metadata(self.metadata))
         self._build_out()
 
@@ -302,7 +327,7 @@ class BuchiAutomaton(_Common):
         return to_text(self)
 
 
-@dataclass(frozen=True, slots=True, kw_only=True, eq=True)
+@dataclass(frozen=True, slots=True, init=False, eq=True)
 class GeneralizedBuchiAutomaton(_Common):
     """A transition-based generalized Büchi automaton.
 
@@ -338,6 +363,31 @@ class GeneralizedBuchiAutomaton(_Common):
     metadata: Mapping[str, object] = field(default_factory=dict, compare=False)
     _out: Any = field(init=False, repr=False, compare=False, default=None)
 
+    def __init__(
+        self,
+        *,
+        num_states: int,
+        initial: Iterable[int],
+        edges: Iterable[Edge],
+        marks: Iterable[Iterable[int]],
+        num_sets: int,
+        atoms: Sequence[str],
+        names: Sequence[str] | None = None,
+        metadata: Mapping[str, object] | None = None,
+    ) -> None:
+        for key, value in (
+            ("num_states", num_states),
+            ("initial", initial),
+            ("edges", edges),
+            ("marks", marks),
+            ("num_sets", num_sets),
+            ("atoms", atoms),
+            ("names", names),
+            ("metadata", metadata),
+        ):
+            object.__setattr__(self, key, value)
+        self.__post_init__()
+
     def __post_init__(self) -> None:
         atoms, names = _check_common(self.num_states, self.atoms, self.names)
         object.__setattr__(self, "atoms", atoms)
@@ -358,7 +408,9 @@ class GeneralizedBuchiAutomaton(_Common):
                     raise AutomatonError(
                         f"edge {k} carries mark {x!r}, outside 0..{self.num_sets - 1}"
                     )
-        object.__setattr__(self, "marks", marks)
+        order = sorted(range(len(edges)), key=lambda k: edges[k].src)
+        object.__setattr__(self, "edges", tuple(edges[k] for k in order))
+        object.__setattr__(self, "marks", tuple(marks[k] for k in order))
         object.__setattr__(self, "metadata", _freeze_metadata(self.metadata))
         self._build_out()
 

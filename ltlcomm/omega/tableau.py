@@ -1,0 +1,201 @@
+"""The built-in translator: a tableau from next-free LTL to generalized Büchi automata.
+
+A Couvreur / LTL2BA-style construction on the negation normal form. A state is a set of
+*obligations* (formulas that must hold from the next letter on; the empty set is
+``true``), the initial state is ``{f}``. The expansion of a formula is its disjunctive
+normal form over "now" literals and "next" obligations, from the fixpoint rules
+
+* ``a U b = b | (a & X(a U b))``,  ``F a = a | X F a``,
+* ``a R b = b & (a | X(a R b))``,  ``G a = a & X G a``,
+* ``a W b = b | (a & X(a W b))``,  ``a M b = b & (a | X(a M b))``,
+
+with terms that another term dominates (weaker guard and fewer obligations) removed on the
+fly. Each eventuality ``e`` (``U``, ``F``, ``M`` subformula) gives one acceptance set: the
+edges whose target does not postpone ``e`` (``e`` is not among the target's obligations).
+An obligation set only holds ``e`` when ``e`` was postponed, so a run is accepting exactly
+when every pending eventuality is fulfilled, which is the standard correctness argument of
+these constructions.
+
+Examples
+--------
+>>> gba = tableau("a U b")
+>>> gba.num_states, gba.num_sets
+(2, 1)
+>>> gba.accepts([{"a"}, {"a"}], [{"b"}]), gba.accepts([], [{"a"}])
+(True, False)
+"""
+
+from __future__ import annotations
+
+from collections import deque
+
+from ltlcomm.errors import NotSupportedError
+from ltlcomm.logic import (
+    And,
+    Atom,
+    Constant,
+    Finally,
+    Formula,
+    Globally,
+    Not,
+    Or,
+    Release,
+    StrongRelease,
+    Until,
+    WeakUntil,
+    as_formula,
+    nnf,
+    simplify,
+)
+from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.guard import Guard
+
+__all__ = ["tableau"]
+
+# a term: (pos, neg, obligations)
+Term = tuple[int, int, frozenset[Formula]]
+
+
+def _dominated(t: Term, u: Term) -> bool:
+    """Whether term ``u`` makes ``t`` redundant (u's guard is weaker, fewer obligations)."""
+    return u[0] & t[0] == u[0] and u[1] & t[1] == u[1] and u[2] <= t[2]
+
+
+def _prune(terms: list[Term]) -> list[Term]:
+    uniq = list(dict.fromkeys(terms))
+    uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), len(t[2])))
+    kept: list[Term] = []
+    for t in uniq:
+        if not any(_dominated(t, u) for u in kept):
+            kept.append(t)
+    return kept
+
+
+def _product(xs: list[Term], ys: list[Term]) -> list[Term]:
+    out = []
+    for p1, n1, o1 in xs:
+        for p2, n2, o2 in ys:
+            p, n = p1 | p2, n1 | n2
+            if p & n:
+                continue
+            out.append((p, n, o1 | o2))
+    return _prune(out)
+
+
+class _Expander:
+    def __init__(self, atoms: tuple[str, ...]):
+        self.bit = {a: 1 << i for i, a in enumerate(atoms)}
+        self.memo: dict[Formula, list[Term]] = {}
+
+    def expand(self, f: Formula) -> list[Term]:
+        got = self.memo.get(f)
+        if got is None:
+            got = self.memo[f] = self._expand(f)
+        return got
+
+    def _expand(self, f: Formula) -> list[Term]:
+        empty: frozenset[Formula] = frozenset()
+        if isinstance(f, Constant):
+            return [(0, 0, empty)] if f.value else []
+        if isinstance(f, Atom):
+            return [(self.bit[f.name], 0, empty)]
+        if isinstance(f, Not):
+            if not isinstance(f.operand, Atom):  # pragma: no cover - nnf guarantees it
+                raise NotSupportedError(f"negation of a non-atom in NNF: {f}")
+            return [(0, self.bit[f.operand.name], empty)]
+        if isinstance(f, And):
+            return _product(self.expand(f.left), self.expand(f.right))
+        if isinstance(f, Or):
+            return _prune(self.expand(f.left) + self.expand(f.right))
+        me = [(0, 0, frozenset((f,)))]
+        if isinstance(f, Finally):
+            return _prune(self.expand(f.operand) + me)
+        if isinstance(f, Globally):
+            return _product(self.expand(f.operand), me)
+        if isinstance(f, Until | WeakUntil):
+            return _prune(self.expand(f.right) + _product(self.expand(f.left), me))
+        if isinstance(f, Release | StrongRelease):
+            return _product(self.expand(f.right), _prune(self.expand(f.left) + me))
+        raise NotSupportedError(  # pragma: no cover - nnf removes everything else
+            f"the tableau does not handle {type(f).__name__} (formula {f})"
+        )
+
+    def expand_state(self, state: frozenset[Formula]) -> list[Term]:
+        terms: list[Term] = [(0, 0, frozenset())]
+        for f in sorted(state, key=str):
+            terms = _product(terms, self.expand(f))
+            if not terms:
+                break
+        return terms
+
+
+def _eventualities(f: Formula) -> list[Formula]:
+    out: list[Formula] = []
+    stack = [f]
+    seen: set[Formula] = set()
+    while stack:
+        g = stack.pop()
+        if g in seen:
+            continue
+        seen.add(g)
+        if isinstance(g, Until | Finally | StrongRelease):
+            out.append(g)
+        stack.extend(g.children)
+    return sorted(out, key=lambda g: (g.size, str(g)))
+
+
+def tableau(
+    formula: Formula | str, *, atoms: tuple[str, ...] | None = None
+) -> GeneralizedBuchiAutomaton:
+    """Translate a next-free formula into a transition-based generalized Büchi automaton.
+
+    Parameters
+    ----------
+    formula
+        The formula (or its text). It is simplified and put in negation normal form.
+    atoms
+        The atom order of the result (a superset of the formula's atoms); default: the
+        formula's atoms, sorted.
+
+    Returns
+    -------
+    GeneralizedBuchiAutomaton
+        One acceptance set per eventuality; states are named by their obligations.
+    """
+    f0 = as_formula(formula)
+    f = nnf(simplify(f0))
+    atoms_t = tuple(sorted(f0.atoms)) if atoms is None else tuple(atoms)
+    ex = _Expander(atoms_t)
+    events = _eventualities(f)
+    start: frozenset[Formula] = frozenset() if f == Constant(True) else frozenset((f,))
+    ids: dict[frozenset[Formula], int] = {start: 0}
+    order = [start]
+    queue = deque([start])
+    grouped: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    while queue:
+        s = queue.popleft()
+        src = ids[s]
+        for p, n, nxt in ex.expand_state(s):
+            dst = ids.get(nxt)
+            if dst is None:
+                dst = ids[nxt] = len(order)
+                order.append(nxt)
+                queue.append(nxt)
+            grouped.setdefault((src, dst), []).append((p, n))
+    edges = []
+    marks = []
+    for (src, dst), cubes in grouped.items():
+        edges.append(Edge(src, Guard(tuple(cubes), atoms_t).minimize(), dst))
+        target = order[dst]
+        marks.append(frozenset(i for i, e in enumerate(events) if e not in target))
+    names = [" & ".join(sorted(str(g) for g in s)) if s else "true" for s in order]
+    return GeneralizedBuchiAutomaton(
+        num_states=len(order),
+        initial={0},
+        edges=edges,
+        marks=marks,
+        num_sets=len(events),
+        atoms=atoms_t,
+        names=names,
+        metadata={"backend": "tableau", "formula": str(f0)},
+    )

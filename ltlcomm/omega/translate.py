@@ -1,0 +1,139 @@
+"""From formulas to Büchi automata: :func:`translate` and the reduction pipeline.
+
+Examples
+--------
+>>> aut = translate("G F p1 & F p2", backend="tableau")
+>>> aut.metadata["backend"], aut.accepts([{"p2"}], [{"p1"}, set()])
+('tableau', True)
+"""
+
+from __future__ import annotations
+
+from typing import TypeVar
+
+from ltlcomm.logic import Formula, as_formula
+from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
+from ltlcomm.omega.degeneralize import degeneralize
+from ltlcomm.omega.exclusive import restrict_exclusive
+from ltlcomm.omega.simulation import reduce_simulation
+from ltlcomm.omega.tableau import tableau
+from ltlcomm.omega.trim import trim
+
+__all__ = ["BACKENDS", "reduce", "translate"]
+
+A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
+
+BACKENDS = ("auto", "tableau", "spot", "ltl2tgba", "ltl2ba", "spin", "lbt")
+
+
+def reduce(aut: A, *, exclusive: bool = False, max_rounds: int = 4) -> A:
+    """Trim, then alternate direct-simulation reduction and trimming until nothing changes.
+
+    The language is unchanged (on exclusive words only, with ``exclusive``).
+    """
+    aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    for _ in range(max_rounds):
+        before = (aut.num_states, len(aut.edges))
+        aut = trim(reduce_simulation(aut, exclusive=exclusive))
+        if (aut.num_states, len(aut.edges)) == before:
+            break
+    return aut
+
+
+def _nonempty_shape(aut: BuchiAutomaton) -> BuchiAutomaton:
+    # An automaton for an unsatisfiable formula keeps one (non-accepting) initial state,
+    # so that consumers always find an initial state.
+    if aut.num_states:
+        return aut
+    return BuchiAutomaton(
+        num_states=1,
+        initial={0},
+        edges=(),
+        accepting=(),
+        atoms=aut.atoms,
+        metadata=aut.metadata,
+    )
+
+
+def translate_tableau(
+    formula: Formula | str, *, exclusive: bool = False, reduced: bool = True
+) -> BuchiAutomaton:
+    """The built-in pipeline: tableau, then GBA reduction, degeneralization, BA reduction."""
+    f = as_formula(formula)
+    gba = tableau(f)
+    if reduced:
+        gba = reduce(gba, exclusive=exclusive)
+    elif exclusive:
+        gba = restrict_exclusive(gba)
+    ba = degeneralize(gba)
+    if reduced:
+        ba = reduce(ba, exclusive=exclusive)
+    meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
+    return _nonempty_shape(ba.replace(metadata=meta, names=None))
+
+
+def translate(
+    formula: Formula | str,
+    backend: str = "auto",
+    *,
+    exclusive: bool = False,
+    timeout: float = 30.0,
+) -> BuchiAutomaton:
+    """Translate a next-free LTL formula into a state-based Büchi automaton.
+
+    Parameters
+    ----------
+    formula
+        A :class:`~ltlcomm.logic.Formula` or its text in Spot syntax.
+    backend
+        ``"tableau"`` (built in), ``"spot"`` (Spot's Python bindings), the command-line
+        tools ``"ltl2tgba"``, ``"ltl2ba"``, ``"spin"``, ``"lbt"``, or ``"auto"``: Spot when
+        ``import spot`` works, else the tableau.
+    exclusive
+        The automaton will only read exclusive letters (the empty letter and singletons):
+        guards are restricted to them and edges no exclusive letter takes are removed.
+    timeout
+        Seconds allowed to a command-line tool.
+
+    Returns
+    -------
+    BuchiAutomaton
+        Its atoms are the formula's atoms, sorted; ``metadata`` holds ``backend``,
+        ``formula`` and ``exclusive``.
+
+    Raises
+    ------
+    LtlSyntaxError
+        The formula does not parse.
+    BackendUnavailable
+        The backend is not installed; the message says how to install it.
+    BackendTimeout
+        A command-line tool ran past ``timeout``.
+    AutomatonFormatError
+        A tool printed something that cannot be read.
+    ValueError
+        An unknown backend name.
+
+    Examples
+    --------
+    >>> aut = translate("p U q", backend="tableau")
+    >>> aut.num_states, aut.accepts([{"p"}], [{"q"}])
+    (2, True)
+    """
+    from ltlcomm.omega import backends
+
+    f = as_formula(formula)
+    if backend not in BACKENDS:
+        raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+    if backend == "auto":
+        backend = "spot" if backends.spot_available() else "tableau"
+    if backend == "tableau":
+        return translate_tableau(f, exclusive=exclusive)
+    aut = backends.run_backend(backend, f, timeout=timeout)
+    atoms = tuple(sorted(f.atoms))
+    from ltlcomm.omega.relabel import with_atoms
+
+    aut = with_atoms(aut, atoms)
+    aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    meta = {"backend": backend, "formula": str(f), "exclusive": exclusive}
+    return _nonempty_shape(aut.replace(metadata=meta))

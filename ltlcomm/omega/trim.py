@@ -1,0 +1,92 @@
+"""Trimming: keep the states that lie on some accepting run.
+
+A state is useful when it is reachable from an initial state and can reach an accepting
+SCC (a non-trivial SCC holding an accepting state, or for a generalized automaton an SCC
+whose internal edges carry every mark). Everything else, and every edge with an
+unsatisfiable guard, is removed; the language is unchanged. States are renumbered in
+increasing order of their old numbers.
+
+Examples
+--------
+>>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+>>> t = Guard.true(("p",))
+>>> aut = BuchiAutomaton(num_states=4, initial={0}, accepting={1, 3}, atoms=("p",),
+...     edges=[Edge(0, t, 1), Edge(1, t, 1), Edge(0, t, 2), Edge(3, t, 3)])
+>>> small = trim(aut)          # 2 is a dead end, 3 is unreachable
+>>> small.num_states, sorted(small.accepting)
+(2, [1])
+"""
+
+from __future__ import annotations
+
+from typing import Any, TypeVar, cast
+
+from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.scc import strongly_connected_components
+
+__all__ = ["renumber", "trim", "useful_states"]
+
+A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
+
+
+def useful_states(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> frozenset[int]:
+    """The states that are reachable and can reach an accepting SCC."""
+    sccs = strongly_connected_components(aut, reachable_only=True)
+    reach = set().union(*(c.states for c in sccs)) if sccs else set()
+    good: set[int] = set()
+    for c in sccs:  # reverse topological order: successors come first
+        if c.accepting:
+            good |= c.states
+    pred: dict[int, list[int]] = {}
+    for e in aut.edges:
+        if e.guard.cubes:
+            pred.setdefault(e.dst, []).append(e.src)
+    stack = list(good)
+    while stack:
+        q = stack.pop()
+        for p in pred.get(q, ()):
+            if p not in good and p in reach:
+                good.add(p)
+                stack.append(p)
+    return frozenset(good & reach)
+
+
+def renumber(aut: A, keep: frozenset[int] | set[int]) -> A:
+    """The sub-automaton on the states ``keep`` (renumbered in order), satisfiable edges
+    between them only."""
+    new = {q: i for i, q in enumerate(sorted(keep))}
+    names = None if aut.names is None else [aut.names[q] for q in sorted(keep)]
+    idx = [k for k, e in enumerate(aut.edges) if e.src in new and e.dst in new and e.guard.cubes]
+    edges = [Edge(new[aut.edges[k].src], aut.edges[k].guard, new[aut.edges[k].dst]) for k in idx]
+    initial = {new[q] for q in aut.initial if q in new}
+    if isinstance(aut, GeneralizedBuchiAutomaton):
+        return cast(
+            Any,
+            GeneralizedBuchiAutomaton(
+                num_states=len(new),
+                initial=initial,
+                edges=edges,
+                marks=[aut.marks[k] for k in idx],
+                num_sets=aut.num_sets,
+                atoms=aut.atoms,
+                names=names,
+                metadata=aut.metadata,
+            ),
+        )
+    return cast(
+        Any,
+        BuchiAutomaton(
+            num_states=len(new),
+            initial=initial,
+            edges=edges,
+            accepting={new[q] for q in aut.accepting if q in new},
+            atoms=aut.atoms,
+            names=names,
+            metadata=aut.metadata,
+        ),
+    )
+
+
+def trim(aut: A) -> A:
+    """``aut`` restricted to its useful states (see :func:`useful_states`)."""
+    return renumber(aut, useful_states(aut))
