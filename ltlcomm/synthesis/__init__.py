@@ -1,1 +1,32 @@
-"""synthesis layer."""
+"""Synthesis: plans of least communication rate (35) or least time under a rate bound (37)
+on a transition system, for a next-free LTL formula.
+
+Examples
+--------
+>>> from ltlcomm.graphs import TransitionSystem
+>>> from ltlcomm.synthesis import synthesize
+>>> ts = TransitionSystem(["a", "b"], "a", {"a": {"a"}, "b": {"b"}},
+...                       [("a", "b", 1, 10), ("b", "a", 1, 10)])
+>>> synthesize(ts, "G F b", rho_bar=0.2).rate
+Fraction(1, 10)
+>>> synthesize(ts, "F G b", rho_bar=0.2).kind
+'no-accepting-run'
+"""
+
+from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
+from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix, least_repetitions
+from ltlcomm.synthesis.synthesize import as_rate_bound, synthesize
+from ltlcomm.synthesis.time import least_time_cycle
+
+__all__ = [
+    "ComponentSuffix",
+    "NoPlan",
+    "Plan",
+    "PlanEdge",
+    "as_rate_bound",
+    "component_suffix",
+    "format_rate",
+    "least_repetitions",
+    "least_time_cycle",
+    "synthesize",
+]
