@@ -100,7 +100,7 @@ class PairJob:
 class PairResult:
     """The outcome of Algorithm 1 on one ordered pair.
 
-    Attributes
+    Parameters
     ----------
     source, target : str
         The pair.
@@ -189,7 +189,7 @@ class PairResult:
 class BuildReport:
     """What a build did: every pair's result, in the order of the pairs, and totals.
 
-    Attributes
+    Parameters
     ----------
     pairs : tuple of PairResult
         All ordered pairs, in region order (``(R1, R2), (R1, R3), ..., (R2, R1), ...``).

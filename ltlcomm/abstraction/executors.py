@@ -38,6 +38,7 @@ class SerialExecutor(Executor):
         self._shutdown = False
 
     def submit(self, fn: Callable[..., Any], /, *args: Any, **kwargs: Any) -> Future[Any]:
+        """Call ``fn(*args, **kwargs)`` now; return a finished future with its outcome."""
         if self._shutdown:
             raise RuntimeError("cannot submit to a SerialExecutor after shutdown")
         future: Future[Any] = Future()
@@ -53,6 +54,7 @@ class SerialExecutor(Executor):
         return future
 
     def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
+        """Refuse further submissions (there is nothing to wait for)."""
         self._shutdown = True
 
 

@@ -24,7 +24,7 @@ __all__ = ["BuildProgress", "TqdmProgress"]
 class BuildProgress:
     """One progress event of a build.
 
-    Attributes
+    Parameters
     ----------
     pairs_done, pairs_total : int
         Finished ordered pairs so far (checkpointed ones included), and all of them.
