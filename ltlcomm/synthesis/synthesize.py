@@ -135,12 +135,26 @@ def _why_no_run(ts: TransitionSystem, aut: Any, formula: str | None, P: Product)
             allow_self_loops=True,
         )
         PL = product(looped, aut)
-        if accepting_components(PL.graph, PL.accepting):
+        # Next-free formulas are stutter-invariant: a run of T-with-loops that moves
+        # infinitely often becomes a run of T once the loops are dropped. So if only the
+        # looped system has accepting runs, they all end by staying in one state forever.
+        stay = sorted(
+            {
+                u[0]
+                for comp in accepting_components(PL.graph, PL.accepting)
+                for u, v in PL.graph.subgraph(comp).edges
+                if u[0] == v[0]
+            },
+            key=repr,
+        )
+        if stay:
+            where = ", ".join(repr(s) for s in stay)
             return (
-                f"no run of T satisfies {what}: it can only be satisfied by staying in one "
-                "region forever (as F G p requires), and T has no self-loops, so every run "
-                "keeps moving between regions. Use a formula that asks for visits instead "
-                "(e.g. G F p rather than F G p)"
+                f"no run of T satisfies {what}: with the transitions of T it could only be "
+                f"satisfied by staying in one region forever (in {where}), and T has no "
+                "self-loops, so every run keeps moving between regions. If the formula asks "
+                "to stay (like F G p), ask for visits instead (G F p); otherwise T lacks the "
+                "transitions out of that region that the formula needs"
             )
     init = ts.initial
     label = sorted(ts.label(init))
