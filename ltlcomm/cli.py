@@ -390,6 +390,73 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     return EXIT_OK if bad == 0 else EXIT_NO
 
 
+# --- synthesis -----------------------------------------------------------------------------
+
+
+def _rate_bound(text: str) -> object:
+    from ltlcomm.synthesis import as_rate_bound
+
+    try:
+        return as_rate_bound(text)
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(str(exc)) from None
+
+
+def _add_plan(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "plan",
+        help="find a plan on a transition system: least rate, or least time under a bound",
+        description="Read the transition system TS.json (as written by 'ltlcomm build') and "
+        "print an accepting run for FORMULA: the run of least average communication rate "
+        "(objective rate, (35)), or of least total time with rate below --rho-bar (objective "
+        "time, (37)). Exit code 1, with the reason, when there is no such plan.",
+    )
+    p.add_argument("ts", metavar="TS.json", help="a transition-system file")
+    p.add_argument("formula", help="a next-free LTL formula over the region names")
+    p.add_argument(
+        "--rho-bar",
+        type=_rate_bound,
+        default=None,
+        metavar="R",
+        help="bound on the average communication rate, e.g. 0.1 or 1/10 (the plan's rate "
+        "must be below it; required for --objective time)",
+    )
+    p.add_argument(
+        "--objective",
+        choices=("rate", "time"),
+        default="rate",
+        help="rate: least communication rate; time: least time with rate < rho_bar",
+    )
+    p.add_argument(
+        "--backend", default="auto", help="LTL translator (auto, tableau, spot, ltl2tgba, ...)"
+    )
+    p.add_argument("--json", metavar="FILE", help="also write the plan (or the reason) as JSON")
+    p.set_defaults(handler=_cmd_plan)
+
+
+def _cmd_plan(args: argparse.Namespace) -> int:
+    import json
+    from pathlib import Path
+
+    from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.synthesis import Plan, synthesize
+
+    if args.objective == "time" and args.rho_bar is None:
+        print("ltlcomm: error: --objective time needs --rho-bar", file=sys.stderr)
+        return EXIT_INPUT
+    ts = TransitionSystem.read(args.ts)
+    result = synthesize(
+        ts, args.formula, rho_bar=args.rho_bar, objective=args.objective, backend=args.backend
+    )
+    if args.json:
+        Path(args.json).write_text(json.dumps(result.to_dict(), indent=1) + "\n")
+    if isinstance(result, Plan):
+        print(result.summary())
+        return EXIT_OK
+    print(f"no plan ({result.kind}): {result.reason}")
+    return EXIT_NO
+
+
 # Subcommands, in the order `ltlcomm --help` lists them. Each layer adds its own.
 _SUBCOMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
     _add_parse,
@@ -398,6 +465,7 @@ _SUBCOMMANDS: list[Callable[[argparse._SubParsersAction], None]] = [
     _add_run,
     _add_simulate,
     _add_translate,
+    _add_plan,
 ]
 
 
