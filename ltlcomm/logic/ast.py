@@ -235,7 +235,13 @@ class UnaryOperator(Formula):
     arity: ClassVar[int] = 1
 
     def __post_init__(self) -> None:
-        self._finish((self.operand,))
+        operand = self.operand
+        if not isinstance(operand, Formula):
+            self._finish((operand,))  # raises the TypeError
+        _slot(self, "_size", operand._size + 1)
+        _slot(self, "_depth", operand._depth + 1)
+        _slot(self, "_hash", hash((type(self).__name__, operand._hash)))
+        _slot(self, "_atoms", None)
 
     @property
     def children(self) -> tuple[Formula, ...]:
@@ -251,7 +257,14 @@ class BinaryOperator(Formula):
     arity: ClassVar[int] = 2
 
     def __post_init__(self) -> None:
-        self._finish((self.left, self.right))
+        # the hot path of parsing: _finish inlined for two children
+        left, right = self.left, self.right
+        if not (isinstance(left, Formula) and isinstance(right, Formula)):
+            self._finish((left, right))  # raises the TypeError
+        _slot(self, "_size", left._size + right._size + 1)
+        _slot(self, "_depth", max(left._depth, right._depth) + 1)
+        _slot(self, "_hash", hash((type(self).__name__, left._hash, right._hash)))
+        _slot(self, "_atoms", None)
 
     @property
     def children(self) -> tuple[Formula, ...]:

@@ -2,10 +2,10 @@
 
 The grammar is ``grammar/ltl.lark`` (installed as ``ltlcomm.grammar``), read by Lark's LALR
 parser with the tree built during parsing (an embedded transformer), so neither a deep
-formula nor a long one makes anything recurse. Words are sorted out by a small post-lexer
+formula nor a long one makes anything recurse. Words are sorted out by a lexer callback
 that follows Spot's lexer: ``U R V W M F G xor true false`` are operators, ``GFp1`` is
-``G F p1``, ``R1`` and ``FG`` are atoms, ``"any text"`` is a quoted atom. ``X`` (next) and
-its aliases are recognised and rejected, with the reason.
+``G F p1``, ``FG a`` is ``F G a``, ``R1`` and ``F1`` are atoms, ``"any text"`` is a quoted
+atom. ``X`` (next) and its aliases are recognised and rejected, with the reason.
 
 Examples
 --------
@@ -21,12 +21,10 @@ from __future__ import annotations
 import functools
 import importlib.resources
 import re
-from collections.abc import Iterator
 from typing import Any, TypeVar
 
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
-from lark.lark import PostLex
 
 from ltlcomm.errors import LtlSyntaxError
 from ltlcomm.logic.ast import (
@@ -122,7 +120,7 @@ def is_bare_atom(name: str) -> bool:
 
 
 class _Problem(Exception):
-    """Raised by the post-lexer; turned into an LtlSyntaxError by :func:`parse`."""
+    """Raised by a lexer or tree callback; :func:`parse` turns it into an LtlSyntaxError."""
 
     def __init__(self, headline: str, token: Token, advice: str):
         super().__init__(headline)
@@ -131,78 +129,47 @@ class _Problem(Exception):
         self.advice = advice
 
 
-class _PostLexer(PostLex):
-    """Sort bare words into operators and atoms, check parentheses, reject X."""
-
-    always_accept = ("IDENT",)
-
-    def process(self, stream: Iterator[Token]) -> Iterator[Token]:
-        depth = 0
-        previous: Token | None = None
-        for tok in stream:
-            kind = tok.type
-            if kind == "IDENT":
-                yield from self._word(tok)
-            else:
-                if kind == "_LPAR":
-                    depth += 1
-                elif kind == "_RPAR":
-                    if previous is not None and previous.type == "_LPAR":
-                        if previous.end_pos == tok.start_pos:
-                            raise _Problem(
-                                "'()' (next, Spot's alias of X) is not allowed",
-                                previous,
-                                _NEXT_ADVICE,
-                            )
-                        raise _Problem(
-                            "empty parentheses", previous, "Write a formula between '(' and ')'."
-                        )
-                    if depth == 0:
-                        raise _Problem(
-                            "unbalanced parentheses: this ')' has no matching '('",
-                            tok,
-                            "Remove it, or add the '(' it closes.",
-                        )
-                    depth -= 1
-                yield tok
-            previous = tok
-
-    @staticmethod
-    def _word(tok: Token) -> Iterator[Token]:
-        word = str(tok)
-        kind = classify_word(word)
-        if kind == "NEXT":
-            raise _Problem("X (next) is not allowed", tok, _NEXT_ADVICE)
-        if kind is not None:
-            yield Token.new_borrow_pos(kind, word, tok)
-            return
-        prefix, atom = split_word(word)
-        for i, letter in enumerate(prefix):
-            here = _shifted(tok, i, letter)
-            if letter == "X":
-                raise _Problem(
-                    f"X (next) is not allowed (read from the word '{word}')",
-                    here,
-                    _NEXT_ADVICE
-                    + f' To use "{word}" as an atomic proposition, quote it: "{word}".',
-                )
-            yield Token.new_borrow_pos(_KEYWORDS[letter], letter, here)
-        if atom:
-            yield _shifted(tok, len(prefix), atom, "IDENT")
+def _retype_word(tok: Token) -> Token:
+    """Lexer callback for IDENT: keywords, Spot's prefixed words, and the ban on X."""
+    word = str(tok)
+    kind = classify_word(word)
+    if kind == "NEXT":
+        raise _Problem("X (next) is not allowed", tok, _NEXT_ADVICE)
+    if kind is not None:
+        tok.type = kind
+        return tok
+    prefix, atom = split_word(word)
+    if prefix:
+        x = prefix.find("X")
+        if x >= 0:
+            raise _Problem(
+                f"X (next) is not allowed (read from the word '{word}')",
+                _shifted(tok, x, "X"),
+                _NEXT_ADVICE + f' To use "{word}" as an atomic proposition, quote it: "{word}".',
+            )
+        tok.type = "PREFIXED" if atom else "PREFIX_RUN"
+    return tok
 
 
-def _shifted(tok: Token, offset: int, value: str, kind: str | None = None) -> Token:
-    new = Token(
-        kind or "_FINALLY",
+def _shifted(tok: Token, offset: int, value: str) -> Token:
+    start = (tok.start_pos or 0) + offset
+    column = (tok.column or 1) + offset
+    return Token(
+        "NEXT",
         value,
-        start_pos=(tok.start_pos or 0) + offset,
+        start_pos=start,
         line=tok.line,
-        column=(tok.column or 1) + offset,
+        column=column,
         end_line=tok.line,
-        end_column=(tok.column or 1) + offset + len(value),
-        end_pos=(tok.start_pos or 0) + offset + len(value),
+        end_column=column + len(value),
+        end_pos=start + len(value),
     )
-    return new
+
+
+def _wrap(prefix: str, operand: Formula) -> Formula:
+    for letter in reversed(prefix):
+        operand = Finally(operand) if letter == "F" else Globally(operand)
+    return operand
 
 
 def _unquote(token: str) -> str:
@@ -223,6 +190,13 @@ class _Builder(Transformer):
                 "empty quoted atom", c[0], 'A quoted atom needs a name between the quotes: "a b".'
             )
         return Atom(name)
+
+    def prefixed_atom(self, c: list[Any]) -> Formula:
+        prefix, atom = split_word(str(c[0]))
+        return _wrap(prefix, Atom(atom))
+
+    def prefix_run(self, c: list[Any]) -> Formula:
+        return _wrap(str(c[0]), c[1])
 
     def true(self, c: list[Any]) -> Formula:
         return TRUE
@@ -284,7 +258,7 @@ def _parser() -> Lark:
         load_grammar("ltl.lark"),
         parser="lalr",
         lexer="basic",
-        postlex=_PostLexer(),
+        lexer_callbacks={"IDENT": _retype_word},
         transformer=_Builder(),
         maybe_placeholders=False,
     )
@@ -292,7 +266,18 @@ def _parser() -> Lark:
 
 # --- error messages ------------------------------------------------------------------------
 
-_OPERAND_START = {"IDENT", "QUOTED", "_TRUE", "_FALSE", "_LPAR", "_NOT", "_FINALLY", "_GLOBALLY"}
+_OPERAND_START = {
+    "IDENT",
+    "QUOTED",
+    "PREFIXED",
+    "PREFIX_RUN",
+    "_TRUE",
+    "_FALSE",
+    "_LPAR",
+    "_NOT",
+    "_FINALLY",
+    "_GLOBALLY",
+}
 _BINARY = {
     "_AND": "&",
     "_OR": "|",
@@ -330,8 +315,10 @@ def _describe(tok: Token) -> str:
     kind = tok.type
     if kind == "$END":
         return "end of the formula"
-    if kind in ("IDENT", "QUOTED"):
+    if kind in ("IDENT", "QUOTED", "PREFIXED"):
         return f"atomic proposition {tok}"
+    if kind == "PREFIX_RUN":
+        return f"operators '{tok}'"
     if kind in ("_TRUE", "_FALSE"):
         return f"constant '{tok}'"
     if kind == "_LPAR":
@@ -466,6 +453,23 @@ def _from_lark(text: str, exc: UnexpectedInput) -> LtlSyntaxError:
             f"An operator at the end has no right operand: expected {_expected_words(expected)}.",
         )
     pos = tok.start_pos or 0
+    if tok.type == "_RPAR":
+        before = text[:pos].rstrip()
+        if before.endswith("("):
+            if text[pos - 1] == "(":
+                return _ltl_error(
+                    text, pos - 1, "'()' (next, Spot's alias of X) is not allowed", _NEXT_ADVICE
+                )
+            return _ltl_error(
+                text, len(before) - 1, "empty parentheses", "Write a formula between '(' and ')'."
+            )
+        if not _open_parentheses(text[:pos]):
+            return _ltl_error(
+                text,
+                pos,
+                "unbalanced parentheses: this ')' has no matching '('",
+                "Remove it, or add the '(' it closes.",
+            )
     # LALR merges states, so its lists can offer ')' with no '(' open, or the end inside one
     if _open_parentheses(text[:pos]):
         expected.discard("$END")

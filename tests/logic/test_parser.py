@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import time
 
 import numpy as np
@@ -136,10 +137,8 @@ def test_parentheses_are_minimal(f):
         if '"' in text:  # parentheses inside quoted atoms are not syntax
             continue
         stripped = text[:i] + text[i + 1 : j] + text[j + 1 :]
-        try:
+        with contextlib.suppress(LtlSyntaxError):
             assert parse(stripped) != f, (text, stripped)
-        except LtlSyntaxError:
-            pass
 
 
 def _to_spot(spot, f):

@@ -71,13 +71,9 @@ def definitional(f: Formula, prefix, cycle) -> bool:
         if isinstance(g, Globally):
             return all(sat(g.operand, j) for j in future)
         if isinstance(g, Until):  # exists j: right at j, left on [i, j)
-            return any(
-                sat(g.right, j) and all(sat(g.left, k) for k in range(i, j)) for j in future
-            )
+            return any(sat(g.right, j) and all(sat(g.left, k) for k in range(i, j)) for j in future)
         if isinstance(g, Release):  # for all j: right at j, or left somewhere in [i, j)
-            return all(
-                sat(g.right, j) or any(sat(g.left, k) for k in range(i, j)) for j in future
-            )
+            return all(sat(g.right, j) or any(sat(g.left, k) for k in range(i, j)) for j in future)
         if isinstance(g, WeakUntil):  # a U b, or G a
             return sat(Until(g.left, g.right), i) or sat(Globally(g.left), i)
         if isinstance(g, StrongRelease):  # a R b, and F a

@@ -1,0 +1,193 @@
+"""nnf and simplify: hand-checked rewrites and equivalence on random lasso words."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from ltlcomm.logic import (
+    Atom,
+    Formula,
+    fold,
+    holds,
+    nnf,
+    parse,
+    random_formula,
+    random_word,
+    simplify,
+)
+from ltlcomm.logic.normal import RULES, is_nnf
+
+ATOMS = ("a", "b", "c")
+
+
+def equivalent_on_random_words(f: Formula, g: Formula, rng, count: int = 40) -> None:
+    for _ in range(count):
+        prefix, cycle = random_word(
+            rng, ATOMS, int(rng.integers(0, 4)), int(rng.integers(1, 5)), density=0.5
+        )
+        assert holds(f, prefix, cycle) == holds(g, prefix, cycle), (str(f), str(g), prefix, cycle)
+
+
+seeds = st.integers(0, 2**32 - 1)
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("!!a", "a"),
+        ("!(a & b)", "!a | !b"),
+        ("!(a | b)", "!a & !b"),
+        ("a -> b", "!a | b"),
+        ("!(a -> b)", "a & !b"),
+        ("a <-> b", "a & b | !a & !b"),
+        ("!(a <-> b)", "a & !b | !a & b"),
+        ("a xor b", "a & !b | !a & b"),
+        ("!(a xor b)", "a & b | !a & !b"),
+        ("!F a", "G !a"),
+        ("!G a", "F !a"),
+        ("!(a U b)", "!a R !b"),
+        ("!(a R b)", "!a U !b"),
+        ("!(a W b)", "!a M !b"),
+        ("!(a M b)", "!a W !b"),
+        ("!true", "false"),
+        ("!G(a -> F b)", "F(a & G !b)"),
+        ("!(F G a | a U !b)", "G F !a & !a R b"),
+    ],
+)
+def test_nnf_by_hand(text, expected):
+    assert nnf(parse(text)) == parse(expected)
+
+
+@settings(max_examples=300)
+@given(seeds, st.integers(1, 20))
+def test_nnf_is_equivalent_and_in_normal_form(seed, size):
+    rng = np.random.default_rng(seed)
+    f = random_formula(rng, size, ATOMS)
+    g = nnf(f)
+    assert is_nnf(g)
+    assert g.atoms <= f.atoms
+    equivalent_on_random_words(f, g, rng)
+
+
+@given(seeds, st.integers(1, 20))
+def test_nnf_is_idempotent(seed, size):
+    f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS))
+    assert nnf(f) == f
+
+
+def test_nnf_of_deep_formulas_does_not_recurse():
+    f = parse("!(" * 5000 + "a" + " U b)" * 5000)
+    g = nnf(f)
+    assert is_nnf(g) and g.depth <= f.depth and g.size <= f.size
+    h = parse("!" * 10_000 + "F a")
+    assert nnf(h) == parse("F a")
+
+
+def test_nnf_of_nested_equivalences_shares_subtrees():
+    text = "a0"
+    for i in range(1, 40):
+        text = f"({text}) <-> a{i}"
+    g = nnf(parse(text))
+    assert g.size > 2**39  # the tree is exponential ...
+    calls = []
+    fold(g, lambda node, kids: calls.append(node))
+    assert len(calls) < 40 * 10  # ... but a DAG of linear size, and fold visits it once
+    assert holds(g, [{"a0"}], [set()]) == holds(parse(text), [{"a0"}], [set()])
+
+
+# --- simplify ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("text", "expected"),
+    [
+        ("a & true", "a"),
+        ("false | a", "a"),
+        ("a & false", "false"),
+        ("a | a", "a"),
+        ("a & !a", "false"),
+        ("(a | b) | !(a | b)", "true"),
+        ("a & (a | b)", "a"),
+        ("F F a", "F a"),
+        ("G G a", "G a"),
+        ("F G F a", "G F a"),
+        ("G F G a", "F G a"),
+        ("F F G F F a", "G F a"),
+        ("true U a", "F a"),
+        ("false R a", "G a"),
+        ("a W false", "G a"),
+        ("a M true", "F a"),
+        ("F (a U b)", "F b"),
+        ("G (a R b)", "G b"),
+        ("F a | F b", "F(a | b)"),
+        ("G a & G b", "G(a & b)"),
+        ("G F a | G F b", "G F(a | b)"),
+        ("a U F b", "F b"),
+        ("a -> false", "!a"),
+        ("false <-> a", "!a"),
+        ("true xor a", "!a"),
+        ("!!!a", "!a"),
+        ("G(a | false) U (b & true)", "G a U b"),
+        ("G F p1 & (p2 U p3)", "G F p1 & (p2 U p3)"),
+    ],
+)
+def test_simplify_by_hand(text, expected):
+    assert simplify(parse(text)) == parse(expected)
+
+
+def test_rules_are_well_formed():
+    assert len({r.name for r in RULES}) == len(RULES)
+    for rule in RULES:
+        lhs, rhs = rule.patterns
+        assert rhs.size < lhs.size, rule.name  # so rewriting terminates
+        assert rhs.atoms <= lhs.atoms, rule.name
+
+
+def _instantiate(pattern: Formula, binding: dict[str, Formula]) -> Formula:
+    def combine(node, kids):
+        if isinstance(node, Atom):
+            return binding[node.name]
+        return type(node)(*kids) if kids else node
+
+    return fold(pattern, combine)
+
+
+@pytest.mark.parametrize("rule", RULES, ids=[r.name for r in RULES])
+def test_each_rule_is_an_equivalence(rule):
+    # instantiate the metavariables with random formulas and compare on random lassos
+    lhs, rhs = rule.patterns
+    rng = np.random.default_rng(abs(hash(rule.name)) % 2**32)
+    for _ in range(25):
+        binding = {
+            "a": random_formula(rng, int(rng.integers(1, 7)), ATOMS),
+            "b": random_formula(rng, int(rng.integers(1, 7)), ATOMS),
+        }
+        if rng.random() < 0.3:  # also exercise the cases where a and b overlap
+            binding["b"] = binding["a"]
+        equivalent_on_random_words(_instantiate(lhs, binding), _instantiate(rhs, binding), rng, 20)
+
+
+@settings(max_examples=300)
+@given(seeds, st.integers(1, 25))
+def test_simplify_is_equivalent_and_never_larger(seed, size):
+    rng = np.random.default_rng(seed)
+    f = random_formula(rng, size, ATOMS[:2], constant_probability=0.2)
+    g = simplify(f)
+    assert g.size <= f.size
+    equivalent_on_random_words(f, g, rng)
+    assert simplify(g) == g  # a fixpoint
+
+
+def test_simplify_of_deep_formulas_does_not_recurse():
+    f = parse("F " * 10_000 + "a")
+    assert simplify(f) == parse("F a")
+    g = parse("(" * 5000 + "a" + " & true)" * 5000)
+    assert simplify(g) == parse("a")
+
+
+def test_text_is_accepted():
+    assert simplify("F F a") == parse("F a")
+    assert nnf("!F a") == parse("G !a")
