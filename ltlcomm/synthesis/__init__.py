@@ -16,7 +16,7 @@ Fraction(1, 10)
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
 from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix, least_repetitions
 from ltlcomm.synthesis.synthesize import as_rate_bound, synthesize
-from ltlcomm.synthesis.time import least_time_cycle
+from ltlcomm.synthesis.time import least_time_lasso
 
 __all__ = [
     "ComponentSuffix",
@@ -27,6 +27,6 @@ __all__ = [
     "component_suffix",
     "format_rate",
     "least_repetitions",
-    "least_time_cycle",
+    "least_time_lasso",
     "synthesize",
 ]

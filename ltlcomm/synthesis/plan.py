@@ -81,18 +81,23 @@ class Plan:
         ``sum w1 / sum w2`` over *all* cycle edges (PAPER_NOTES point 2): the average
         communication rate (51) of the closed loop.
     infimum : Fraction
-        The least rate over all accepting runs in the strongly connected component of the
-        product that holds the cycle (its minimum cycle ratio).
+        For objective "rate": the least rate over all accepting runs in the strongly
+        connected component of the product that holds the cycle (its minimum cycle
+        ratio), which is the least over all accepting runs. For objective "time": that
+        overall least rate.
     attained : bool
-        Whether a cycle of that component through an accepting state has rate `infimum`.
+        Whether some accepting run has rate `infimum` (a cycle through an accepting state).
     objective : "rate" or "time"
     rho_bar : Fraction or None
         The bound the plan was asked to meet (``rate < rho_bar``).
     repetitions : int
-        How many times the best cycle is repeated inside `cycle` (1 when attained; the k of
-        PAPER_NOTES point 4 otherwise; 0 for a time-optimal cycle that does not use it).
+        Objective "rate": how many times the best cycle is repeated inside `cycle` (1 when
+        attained; the least k of PAPER_NOTES point 4 otherwise, possibly 0 when the detour
+        alone is below rho_bar). Objective "time": 0 (not applicable).
     product_prefix, product_cycle : tuple
-        The same run in T x B: ``(state, automaton state)`` pairs.
+        Objective "rate": the same run as a lasso of T x B, ``(state, automaton state)``
+        pairs. Empty for objective "time", whose lasso is one of T (the product may need
+        several passes of the cycle before it repeats).
     prefix_labels, cycle_labels : tuple of frozenset
         The trace ``g(s)`` of prefix and cycle (the word the formula is checked on).
     formula : str or None

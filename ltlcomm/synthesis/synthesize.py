@@ -44,7 +44,7 @@ import networkx as nx
 from ltlcomm.graphs import Product, TransitionSystem, accepting_components, product
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
 from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix
-from ltlcomm.synthesis.time import least_time_cycle
+from ltlcomm.synthesis.time import least_time_lasso
 
 __all__ = ["as_rate_bound", "synthesize"]
 
@@ -342,58 +342,44 @@ def _time_plan(
     formula: str | None,
 ) -> Plan:
     rate_plan = _rate_plan(P, answers, dist, paths, rho, formula)
-    bound = rate_plan.total_steps  # admissible, so the optimum is at most this
-    best: tuple[int, Fraction, int, list[Node], ComponentSuffix] | None = None
-    order = 0
-    for a in answers:
-        if a.infimum >= rho:
-            continue
-        C = P.graph.subgraph(a.nodes)
-        for e in sorted(a.nodes, key=lambda v: (dist[v], repr(v))):
-            budget = bound - dist[e]
-            if best is not None:
-                budget = min(budget, best[0] - dist[e])
-            if budget < 1:
-                continue
-            found = least_time_cycle(C, e, P.accepting & a.nodes, rho, budget)
-            if found is None:
-                continue
-            t, walk = found
-            total = dist[e] + t
-            rate = Fraction(
-                sum(C.edges[u, v]["w1"] for u, v in zip(walk, (*walk[1:], walk[0]), strict=True)),
-                t,
-            )
-            order += 1
-            cand = (total, rate, order, walk, a)
-            if best is None or cand[:3] < best[:3]:
-                best = cand
-    assert best is not None, "the rate-optimal plan is admissible, so a cycle exists"
-    total, _, _, walk, a = best
-    plan = _plan(
-        P,
-        walk,
-        paths,
-        infimum=a.infimum,
-        attained=a.attained,
-        objective="time",
-        rho_bar=rho,
-        repetitions=_count_repetitions(walk, a.best_cycle),
-        formula=formula,
-    )
-    assert plan.total_steps == total
+    # the rate-optimal plan is admissible, so the optimum takes at most its time
+    found = least_time_lasso(P.ts, P.automaton, rho, rate_plan.total_steps)
+    assert found is not None, "the rate-optimal plan is an admissible lasso"
+    total, prefix, cycle, _ = found
+    best_inf = min(a.infimum for a in answers)
+    attained = any(a.attained for a in answers if a.infimum == best_inf)
+    plan = _t_plan(P.ts, prefix, cycle, best_inf, attained, rho, formula)
+    assert plan.total_steps == total <= rate_plan.total_steps
     return plan
 
 
-def _count_repetitions(walk: Sequence[Node], best_cycle: Sequence[Node]) -> int:
-    """How often the best cycle occurs as a contiguous run of the closed walk."""
-    n, m = len(walk), len(best_cycle)
-    if m > n:
-        return 0
-    target = list(best_cycle)
-    count = 0
-    doubled = [*walk, *walk]
-    for i in range(n):
-        if doubled[i : i + m] == target:
-            count += 1
-    return count
+def _t_plan(
+    ts: TransitionSystem,
+    prefix: tuple[Hashable, ...],
+    cycle: tuple[Hashable, ...],
+    infimum: Fraction,
+    attained: bool,
+    rho: Fraction,
+    formula: str | None,
+) -> Plan:
+    def edge(u: Hashable, v: Hashable) -> PlanEdge:
+        w1, w2, payload = ts.edge(u, v)
+        return PlanEdge(u, v, w1, w2, payload)
+
+    prefix_edges = tuple(edge(u, v) for u, v in itertools.pairwise([*prefix, cycle[0]]))
+    cycle_edges = tuple(edge(u, v) for u, v in zip(cycle, (*cycle[1:], cycle[0]), strict=True))
+    return Plan(
+        prefix=prefix,
+        cycle=cycle,
+        prefix_edges=prefix_edges,
+        cycle_edges=cycle_edges,
+        rate=Fraction(sum(e.w1 for e in cycle_edges), sum(e.w2 for e in cycle_edges)),
+        infimum=infimum,
+        attained=attained,
+        objective="time",
+        rho_bar=rho,
+        repetitions=0,
+        prefix_labels=tuple(ts.label(s) for s in prefix),
+        cycle_labels=tuple(ts.label(s) for s in cycle),
+        formula=formula,
+    )
