@@ -96,7 +96,23 @@ def h_to_generators(
             pts.append(rows[i, 1:] / rows[i, 0])
         else:
             rays.append(rows[i, 1:])
-    return _arr(pts, n, exact), _arr(rays, n, exact), _arr(lines, n, exact)
+    points = _arr(pts, n, exact)
+    if not exact:
+        points = _dedupe(points)
+    return points, _arr(rays, n, exact), _arr(lines, n, exact)
+
+
+def _dedupe(points: np.ndarray) -> np.ndarray:
+    """Merge float vertices closer than 1e-9 (relative): cdd's float arithmetic can return
+    a degenerate vertex twice with round-off between the copies."""
+    if points.shape[0] <= 1:
+        return points
+    tol = 1e-9 * max(1.0, float(np.abs(points).max()))
+    keep: list[int] = []
+    for i in range(points.shape[0]):
+        if not keep or np.min(np.abs(points[keep] - points[i]).max(axis=1)) > tol:
+            keep.append(i)
+    return points[keep]
 
 
 def generators_to_h(

@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError, EmptySetError, GeometryError, UnboundedSetError
-from ltlcomm.geometry import _cdd
+from ltlcomm.geometry import _convert
 from ltlcomm.geometry._numbers import (
     as_matrix,
     as_vector,
@@ -162,9 +162,18 @@ class HPolytope(LazySet):
         All three are empty when the set is empty.
         """
         if "gens" not in self._cache:
-            self._cache["gens"] = _cdd.h_to_generators(
-                self._A, self._b, self._Aeq, self._beq, exact=self.exact
+            interior = None
+            if not self.exact and self._Aeq.shape[0] == 0 and self.dim >= 2:
+                try:
+                    center, radius = self.chebyshev_center()
+                    if radius > 1e-9:
+                        interior = center
+                except GeometryError:
+                    interior = None
+            gens = _convert.h_to_generators(
+                self._A, self._b, self._Aeq, self._beq, exact=self.exact, interior=interior
             )
+            self._cache["gens"] = gens
         return self._cache["gens"]
 
     def _gens_mode(self, exact: bool) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -346,7 +355,7 @@ class HPolytope(LazySet):
         pts, rays, lines = self.generators()
         if pts.shape[0] == 0:
             return _empty(p, self.exact)
-        A, b, Aeq, beq = _cdd.generators_to_h(
+        A, b, Aeq, beq = _convert.generators_to_h(
             pts @ Mm.T + tv, rays @ Mm.T, lines @ Mm.T, exact=self.exact
         )
         return HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
@@ -393,8 +402,8 @@ class HPolytope(LazySet):
         if p1.shape[0] == 0 or p2.shape[0] == 0:
             return _empty(self.dim, mode)
         sums = (p1[:, None, :] + p2[None, :, :]).reshape(-1, self.dim)
-        sums = _cdd.canonicalize_v(sums, exact=mode) if sums.shape[0] > 1 else sums
-        A, b, Aeq, beq = _cdd.generators_to_h(
+        sums = _convert.canonicalize_v(sums, exact=mode) if sums.shape[0] > 1 else sums
+        A, b, Aeq, beq = _convert.generators_to_h(
             sums, np.concatenate([r1, r2]), np.concatenate([l1, l2]), exact=mode
         )
         return HPolytope(A, b, Aeq=Aeq, beq=beq, exact=mode)
@@ -486,8 +495,11 @@ class HPolytope(LazySet):
     def remove_redundancy(self) -> HPolytope:
         """The canonical form: redundant rows removed, implicit equalities found (cdd),
         each row scaled so its largest absolute coefficient is 1, rows sorted."""
-        A, b, Aeq, beq = _cdd.canonicalize_h(
-            self._A, self._b, self._Aeq, self._beq, exact=self.exact
+        vertices = None
+        if not self.exact and self.is_bounded() and not self.is_empty():
+            vertices = self.vertices()
+        A, b, Aeq, beq = _convert.canonicalize_h(
+            self._A, self._b, self._Aeq, self._beq, exact=self.exact, vertices=vertices
         )
         A, b = _normalize_rows(A, b)
         Aeq, beq = _normalize_rows(Aeq, beq)
@@ -506,7 +518,7 @@ class HPolytope(LazySet):
         pts, rays, lines = self.generators()
         if pts.shape[0] == 0:
             return _empty(len(idx), self.exact)
-        A, b, Aeq, beq = _cdd.generators_to_h(
+        A, b, Aeq, beq = _convert.generators_to_h(
             pts[:, idx], rays[:, idx], lines[:, idx], exact=self.exact
         )
         return HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
@@ -581,7 +593,11 @@ def _normalize_rows(A: np.ndarray, b: np.ndarray) -> tuple[np.ndarray, np.ndarra
     scale = np.where(scale == 0, 1, scale)
     A = A / scale[:, None]
     b = b / scale
-    order = sorted(range(A.shape[0]), key=lambda i: (tuple(float(v) for v in A[i]), float(b[i])))
+    # sort on rounded values, so float round-off does not change the order
+    order = sorted(
+        range(A.shape[0]),
+        key=lambda i: (tuple(round(float(v), 7) for v in A[i]), round(float(b[i]), 7)),
+    )
     return A[order], b[order]
 
 

@@ -8,7 +8,7 @@ from typing import Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError, EmptySetError
-from ltlcomm.geometry import _cdd
+from ltlcomm.geometry import _convert
 from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.hpolytope import HPolytope, _empty, _sample, _volume
 from ltlcomm.geometry.lazyset import LazySet, Lifted
@@ -112,7 +112,7 @@ class VPolytope(LazySet):
     def vertices(self) -> np.ndarray:
         """The points that are vertices of the hull (cdd's redundancy removal; cached)."""
         if "vertices" not in self._cache:
-            v = _cdd.canonicalize_v(self._P, exact=self.exact)
+            v = _convert.canonicalize_v(self._P, exact=self.exact)
             v.setflags(write=False)
             self._cache["vertices"] = v
         return self._cache["vertices"]
@@ -127,7 +127,7 @@ class VPolytope(LazySet):
             if self.is_empty():
                 self._cache["h"] = _empty(self.dim, self.exact)
             else:
-                A, b, Aeq, beq = _cdd.generators_to_h(self.vertices(), exact=self.exact)
+                A, b, Aeq, beq = _convert.generators_to_h(self.vertices(), exact=self.exact)
                 self._cache["h"] = HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
         return self._cache["h"]
 

@@ -7,7 +7,7 @@ from typing import Any
 import numpy as np
 
 from ltlcomm.errors import GeometryError
-from ltlcomm.geometry import _cdd
+from ltlcomm.geometry import _convert
 from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.hpolytope import HPolytope
 from ltlcomm.geometry.lazyset import LazySet, Lifted
@@ -153,7 +153,7 @@ class Zonotope(LazySet):
             for j in range(self.order):
                 g = self._G[:, j]
                 pts = np.concatenate([pts + g, pts - g])
-                pts = _cdd.canonicalize_v(pts, exact=self.exact)
+                pts = _convert.canonicalize_v(pts, exact=self.exact)
             pts.setflags(write=False)
             self._cache["vertices"] = pts
         return self._cache["vertices"]
