@@ -231,3 +231,22 @@ def test_deep_formula_and_long_word():
     assert not holds(f, [{"a"}] * n, [{"a"}])
     g = parse("!" * 9999 + "a")  # odd number of negations
     assert holds(g, [], [set()])
+
+
+@pytest.mark.spot
+@settings(max_examples=150)
+@given(formula_and_word(max_size=12))
+def test_holds_agrees_with_spot_automata(spot_module, case):
+    # a third, independent judge: Spot translates the formula to an automaton and
+    # intersects it with the lasso word (every letter written as a full valuation)
+    spot = spot_module
+    f, prefix, cycle = case
+
+    def letter(x):
+        return " & ".join(n if n in x else f"!{n}" for n in ATOMS)
+
+    text = (
+        "".join(letter(x) + "; " for x in prefix) + "cycle{" + "; ".join(map(letter, cycle)) + "}"
+    )
+    word = spot.parse_word(text).as_automaton()
+    assert spot.translate(str(f)).intersects(word) == holds(f, prefix, cycle)
