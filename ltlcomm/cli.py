@@ -362,10 +362,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     else:
         from ltlcomm.synthesis import synthesize
 
-        kwargs: dict[str, object] = {"objective": problem.objective}
-        if problem.rho_bar is not None:
-            kwargs["rho_bar"] = problem.rho_bar
-        plan = synthesize(ts, problem.formula, **kwargs)
+        plan = synthesize(ts, problem.formula, rho_bar=problem.rho_bar, objective=problem.objective)
         if not hasattr(plan, "cycle_edges"):
             print(f"no plan: {getattr(plan, 'reason', plan)}")
             return EXIT_NO

@@ -60,6 +60,8 @@ FIG3_PAIR = (0, 2)
 FIG3_RUNS = 100
 #: Cycles longer than this are not simulated for Fig. 5 (they are still listed in the report).
 FIG5_MAX_CYCLE = 3
+#: Suffix periods simulated per cycle in Fig. 5 (enough for m / k_m to settle).
+FIG5_PERIODS = 15
 #: Above this many states of T the report skips the enumeration of simple cycles.
 CYCLE_ENUMERATION_LIMIT = 8
 
@@ -395,10 +397,7 @@ def run(
     seconds["build"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
-    kwargs: dict[str, Any] = {"objective": prob.objective}
-    if prob.rho_bar is not None:
-        kwargs["rho_bar"] = prob.rho_bar
-    plan = synthesize(ts, prob.formula, **kwargs)
+    plan = synthesize(ts, prob.formula, rho_bar=prob.rho_bar, objective=prob.objective)
     seconds["synthesis"] = time.perf_counter() - t0
 
     t0 = time.perf_counter()
@@ -690,7 +689,8 @@ def draw_figures(result: RunResult, out: Path) -> dict[str, Path]:
             limit=sim.plan_rate,
             ax=ax2,
         )
-        ax2.set_title("Fig. 4(b): m / k_m")
+        ax1.set_title("Fig. 4(b): inputs (held between communications) and m / k_m")
+        fig.tight_layout()
         save(fig, "fig4b_rate")
 
     if result.options:
@@ -705,7 +705,7 @@ def draw_figures(result: RunResult, out: Path) -> dict[str, Path]:
                 prob.system,
                 prob.K,
                 prob.x0,
-                periods=max(spec.periods, 3),
+                periods=max(spec.periods, FIG5_PERIODS),
                 disturbance=spec.disturbance,
                 seed=spec.seed,
                 regions=ws,

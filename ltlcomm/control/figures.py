@@ -99,8 +99,17 @@ def plot_uncertain_sets(
     ax = _axes(ax)
     sets = traj.uncertain_sets() if hasattr(traj, "uncertain_sets") else traj.sets
     chosen = range(len(sets)) if steps is None else steps
+    from matplotlib.patches import Polygon
+
     for k in chosen:
-        sets[int(k)].plot(ax=ax, dims=dims, **{"alpha": 0.25, "color": "tab:orange", **style})
+        S = sets[int(k)]
+        if hasattr(S, "project_polygon"):
+            poly = np.asarray(S.project_polygon(dims))
+            ax.add_patch(
+                Polygon(poly, closed=True, **{"alpha": 0.25, "color": "tab:orange", **style})
+            )
+        else:
+            S.plot(ax=ax, dims=dims, **{"alpha": 0.25, "color": "tab:orange", **style})
     return ax
 
 
