@@ -16,6 +16,8 @@ Tables:
    position half-width <= 0.5 (a 1x1 region) and velocity half-width <= v0 (the next
    transition's initial set); the corridors need the largest position half-width below
    their clearance.
+4. the same for holds of one length L repeated (about 80 steps): which hold lengths a gain
+   can use at all. Rates below rho_bar = 0.1 need mean holds above 10 (M / k_M >= 1 / L_max).
 
 Run: .venv/bin/python bench/paper_feasibility.py   (about a second; deterministic, no seed)
 """
@@ -56,7 +58,8 @@ def gains(A: np.ndarray, B: np.ndarray) -> dict[str, np.ndarray]:
         "-K (53)": -k53,
         "LQR Q=I, R=1": dlqr(A, B, np.eye(2), [[1.0]]),
         "LQR Q=I, R=0.1": dlqr(A, B, np.eye(2), [[0.1]]),
-        "held LQR L=8 (ours)": held_dlqr(A, B, 8, np.eye(2), [[1.0]]),
+        "held LQR L=8": held_dlqr(A, B, 8, np.eye(2), [[1.0]]),
+        "held LQR L=13 (ours)": held_dlqr(A, B, 13, np.diag([1.0, 10.0]), [[1.0]]),
     }
 
 
@@ -132,8 +135,8 @@ def main() -> dict:
         f"{'gain':<22} {'W':>6} {'arrival pos':>12} {'arrival vel':>12} {'max pos':>9}  feasible?"
     )
     out["transition"] = []
-    for name in ("-K (53)", "LQR Q=I, R=1", "held LQR L=8 (ours)"):
-        for w in (0.1, 0.01, 0.004, 0.001):
+    for name in ("-K (53)", "LQR Q=I, R=1", "held LQR L=8", "held LQR L=13 (ours)"):
+        for w in (0.1, 0.02, 0.01, 0.004, 0.001, 0.0):
             final, largest = transition_widths(A, B, G[name], w)
             ok = final[0] <= 0.5 and final[1] <= V0 and largest[0] < 1.0
             out["transition"].append(
@@ -149,6 +152,21 @@ def main() -> dict:
                 f"{name:<22} {w:>6} {final[0]:>12.3f} {final[1]:>12.3f} {largest[0]:>9.3f}  "
                 f"{'yes' if ok else 'no'}"
             )
+    print(
+        "\n4. holds of one length L repeated for about 80 steps: arrival half-widths relative "
+        f"to the initial set (0.5, {V0}), max(pos / 0.5, vel / {V0}); below 1 = the set "
+        "shrinks into a region-sized target. A rate below rho_bar = 0.1 needs mean holds > 10."
+    )
+    Ls4 = (1, 4, 8, 10, 11, 12, 13, 14, 16, 20)
+    print(f"{'gain':<22}" + "".join(f"{'L=' + str(L):>7}" for L in Ls4))
+    out["contraction"] = {}
+    for name in ("-K (53)", "held LQR L=8", "held LQR L=13 (ours)"):
+        row = []
+        for L in Ls4:
+            final, _ = transition_widths(A, B, G[name], W_OURS, holds=(L,) * max(1, 80 // L))
+            row.append(float(max(final[0] / 0.5, final[1] / V0)))
+        out["contraction"][name] = dict(zip(map(str, Ls4), row, strict=True))
+        print(f"{name:<22}" + "".join(f"{v:>7.2f}" if v < 100 else f"{v:>7.0e}" for v in row))
     out["seconds"] = time.perf_counter() - t0
     path = Path(__file__).parent / "results" / "paper_feasibility.json"
     path.parent.mkdir(exist_ok=True)
