@@ -52,29 +52,21 @@ _MISSING = object()
 
 @dataclass(frozen=True)
 class CycleRatio:
-    """The minimum cycle ratio of one strongly connected component, with its proof.
-
-    Attributes
-    ----------
-    ratio : Fraction
-        ``min sum w1 / sum w2`` over the cycles of the component.
-    cycle : tuple
-        A cycle attaining it: nodes ``v0, v1, ..., v_{k-1}`` with edges ``v_i -> v_{i+1}``
-        and the closing edge ``v_{k-1} -> v0``.
-    nodes : frozenset
-        The nodes of the component.
-    potential : Mapping
-        Node -> Fraction ``x`` with ``w1(u, v) - ratio * w2(u, v) + x(v) - x(u) >= 0`` on
-        every edge of the component (the certificate; summing it around any cycle shows
-        that no cycle has a smaller ratio). Edges where it is 0 are the *tight* edges: a
-        cycle has ratio `ratio` exactly when all its edges are tight. Empty unless asked
-        for (``potentials=True``).
-    """
+    """The minimum cycle ratio of one strongly connected component, with its proof."""
 
     ratio: Fraction
+    """``min sum w1 / sum w2`` over the cycles of the component."""
     cycle: tuple[Hashable, ...]
+    """A cycle attaining it: nodes ``v0, v1, ..., v_{k-1}`` with edges ``v_i -> v_{i+1}``
+    and the closing edge ``v_{k-1} -> v0``."""
     nodes: frozenset[Hashable]
+    """The nodes of the component."""
     potential: Mapping[Hashable, Fraction] = field(default_factory=dict, repr=False)
+    """Node -> Fraction ``x`` with ``w1(u, v) - ratio * w2(u, v) + x(v) - x(u) >= 0`` on
+    every edge of the component (the certificate; summing it around any cycle shows that no
+    cycle has a smaller ratio). Edges where it is 0 are the *tight* edges: a cycle has ratio
+    `ratio` exactly when all its edges are tight. Empty unless asked for
+    (``potentials=True``)."""
 
 
 def _as_fraction(value: Any, name: str, u: Any, v: Any) -> Fraction | int:

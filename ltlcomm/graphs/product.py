@@ -50,26 +50,19 @@ ProductState = tuple[Hashable, int]
 
 @dataclass(frozen=True)
 class Product:
-    """The reachable part of T x B.
-
-    Attributes
-    ----------
-    graph : networkx.DiGraph
-        Nodes ``(s, q)`` (T state, automaton state) with attributes ``state``, ``q`` and
-        ``accepting``; edges with the T edge's ``w1``, ``w2`` (the payload stays in T).
-    initial : frozenset
-        The initial product states.
-    accepting : frozenset
-        The reachable accepting product states.
-    ts : TransitionSystem
-    automaton : BuchiAutomaton
-    """
+    """The reachable part of T x B."""
 
     graph: nx.DiGraph
+    """Nodes ``(s, q)`` (T state, automaton state) with attributes ``state``, ``q`` and
+    ``accepting``; edges with the T edge's ``w1``, ``w2`` (the payload stays in T)."""
     initial: frozenset[ProductState]
+    """The initial product states."""
     accepting: frozenset[ProductState]
+    """The reachable accepting product states."""
     ts: TransitionSystem
+    """The transition system T."""
     automaton: Any
+    """The Büchi automaton B."""
 
     def trace(self, states: tuple[ProductState, ...]) -> tuple[frozenset[str], ...]:
         """The labels ``g(s)`` of a sequence of product states."""

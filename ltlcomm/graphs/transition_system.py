@@ -83,12 +83,6 @@ class TransitionSystem:
         The paper's T has no self-loops (a region is never "reached from itself"); set True
         for general transition systems.
 
-    Attributes
-    ----------
-    graph : networkx.DiGraph
-        A frozen view of the system: node attribute ``"label"`` (frozenset of str), edge
-        attributes ``"w1"``, ``"w2"``, ``"payload"``.
-
     Raises
     ------
     TransitionSystemError

@@ -63,61 +63,47 @@ class PlanEdge:
 
 @dataclass(frozen=True)
 class Plan:
-    """An accepting run ``prefix . cycle^omega`` of T and its communication rate.
-
-    Attributes
-    ----------
-    prefix : tuple
-        T states ``s_0 .. s_{n1-1}`` (``s_0`` is ``ts.initial``); empty only when the cycle
-        starts at ``ts.initial``.
-    cycle : tuple
-        T states ``s_{n1} .. s_{n1+n2-1}``, repeated forever; states may repeat (the best
-        cycle taken k times plus a detour, when the infimum is not attained).
-    prefix_edges : tuple of PlanEdge
-        ``prefix[0] -> ... -> prefix[-1] -> cycle[0]``.
-    cycle_edges : tuple of PlanEdge
-        ``cycle[0] -> cycle[1] -> ... -> cycle[-1] -> cycle[0]`` (closing edge included).
-    rate : Fraction
-        ``sum w1 / sum w2`` over *all* cycle edges (PAPER_NOTES point 2): the average
-        communication rate (51) of the closed loop.
-    infimum : Fraction
-        For objective "rate": the least rate over all accepting runs in the strongly
-        connected component of the product that holds the cycle (its minimum cycle
-        ratio), which is the least over all accepting runs. For objective "time": that
-        overall least rate.
-    attained : bool
-        Whether some accepting run has rate `infimum` (a cycle through an accepting state).
-    objective : "rate" or "time"
-    rho_bar : Fraction or None
-        The bound the plan was asked to meet (``rate < rho_bar``).
-    repetitions : int
-        Objective "rate": how many times the best cycle is repeated inside `cycle` (1 when
-        attained; the least k of PAPER_NOTES point 4 otherwise, possibly 0 when the detour
-        alone is below rho_bar). Objective "time": 0 (not applicable).
-    product_prefix, product_cycle : tuple
-        Objective "rate": the same run as a lasso of T x B, ``(state, automaton state)``
-        pairs. Empty for objective "time", whose lasso is one of T (the product may need
-        several passes of the cycle before it repeats).
-    prefix_labels, cycle_labels : tuple of frozenset
-        The trace ``g(s)`` of prefix and cycle (the word the formula is checked on).
-    formula : str or None
-    """
+    """An accepting run ``prefix . cycle^omega`` of T and its communication rate."""
 
     prefix: tuple[Hashable, ...]
+    """T states ``s_0 .. s_{n1-1}`` (``s_0`` is ``ts.initial``); empty only when the cycle
+    starts at ``ts.initial``."""
     cycle: tuple[Hashable, ...]
+    """T states ``s_{n1} .. s_{n1+n2-1}``, repeated forever; states may repeat (the best
+    cycle taken k times plus a detour, when the infimum is not attained)."""
     prefix_edges: tuple[PlanEdge, ...]
+    """``prefix[0] -> ... -> prefix[-1] -> cycle[0]``."""
     cycle_edges: tuple[PlanEdge, ...]
+    """``cycle[0] -> cycle[1] -> ... -> cycle[-1] -> cycle[0]`` (closing edge included)."""
     rate: Fraction
+    """``sum w1 / sum w2`` over *all* cycle edges (PAPER_NOTES point 2): the average
+    communication rate (51) of the closed loop."""
     infimum: Fraction
+    """For objective "rate": the least rate over all accepting runs in the strongly
+    connected component of the product that holds the cycle (its minimum cycle ratio), which
+    is the least over all accepting runs. For objective "time": that overall least rate."""
     attained: bool
+    """Whether some accepting run has rate `infimum` (a cycle through an accepting state)."""
     objective: Literal["rate", "time"] = "rate"
+    """Which objective produced the plan: ``"rate"`` (35) or ``"time"`` (37)."""
     rho_bar: Fraction | None = None
+    """The bound the plan was asked to meet (``rate < rho_bar``)."""
     repetitions: int = 1
+    """Objective "rate": how many times the best cycle is repeated inside `cycle` (1 when
+    attained; the least k of PAPER_NOTES point 4 otherwise, possibly 0 when the detour alone
+    is below rho_bar). Objective "time": 0 (not applicable)."""
     product_prefix: tuple[tuple[Hashable, int], ...] = ()
+    """Objective "rate": the prefix as states ``(state, automaton state)`` of T x B. Empty
+    for objective "time", whose lasso is one of T (the product may need several passes of
+    the cycle before it repeats)."""
     product_cycle: tuple[tuple[Hashable, int], ...] = ()
+    """Objective "rate": the cycle as states of T x B (empty for objective "time")."""
     prefix_labels: tuple[frozenset[str], ...] = ()
+    """The trace ``g(s)`` of the prefix: the word's prefix the formula is checked on."""
     cycle_labels: tuple[frozenset[str], ...] = ()
+    """The trace ``g(s)`` of the cycle: the word's repeated part."""
     formula: str | None = None
+    """The formula's text (None for an automaton given without one)."""
 
     @property
     def prefix_steps(self) -> int:
@@ -194,29 +180,22 @@ class Plan:
 
 @dataclass(frozen=True)
 class NoPlan:
-    """Why synthesis found no plan.
-
-    Attributes
-    ----------
-    kind : "no-accepting-run" or "rate-too-high"
-        No run of T satisfies the formula at all; or some do, but the least achievable rate
-        is not below `rho_bar` (Theorem 1 needs ``rate < rho_bar``).
-    reason : str
-        What is wrong and what to do about it, in words.
-    best_rate : Fraction or None
-        For "rate-too-high": the least achievable rate (the infimum over accepting runs).
-    attained : bool or None
-        For "rate-too-high": whether `best_rate` is attained by some run.
-    rho_bar : Fraction or None
-    formula : str or None
-    """
+    """Why synthesis found no plan."""
 
     kind: Literal["no-accepting-run", "rate-too-high"]
+    """``"no-accepting-run"``: no run of T satisfies the formula at all;
+    ``"rate-too-high"``: some do, but the least achievable rate is not below `rho_bar`
+    (Theorem 1 needs ``rate < rho_bar``)."""
     reason: str
+    """What is wrong and what to do about it, in words."""
     best_rate: Fraction | None = None
+    """For "rate-too-high": the least achievable rate (the infimum over accepting runs)."""
     attained: bool | None = None
+    """For "rate-too-high": whether `best_rate` is attained by some run."""
     rho_bar: Fraction | None = None
+    """The bound that was asked for (None if none)."""
     formula: str | None = None
+    """The formula's text (None for an automaton given without one)."""
 
     def __bool__(self) -> bool:
         return False

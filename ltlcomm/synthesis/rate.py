@@ -47,35 +47,24 @@ Node = Any
 
 @dataclass(frozen=True)
 class ComponentSuffix:
-    """The rate answer for one accepting component of the product.
-
-    Attributes
-    ----------
-    nodes : frozenset
-        The component.
-    infimum : Fraction
-        Its minimum cycle ratio: the infimum of suffix rates there.
-    attained : bool
-        Whether a cycle through an accepting state has rate `infimum`.
-    best_cycle : tuple
-        A cycle of ratio `infimum` (through an accepting state when attained).
-    suffix : tuple or None
-        A closed walk through an accepting state (product nodes): the optimal cycle when
-        attained; otherwise ``best_cycle`` k times plus the detour, or None when rho_bar
-        was given and ``infimum >= rho_bar``.
-    rate : Fraction or None
-        The rate of `suffix`.
-    repetitions : int
-        k (1 when attained).
-    """
+    """The rate answer for one accepting component of the product."""
 
     nodes: frozenset[Node]
+    """The component."""
     infimum: Fraction
+    """Its minimum cycle ratio: the infimum of suffix rates there."""
     attained: bool
+    """Whether a cycle through an accepting state has rate `infimum`."""
     best_cycle: tuple[Node, ...]
+    """A cycle of ratio `infimum` (through an accepting state when attained)."""
     suffix: tuple[Node, ...] | None
+    """A closed walk through an accepting state (product nodes): the optimal cycle when
+    attained; otherwise ``best_cycle`` k times plus the detour, or None when rho_bar was
+    given and ``infimum >= rho_bar``."""
     rate: Fraction | None
+    """The rate of `suffix`."""
     repetitions: int
+    """k (1 when attained)."""
 
 
 def least_repetitions(a_z: int, b_z: int, a_d: int, b_d: int, rho_bar: Fraction) -> int:
