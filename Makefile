@@ -34,8 +34,12 @@ $(STAMP): pyproject.toml | system-packages
 
 setup: system-packages $(STAMP)
 
+# The paper's Section 6 end to end (about a minute on 2 cores): T, plan, 20 closed-loop runs,
+# the figures and a report under out/paper/.
 demo: setup
-	$(BIN)/ltlcomm translate "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))" --format text
+	$(BIN)/ltlcomm run examples/paper.toml --out out/paper --jobs $(JOBS)
+	@echo "figures: $$(ls out/paper/*.png | tr '\n' ' ')"
+	@echo "report:  out/paper/report.md"
 
 lint: setup
 	$(BIN)/ruff check .
