@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import contextlib
+import functools
 import time
 
 import numpy as np
@@ -362,3 +363,37 @@ def test_error_in_a_long_line_shows_a_window():
 def test_non_string_input_is_a_type_error():
     with pytest.raises(TypeError, match="as a str"):
         parse(Atom("a"))  # type: ignore[arg-type]
+
+
+@functools.cache
+def _lark_basic_lexer_parser():
+    from lark import Lark
+
+    from ltlcomm.logic import parser as module
+
+    return Lark(
+        module.load_grammar("ltl.lark"),
+        parser="lalr",
+        lexer="basic",
+        lexer_callbacks={"IDENT": module._retype_word},
+        transformer=module._Builder(),
+        maybe_placeholders=False,
+    )
+
+
+@given(formulas, st.integers(0, 3))
+def test_grammar_lexer_matches_larks_basic_lexer(f, spacing):
+    # the faster lexer must give the same trees as Lark's own, and the same error places
+    reference = _lark_basic_lexer_parser()
+    text = str(f)
+    if '"' not in text:  # (spaces inside quoted atoms are not layout)
+        text = text.replace(" ", [" ", "\n", " /* c */ ", "\t\n "][spacing])
+    assert parse(text) == reference.parse(text) == f
+    bad = text + "\n  $"
+    with pytest.raises(LtlSyntaxError) as ours:
+        parse(bad)
+    from lark.exceptions import UnexpectedCharacters
+
+    with pytest.raises(UnexpectedCharacters) as theirs:
+        reference.parse(bad)
+    assert (ours.value.line, ours.value.column) == (theirs.value.line, theirs.value.column)
