@@ -250,3 +250,18 @@ def test_holds_agrees_with_spot_automata(spot_module, case):
     )
     word = spot.parse_word(text).as_automaton()
     assert spot.translate(str(f)).intersects(word) == holds(f, prefix, cycle)
+
+
+def test_cost_is_linear_in_the_word_length():
+    # 40,000 positions: the fixpoint sweeps take well under a second; a quadratic
+    # evaluation (like the definitional one) would need about 10^9 steps
+    import time
+
+    f = parse("G (a -> F b) & (a U (b R (a W !b))) & F G !c & G F a")
+    n = 20_000
+    prefix = [{"a"} if i % 3 else {"b"} for i in range(n)]
+    cycle = [{"a"}, {"b"}] * (n // 2)
+    start = time.perf_counter()
+    result = holds(f, prefix, cycle)
+    assert time.perf_counter() - start < 20.0
+    assert result == holds(f, prefix, cycle[:2])  # the same word with a shorter cycle
