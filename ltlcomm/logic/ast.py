@@ -223,6 +223,10 @@ class Atom(Formula):
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
             raise ValueError(f"an atom name must be a non-empty string, got {self.name!r}")
+        if not self.name.isprintable():
+            raise ValueError(
+                f"an atom name cannot contain line breaks or control characters: {self.name!r}"
+            )
         self._finish(())
         _slot(self, "_atoms", frozenset((self.name,)))
 

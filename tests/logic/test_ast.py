@@ -62,6 +62,9 @@ def test_bad_construction():
         Not("a")  # type: ignore[arg-type]
     with pytest.raises(ValueError, match="non-empty string"):
         Atom("")
+    with pytest.raises(ValueError, match="line breaks"):
+        Atom("two\nlines")
+    assert str(Atom("région 1")) == '"région 1"'
     with pytest.raises(TypeError, match="bool"):
         Constant(1)  # type: ignore[arg-type]
 
