@@ -264,6 +264,37 @@ class HPolytope(LazySet):
         assert res.x is not None
         return res.x
 
+    def _cheap_support_vector(self, d: np.ndarray) -> np.ndarray | None:
+        box = self._box_bounds(False)
+        if box is not None:
+            lo, hi = box
+            return np.where(d > 0, hi, np.where(d < 0, lo, (lo + hi) / 2))
+        if "gens" in self._cache or (self._use_vertices() and self.is_bounded()):
+            pts, rays, lines = self._gens_mode(False)
+            if pts.shape[0] == 0 or rays.shape[0] or lines.shape[0]:
+                return None
+            return pts[int(np.argmax(pts @ d))]
+        return None
+
+    def _witness(self, exact: bool) -> np.ndarray | None:
+        box = self._box_bounds(exact)
+        if box is not None:
+            return (box[0] + box[1]) / 2
+        if exact:
+            if "gens" in self._cache and self._cache["gens"][0].shape[0]:
+                return (
+                    fraction_array(self._cache["gens"][0][0])
+                    if not self.exact
+                    else (self._cache["gens"][0][0])
+                )
+            return None
+        if "witness" not in self._cache:
+            try:
+                self._cache["witness"] = self.chebyshev_center()[0]
+            except GeometryError:
+                self._cache["witness"] = None
+        return self._cache["witness"]
+
     def _lifted(self, exact: bool) -> Lifted:
         A, b, Aeq, beq = self._data(exact)
         n = self.dim

@@ -211,6 +211,26 @@ class ReachSet(LazySet):
             x = x + M @ _conv(np.asarray(y), self.exact)
         return x
 
+    def _cheap_support_vector(self, d: np.ndarray) -> np.ndarray | None:
+        c, terms, G = self._parts(False)
+        x = c + G @ np.sign(G.T @ d) if G.shape[1] else c.copy()
+        for M, P in terms:
+            y = P._cheap_support_vector(M.T @ d)
+            if y is None:
+                return None
+            x = x + M @ y
+        return x
+
+    def _witness(self, exact: bool) -> np.ndarray | None:
+        c, terms, _ = self._parts(exact)
+        x = c
+        for M, P in terms:
+            w = P._witness(exact)
+            if w is None:
+                return None
+            x = x + M @ _conv(np.asarray(w), exact)
+        return x
+
     def _lifted(self, exact: bool) -> Lifted:
         key = f"lifted-{exact}"
         if key in self._cache:

@@ -262,6 +262,24 @@ class LazySet(ABC):
                     return True
                 if not mode and (float(gap) >= -tol if interior else float(gap) > tol):
                     return True
+        # a cheap witness: a known point of the set inside H (its interior) decides too
+        w = self._witness(mode)
+        if w is not None and w.shape == (self.dim,):
+            slack = b - A @ w
+            eq_ok = Aeq.shape[0] == 0 or (
+                bool(np.all(Aeq @ w == beq)) if mode else bool(np.all(np.abs(Aeq @ w - beq) <= tol))
+            )
+            if mode:
+                inside = bool(np.all(slack > 0)) if interior else bool(np.all(slack >= 0))
+            else:
+                sf = np.asarray(slack, dtype=float)
+                inside = bool(np.all(sf > tol)) if interior else bool(np.all(sf >= -tol))
+            if inside and eq_ok:
+                return False
+        if not mode and H.is_bounded():
+            verdict = _gilbert_separation(self, H)
+            if verdict:
+                return True
         L = self._lifted(mode)
         k = L.T.shape[1]
         # variables (z, tau)
@@ -300,6 +318,16 @@ class LazySet(ABC):
             return bool(tau <= 0) if interior else bool(tau < 0)
         return float(tau) <= tol if interior else float(tau) < -tol
 
+    def _cheap_support_vector(self, d: np.ndarray) -> np.ndarray | None:
+        """A float maximizer of ``d . x`` when one is cheap (closed form or vertices), else
+        None. Used by the separation search of :meth:`disjoint_from`."""
+        return None
+
+    def _witness(self, exact: bool) -> np.ndarray | None:
+        """A point of the set that is cheap to get (or None): used to answer "not
+        disjoint" without an LP. Must be exact in exact mode."""
+        return None
+
     def to_h(self) -> HPolytope:
         """The set as an H-polytope (through its vertices; bounded sets only)."""
         return self.to_v().to_h()
@@ -320,3 +348,44 @@ class LazySet(ABC):
         from ltlcomm.geometry.plotting import plot_set
 
         return plot_set(self, ax=ax, dims=dims, **style)
+
+
+def _gilbert_separation(S: LazySet, H: LazySet, iterations: int = 60) -> bool:
+    """Float search for a hyperplane strictly separating ``S`` and ``H`` (Gilbert's
+    algorithm on the Minkowski difference ``S - H``, support vectors only).
+
+    Returns True only with a certificate: a direction ``d`` with
+    ``h_S(d) < -h_H(-d)``, the support values recomputed by :meth:`support_many`; False
+    means "not decided" (the caller then solves the LP). Needs cheap support vectors of
+    both sets; otherwise returns False at once.
+    """
+    wS = S._witness(False)
+    wH = H._witness(False)
+    if wS is None or wH is None:
+        return False
+    z = np.asarray(wS, dtype=float) - np.asarray(wH, dtype=float)
+    for _ in range(iterations):
+        nz = float(z @ z)
+        if nz <= 1e-24:
+            return False  # the difference reaches 0: they probably meet
+        d = -z
+        a = S._cheap_support_vector(d)
+        b = H._cheap_support_vector(-d)
+        if a is None or b is None:
+            return False
+        s = a - b  # support vector of S - H in direction d
+        if float(d @ s) < -1e-9 * np.sqrt(nz):
+            # certificate, recomputed from the support functions
+            hs = float(S._support_many(d.reshape(1, -1), False)[0])
+            hh = float(H._support_many(-d.reshape(1, -1), False)[0])
+            if hs + hh < 0:
+                return True
+        step = s - z
+        den = float(step @ step)
+        if den <= 1e-24:
+            return False
+        gamma = min(1.0, max(0.0, float(-(z @ step)) / den))
+        if gamma == 0.0:
+            return False  # no progress: z is (numerically) the closest point
+        z = z + gamma * step
+    return False

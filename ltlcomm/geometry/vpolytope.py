@@ -94,6 +94,18 @@ class VPolytope(LazySet):
         P = self.vertices()
         return P[int(np.argmax(P @ dv))].copy()
 
+    def _cheap_support_vector(self, d: np.ndarray) -> np.ndarray | None:
+        if self.is_empty():
+            return None
+        P = self._points(False)
+        return P[int(np.argmax(P @ d))]
+
+    def _witness(self, exact: bool) -> np.ndarray | None:
+        if self.is_empty():
+            return None
+        P = self._points(exact)
+        return P.sum(axis=0) / P.shape[0]
+
     def _lifted(self, exact: bool) -> Lifted:
         P = self._points(exact)
         k = P.shape[0]

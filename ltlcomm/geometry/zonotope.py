@@ -139,6 +139,13 @@ class Zonotope(LazySet):
         sign = np.array([1 if v > 0 else (-1 if v < 0 else 0) for v in s], dtype=int)
         return self._c + self._G @ sign
 
+    def _cheap_support_vector(self, d: np.ndarray) -> np.ndarray | None:
+        c, G = self._data(False)
+        return c + G @ np.sign(G.T @ d)
+
+    def _witness(self, exact: bool) -> np.ndarray | None:
+        return self._data(exact)[0]
+
     def _lifted(self, exact: bool) -> Lifted:
         c, G = self._data(exact)
         g = G.shape[1]
