@@ -191,6 +191,12 @@ class _Builder(Transformer):
             raise _Problem(
                 "empty quoted atom", c[0], 'A quoted atom needs a name between the quotes: "a b".'
             )
+        if not name.isprintable():
+            raise _Problem(
+                "control character in a quoted atom",
+                c[0],
+                "Atom names may contain spaces but no tabs or other control characters.",
+            )
         return Atom(name)
 
     def prefixed_atom(self, c: list[Any]) -> Formula:

@@ -294,6 +294,7 @@ BAD = [
     ("F[1..3] a", "bounded operators"),
     ('"unterminated', "never closed"),
     ('""', "empty quoted atom"),
+    ('"tab\there"', "control character in a quoted atom"),
     ("/* no end", "unterminated comment"),
     ("a & & b", "unexpected operator '&'"),
     ("a U U b", "'U' is an operator"),
@@ -397,3 +398,70 @@ def test_grammar_lexer_matches_larks_basic_lexer(f, spacing):
     with pytest.raises(UnexpectedCharacters) as theirs:
         reference.parse(bad)
     assert (ours.value.line, ours.value.column) == (theirs.value.line, theirs.value.column)
+
+
+@settings(max_examples=500)
+@given(
+    st.lists(
+        st.sampled_from(
+            [
+                "a",
+                "b",
+                "R1",
+                "GFa",
+                "X",
+                "F",
+                "G",
+                "U",
+                "R",
+                "W",
+                "M",
+                "V",
+                "xor",
+                "true",
+                "0",
+                "!",
+                "~",
+                "&",
+                "&&",
+                "|",
+                "->",
+                "<->",
+                "=>",
+                "<>",
+                "[]",
+                "(",
+                ")",
+                "()",
+                " ",
+                "\n",
+                '"',
+                '"q"',
+                "/*",
+                "*/",
+                "$",
+                "-",
+                "é",
+                "\t",
+                "^",
+                "1",
+                "{",
+                "}",
+                "[",
+                "]",
+                ";",
+            ]
+        ),
+        max_size=25,
+    )
+)
+def test_any_input_parses_or_raises_a_located_syntax_error(pieces):
+    text = "".join(pieces)
+    try:
+        f = parse(text)
+    except LtlSyntaxError as err:
+        assert err.line is not None and 1 <= err.line <= text.count("\n") + 1
+        assert err.column is not None and err.column >= 1
+        assert "^" in str(err)
+    else:
+        assert parse(str(f)) == f

@@ -87,3 +87,44 @@ def test_format_word_round_trips(seed, p, c):
 def test_format_word_needs_a_cycle():
     with pytest.raises(ValueError, match="at least one letter"):
         format_word([{"a"}], [])
+
+
+@given(
+    st.lists(
+        st.sampled_from(
+            [
+                "a",
+                "b",
+                "R1",
+                "cycle",
+                "{",
+                "}",
+                ";",
+                "!",
+                "&",
+                "true",
+                "1",
+                "0",
+                " ",
+                "\n",
+                '"q"',
+                '"',
+                "/*",
+                "*/",
+                "|",
+                "cycle{",
+                "~",
+                "&&",
+            ]
+        ),
+        max_size=16,
+    )
+)
+def test_any_word_parses_or_raises_a_located_error(pieces):
+    text = "".join(pieces)
+    try:
+        prefix, cycle = parse_word(text)
+    except WordSyntaxError as err:
+        assert err.line is not None and err.column is not None and "^" in str(err)
+    else:
+        assert cycle and parse_word(format_word(prefix, cycle)) == (prefix, cycle)
