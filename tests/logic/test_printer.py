@@ -125,6 +125,15 @@ def test_lbt_accepts_to_lbt(lbt_path, text):
     assert len(first) >= 2 and int(first[0]) >= 1  # "<states> <acceptance sets>" header
 
 
+def test_spin_rejects_what_it_cannot_read(spin_path):
+    # the check above can fail: spin has no W and no uppercase atoms
+    for text in ["a W b", "[]<>R1"]:
+        out = subprocess.run(
+            [spin_path, "-f", text], capture_output=True, text=True, timeout=60, check=False
+        )
+        assert out.returncode != 0 or "never" not in out.stdout
+
+
 def test_lbt_rejects_what_it_cannot_read(lbt_path):
     # the check above can fail: lbt complains about names it does not know
     out = subprocess.run(
