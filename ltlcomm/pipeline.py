@@ -327,6 +327,7 @@ def simulation_dict(
         "violations": sum(len(s.violations) for s in sims),
         "satisfied": sum(bool(s.satisfied) for s in sims),
         "mean_compute_time_s": None if timing is None else timing.mean_compute_time,
+        "median_compute_time_s": None if timing is None else timing.median_compute_time,
     }
 
 
@@ -560,7 +561,8 @@ def report_markdown(result: RunResult, figs: Mapping[str, Path] | None = None) -
             "",
             "| | paper | ltlcomm |",
             "|---|---|---|",
-            f"| time to compute one control input (46) [s] | 5.0e-4 | {t:.1e} |",
+            f"| time to compute one control input (46) [s] | 5.0e-4 | {t:.1e} (median "
+            f"{result.timing_run.median_compute_time:.1e}) |",
             f"| time steps of the transition {pair[0] if pair else 'R1'} -> "
             f"{pair[1] if pair else 'R3'} | 78 | {k13 if k13 is not None else '-'} |",
         ]

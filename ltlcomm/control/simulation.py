@@ -150,6 +150,14 @@ class SimulationResult:
         return float(np.mean(self.compute_times)) / self.batch_runs
 
     @property
+    def median_compute_time(self) -> float:
+        """Median seconds to compute one control input (46), per run (robust to the first,
+        cold evaluation and to a busy machine)."""
+        if not self.compute_times:
+            return float("nan")
+        return float(np.median(self.compute_times)) / self.batch_runs
+
+    @property
     def ok(self) -> bool:
         """No violation, and the formula (if given) holds on the lasso."""
         return not self.violations and self.satisfied is not False
@@ -175,6 +183,7 @@ class SimulationResult:
             "communications": len(self.comm_times),
             "violations": [{"k": v.k, "kind": v.kind, "detail": v.detail} for v in self.violations],
             "mean_compute_time_s": self.mean_compute_time,
+            "median_compute_time_s": self.median_compute_time,
             "disturbance": self.disturbance,
             "seed": self.seed,
         }
