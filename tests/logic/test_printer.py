@@ -60,7 +60,9 @@ def test_printing_is_linear_in_deep_formulas():
     for i in range(20_000):
         g = Until(g, Atom(f"b{i % 7}")) if i % 2 else Until(Atom("c"), g)
     assert parse(to_str(g)) == g
-    assert len(to_lbt(g.__class__(Atom("p0"), Atom("p1")))) == 7
+    assert len(to_lbt(g, rename=lbt_names(g)).split()) == g.size  # one token per node
+    spin = to_spin(g)
+    assert spin.count("(") == spin.count(")") == 20_000 + 20_001  # a pair per U and per atom
     assert to_spin(Not(Finally(Atom("a")))) == "(!(<> (a)))"
 
 
