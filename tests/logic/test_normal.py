@@ -191,3 +191,21 @@ def test_simplify_of_deep_formulas_does_not_recurse():
 def test_text_is_accepted():
     assert simplify("F F a") == parse("F a")
     assert nnf("!F a") == parse("G !a")
+
+
+@pytest.mark.spot
+@pytest.mark.parametrize("rule", RULES, ids=[r.name for r in RULES])
+def test_each_rule_is_valid_by_spot(spot_module, rule):
+    # LTL validity is closed under substitution, so with a and b as atoms this proves the
+    # rule sound for all subformulas
+    assert spot_module.are_equivalent(spot_module.formula(rule.lhs), spot_module.formula(rule.rhs))
+
+
+@pytest.mark.spot
+@settings(max_examples=100)
+@given(seeds, st.integers(1, 14))
+def test_nnf_and_simplify_are_equivalent_by_spot(spot_module, seed, size):
+    f = random_formula(np.random.default_rng(seed), size, ATOMS[:2], constant_probability=0.2)
+    original = spot_module.formula(str(f))
+    assert spot_module.are_equivalent(original, spot_module.formula(str(nnf(f))))
+    assert spot_module.are_equivalent(original, spot_module.formula(str(simplify(f))))
