@@ -68,7 +68,7 @@ jobs = 1
 
 def write_problem(tmp_path: Path, n_max: int = 200) -> Path:
     path = tmp_path / "problem.toml"
-    path.write_text(PROBLEM.format(n_max=n_max))
+    path.write_text(PROBLEM.replace("{n_max}", str(n_max)))
     return path
 
 
@@ -118,7 +118,7 @@ def test_no_transition_gives_exit_code_1(tmp_path, capsys):
 )
 def test_bad_problem_files_one_line_exit_2(tmp_path, capsys, edit, message):
     path = tmp_path / "bad.toml"
-    path.write_text(edit(PROBLEM.format(n_max=10)))
+    path.write_text(edit(PROBLEM.replace("{n_max}", "10")))
     assert main(["build", str(path), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err
     assert err.startswith("ltlcomm: error: ") and message in err
