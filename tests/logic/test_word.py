@@ -29,6 +29,7 @@ def fs(*names):
         ("  p1 ;\n p2 ;\n cycle { p3 ; p1 } ", ((fs("p1"), fs("p2")), (fs("p3"), fs("p1")))),
         ("a /* first */; cycle{b}", ((fs("a"),), (fs("b"),))),
         ("cyclist; cycle{trueish}", ((fs("cyclist"),), (fs("trueish"),))),
+        ("cycle.x; true_1; cycle{1}", ((fs("cycle.x"), fs("true_1")), (E,))),
     ],
 )
 def test_parse_word_by_hand(text, expected):
