@@ -95,40 +95,29 @@ class CycleOption:
 
 @dataclass(frozen=True, eq=False)
 class RunResult:
-    """Everything :func:`run` computed.
-
-    Attributes
-    ----------
-    problem
-        The validated :class:`~ltlcomm.problem.Problem`.
-    ts, build
-        T and the :class:`~ltlcomm.abstraction.BuildReport` of its construction.
-    plan
-        A :class:`~ltlcomm.synthesis.Plan` or a :class:`~ltlcomm.synthesis.NoPlan`.
-    simulations
-        The closed-loop runs of the problem's ``[simulation]`` section (empty without a
-        plan).
-    timing_run
-        One extra single run (same seed) whose per-input compute time is Table 1's.
-    options
-        Satisfying simple cycles of T with their rates (Fig. 5), when T is small enough.
-    seconds
-        Wall time per stage: ``build``, ``synthesis``, ``simulation``, ``figures``.
-    out_dir, files
-        Where the outputs went and which files were written (None / empty without
-        ``out_dir``).
-    """
+    """Everything :func:`run` computed."""
 
     problem: Any
+    """The validated :class:`~ltlcomm.problem.Problem`."""
     ts: Any
+    """The transition system T."""
     build: Any
+    """The :class:`~ltlcomm.abstraction.BuildReport` of T's construction."""
     plan: Any
+    """A :class:`~ltlcomm.synthesis.Plan` or a :class:`~ltlcomm.synthesis.NoPlan`."""
     simulations: tuple[SimulationResult, ...]
+    """The closed-loop runs of the problem's ``[simulation]`` section (empty without a
+    plan)."""
     timing_run: SimulationResult | None
+    """One extra single run (same seed) whose per-input compute time is Table 1's."""
     options: tuple[CycleOption, ...]
+    """Satisfying simple cycles of T with their rates (Fig. 5), when T is small enough."""
     seconds: Mapping[str, float]
+    """Wall time per stage: ``build``, ``synthesis``, ``simulation``, ``figures``."""
     out_dir: Path | None = None
+    """Where the outputs went (None: nothing written)."""
     files: tuple[Path, ...] = field(default=())
+    """The files written."""
 
     @property
     def has_plan(self) -> bool:

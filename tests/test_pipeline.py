@@ -91,3 +91,19 @@ def test_report_has_table_1(result):
     text = (result.out_dir / "report.md").read_text()
     assert "## Table 1" in text and "5.0e-4" in text
     assert str(result.plan.rate) in text
+
+
+def test_readme_example_runs():
+    """The Python example of README.md runs as printed (from the repository root)."""
+    import os
+    import re
+
+    text = (ROOT / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", text, flags=re.S)
+    assert len(blocks) == 1 and len(blocks[0].splitlines()) <= 16
+    cwd = os.getcwd()
+    try:
+        os.chdir(ROOT)
+        exec(compile(blocks[0], "README.md", "exec"), {})
+    finally:
+        os.chdir(cwd)

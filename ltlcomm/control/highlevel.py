@@ -52,26 +52,19 @@ _T = TypeVar("_T")
 
 @dataclass(frozen=True, eq=False)
 class Segment:
-    """One edge of T as the low-level controller executes it.
-
-    Attributes
-    ----------
-    source, target
-        The regions (states of T) the edge joins.
-    states
-        ``(k_M + 1, n)`` nominal states ``x̂_0 .. x̂_{k_M}`` of (22).
-    inputs
-        ``(k_M, m)`` nominal inputs ``û_0 .. û_{k_M - 1}`` (held between communications).
-    comm_times
-        ``k_0 = 0 < k_1 < ... < k_M``: the plant communicates at ``k_0 .. k_{M-1}``;
-        ``k_M`` is the arrival, where the next edge's ``k_0`` takes over.
-    """
+    """One edge of T as the low-level controller executes it."""
 
     source: str
+    """The region (state of T) the edge leaves."""
     target: str
+    """The region the edge enters."""
     states: NDArray[np.float64]
+    """``(k_M + 1, n)`` nominal states ``x̂_0 .. x̂_{k_M}`` of (22)."""
     inputs: NDArray[np.float64]
+    """``(k_M, m)`` nominal inputs ``û_0 .. û_{k_M - 1}`` (held between communications)."""
     comm_times: tuple[int, ...]
+    """``k_0 = 0 < k_1 < ... < k_M``: the plant communicates at ``k_0 .. k_{M-1}``;
+    ``k_M`` is the arrival, where the next edge's ``k_0`` takes over."""
 
     def __post_init__(self) -> None:
         states = np.atleast_2d(np.asarray(self.states, dtype=float))

@@ -74,61 +74,56 @@ class Violation:
 
 @dataclass(frozen=True, eq=False)
 class SimulationResult:
-    """One closed-loop run of a plan (see the module docstring).
-
-    Attributes
-    ----------
-    states, inputs, disturbances
-        ``(K + 1, n)``, ``(K, m)``, ``(K, n)`` with ``K = prefix_steps + periods *
-        cycle_steps``.
-    nominal_states
-        ``(K + 1, n)``: ``x̂*_k`` that (46) used (at a junction, the next trajectory's
-        ``x̂_0``; the last row is the final trajectory's end point).
-    comm_times
-        The time steps ``k*_m`` at which the plant communicated.
-    segment_starts, segment_edges
-        Where each executed edge of T starts, and which edge it is.
-    trace
-        Definition 2 over the whole finite run.
-    lasso
-        ``(prefix, cycle)`` of region names that the periodic run defines, or None when
-        the suffix periods do not all show the same trace (then ``satisfied`` is False).
-    satisfied
-        Whether the lasso satisfies the formula (None when no formula was given).
-    follows_plan
-        Whether the lasso is the plan's own word (prefix regions, cycle regions).
-    measured_rate
-        Communications over the whole suffix periods divided by their time steps (None
-        for ``periods = 0``).
-    violations
-        Every broken condition found; empty for a run that keeps Theorem 1's promises.
-    compute_times
-        Seconds spent evaluating (46) at each communication (for a batch of ``runs``,
-        one evaluation serves all runs: see :attr:`mean_compute_time`).
-    """
+    """One closed-loop run of a plan (see the module docstring)."""
 
     states: NDArray[np.float64]
+    """``(K + 1, n)`` states, ``K = prefix_steps + periods * cycle_steps``."""
     inputs: NDArray[np.float64]
+    """``(K, m)`` inputs actually applied (held between communications)."""
     disturbances: NDArray[np.float64]
+    """``(K, n)`` disturbances ``w_k``."""
     nominal_states: NDArray[np.float64]
+    """``(K + 1, n)``: ``x̂*_k`` that (46) used (at a junction, the next trajectory's
+    ``x̂_0``; the last row is the final trajectory's end point)."""
     comm_times: tuple[int, ...]
+    """The time steps ``k*_m`` at which the plant communicated."""
     segment_starts: tuple[int, ...]
+    """Where each executed edge of T starts."""
     segment_edges: tuple[tuple[str, str], ...]
+    """Which edge of T each executed segment is."""
     prefix_steps: int
+    """``K_pref``."""
     cycle_steps: int
+    """``K_suf`` (0 for a single transition)."""
     cycle_communications: int
+    """``M_suf``."""
     periods: int
+    """Suffix periods simulated."""
     trace: tuple[str, ...]
+    """Definition 2 over the whole finite run."""
     lasso: tuple[tuple[str, ...], tuple[str, ...]] | None
+    """``(prefix, cycle)`` of region names that the periodic run defines, or None when the
+    suffix periods do not all show the same trace (then ``satisfied`` is False)."""
     satisfied: bool | None
+    """Whether the lasso satisfies the formula (None when no formula was given)."""
     follows_plan: bool
+    """Whether the lasso is the plan's own word (prefix regions, cycle regions)."""
     measured_rate: Fraction | None
+    """Communications over the whole suffix periods divided by their time steps (None for
+    ``periods = 0``)."""
     violations: tuple[Violation, ...]
+    """Every broken condition found; empty for a run that keeps Theorem 1's promises."""
     compute_times: tuple[float, ...]
+    """Seconds spent evaluating (46) at each communication (for a batch of runs one
+    evaluation serves all runs: see :attr:`mean_compute_time`)."""
     disturbance: str
+    """The disturbance model's name."""
     seed: int | None
+    """The seed of the disturbance draws (None when a Generator was passed)."""
     batch_runs: int = 1
+    """How many runs were simulated together."""
     labels: tuple[str | None, ...] = field(default=(), repr=False)
+    """``h_X(x_k)`` of every state (a region name or None)."""
 
     @property
     def steps(self) -> int:
