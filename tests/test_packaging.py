@@ -48,6 +48,8 @@ print(json.dumps({
     "formula": str(f),
     "holds": holds(f, prefix, cycle),
     "path": sys.path,
+    "finders": [repr(f) for f in sys.meta_path],
+    "editable_loaded": sorted(m for m in sys.modules if "editable" in m.lower()),
 }))
 """
 
@@ -154,6 +156,9 @@ def _check_installed(python: Path, venv: Path, cwd: Path) -> None:
     assert report["formula"] == "G F p1 & p2 U p3"
     assert report["holds"] is True
     assert not any(Path(p).resolve() == ROOT for p in report["path"] if p)
+    # the editable install's hook (a .pth in the development site-packages) did not run
+    assert report["editable_loaded"] == []
+    assert not any("editable" in f.lower() for f in report["finders"]), report["finders"]
     script = venv / "bin" / "ltlcomm"
     cli = subprocess.run(
         [str(script), "check", "F p1", "cycle{p1}"],
