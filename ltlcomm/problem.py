@@ -172,13 +172,15 @@ _RRT_KEYS: dict[str, str] = {
     "N_max": "int",
     "epsilon": "float",
     "sampling": "str",
-    "sample_radius": "float",
+    "sample_radius": "radius",
     "goal_bias": "fraction",
     "max_sample_tries": "int",
     "stop_when_found": "bool",
+    "sets": "sets",
     "lp_tol": "fraction",
 }
 _SAMPLING = ("uniform", "near")
+_SETS = ("lazy", "explicit")
 _DISTURBANCES = ("uniform", "vertex", "zero")
 _OBJECTIVES = ("rate", "time")
 _GAIN_METHODS = ("matrix", "dlqr", "held_dlqr")
@@ -801,6 +803,20 @@ def _build(data: Mapping[str, Any], source: str | None) -> Problem:
             if value >= 1:
                 raise _err(path, f"expected a number in [0, 1), got {value:g}")
             rrt_options[key] = value
+        elif kind == "radius":
+            value = rrt_t[key]
+            if isinstance(value, list):
+                rrt_options[key] = [
+                    _number(v, _join(path, i), positive=True) for i, v in enumerate(value)
+                ]
+                if len(value) != n:
+                    raise _err(
+                        path, f"expected one radius per state coordinate ({n}), got {len(value)}"
+                    )
+            else:
+                rrt_options[key] = _number(value, path, positive=True)
+        elif kind == "sets":
+            rrt_options[key] = _string(rrt_t[key], path, choices=_SETS)
         elif kind == "bool":
             if not isinstance(rrt_t[key], bool):
                 raise _err(path, f"expected true or false, got {_describe(rrt_t[key])}")
@@ -1296,7 +1312,17 @@ def problem_schema() -> dict[str, Any]:
                     "N_max": pos_int,
                     "epsilon": {"type": "number", "exclusiveMinimum": 0},
                     "sampling": {"enum": list(_SAMPLING)},
-                    "sample_radius": {"type": "number", "exclusiveMinimum": 0},
+                    "sample_radius": {
+                        "oneOf": [
+                            {"type": "number", "exclusiveMinimum": 0},
+                            {
+                                "type": "array",
+                                "items": {"type": "number", "exclusiveMinimum": 0},
+                                "minItems": 1,
+                            },
+                        ]
+                    },
+                    "sets": {"enum": list(_SETS)},
                     "goal_bias": {"type": "number", "minimum": 0, "exclusiveMaximum": 1},
                     "max_sample_tries": pos_int,
                     "stop_when_found": {"type": "boolean"},

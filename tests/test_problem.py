@@ -107,6 +107,11 @@ def test_defaults_of_optional_sections():
     assert p.simulation == problem_module.SimulationSpec()
     assert p.initial_set("a") is p.workspace.regions["a"]
     assert p.system.dt is None and p.seed == 3
+    d = small()
+    d["rrt"] |= {"sample_radius": [1, 0.5], "sets": "explicit"}
+    p = check(d)
+    assert p.rrt.sample_radius == (1.0, 0.5) and p.rrt.sets == "explicit"
+    assert VALIDATOR.is_valid(d)
 
 
 def test_gain_by_dlqr_matches_dynamics_layer():
@@ -204,6 +209,9 @@ ERRORS = [
     (("rrt", "sampling"), "gauss", 'rrt.sampling: expected one of "uniform", "near"'),
     (("rrt", "goal_bias"), 1.0, "rrt.goal_bias: expected a number in [0, 1)"),
     (("rrt", "stop_when_found"), 1, "rrt.stop_when_found: expected true or false"),
+    (("rrt", "sets"), "vertex", 'rrt.sets: expected one of "lazy", "explicit"'),
+    (("rrt", "sample_radius"), [1.0, 2.0, 3.0], "rrt.sample_radius: expected one radius per"),
+    (("rrt", "sample_radius"), [1.0, -2.0], "rrt.sample_radius[1]: expected a positive"),
     (("executor",), {"jobs": 0}, "executor.jobs: expected an integer >= 1"),
     (("specification",), {"formula": "F d"}, "specification.formula: proposition(s) d name no"),
     (("specification",), {"formula": "F (a"}, "specification.formula: "),
