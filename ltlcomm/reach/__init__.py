@@ -7,17 +7,21 @@ uncertain sets. :func:`certify` re-checks conditions (C.1)-(C.3) from the trajec
 alone.
 """
 
+from ltlcomm.reach.certificate import CertificationReport, Check, certify
 from ltlcomm.reach.params import RRTParams
 from ltlcomm.reach.rrt import RRTStats, RRTTree, TransitionResult, find_transition
 from ltlcomm.reach.trajectory import Trajectory
 from ltlcomm.reach.uset import UncertainSet
 
 __all__ = [
+    "CertificationReport",
+    "Check",
     "RRTParams",
     "RRTStats",
     "RRTTree",
     "Trajectory",
     "TransitionResult",
     "UncertainSet",
+    "certify",
     "find_transition",
 ]

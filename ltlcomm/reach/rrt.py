@@ -145,6 +145,7 @@ class TransitionResult:
     tree: RRTTree
     params: RRTParams
     reason: str = ""
+    certificate: Any = None  # the CertificationReport of the trajectory (recheck=True)
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready summary (the trajectory as :meth:`Trajectory.to_dict`)."""
@@ -382,6 +383,8 @@ def find_transition(
     seed: int | np.random.Generator | None = 0,
     initial_set: Any = None,
     target_set: Any = None,
+    *,
+    recheck: bool = True,
 ) -> TransitionResult:
     """Run Algorithm 1 for the ordered pair ``(source, target)``.
 
@@ -476,7 +479,12 @@ def find_transition(
     Lmax = params.L_max
     Apow, Gam, Phi = _uset.closed_loop_maps(A, B, K_, Lmax)
     Gpinv = np.stack([np.linalg.pinv(Gam[l]) for l in range(1, Lmax + 1)])  # (Lmax, m, n)
-    D = _uset.disturbance_sums(A, system.W, Lmax)
+    explicit = params.sets == "explicit"
+    if explicit:
+        D = _uset.explicit_disturbance_sums(A, system.W, Lmax)
+        X0 = _uset.explicit(X0)
+    else:
+        D = _uset.disturbance_sums(A, system.W, Lmax)
     dirs = checker.dirs
     # hD[l] = supports of D_l; DPhi[l] = rows (Phi_l^T d)^T for every fixed direction d
     hD = np.stack([Dl.support_many(dirs) for Dl in D])
@@ -513,7 +521,9 @@ def find_transition(
             goal[:size].copy(),
         )
 
-    def result(found: bool, traj: Trajectory | None, reason: str, iters: int) -> TransitionResult:
+    def result(
+        found: bool, traj: Trajectory | None, reason: str, iters: int, certificate: Any = None
+    ) -> TransitionResult:
         stats = RRTStats(
             iterations=iters,
             nodes=size,
@@ -523,7 +533,9 @@ def find_transition(
             lps=checker.lps,
             seconds=time.perf_counter() - t_start,
         )
-        return TransitionResult(source, target, found, traj, stats, tree(), params, reason)
+        return TransitionResult(
+            source, target, found, traj, stats, tree(), params, reason, certificate
+        )
 
     # X_0 itself must be feasible (it is the first set of every path)
     h0 = X0.support_many(dirs)[None, :] if dirs.shape[0] else np.zeros((1, 0))
@@ -572,6 +584,22 @@ def find_transition(
             system=system,
         )
 
+    certificates: dict[int, Any] = {}
+
+    def accept(traj: Trajectory) -> bool:
+        """IfReachable (24), then the independent re-check."""
+        if not if_reachable(traj):
+            return False
+        if recheck:
+            from ltlcomm.reach.certificate import certify
+
+            report = certify(traj, workspace=workspace, target_set=target_set)
+            certificates[id(traj)] = report
+            if not report.ok:
+                rejections["failed the re-check"] += 1
+                return False
+        return True
+
     def if_reachable(traj: Trajectory) -> bool:
         sets = traj.uncertain_sets()
         met = False
@@ -583,7 +611,6 @@ def find_transition(
                 return False
         return True
 
-    found_node = -1
     iters = 0
     for N in range(1, params.N_max + 1):
         iters = N
@@ -622,7 +649,12 @@ def find_transition(
                 continue
         Y = DPhi[1 : L_opt + 1].reshape(-1, n)
         H = (xs[1:] @ dirs.T) + E.support_many(Y).reshape(L_opt, -1) + hD[1 : L_opt + 1]
-        child_devs = [_uset.propagate(E, Phi[l], D[l]) for l in range(1, L_opt + 1)]
+        if explicit:
+            child_devs = [
+                _uset.explicit_sum(E.affine_map(Phi[l]), D[l]) for l in range(1, L_opt + 1)
+            ]
+        else:
+            child_devs = [_uset.propagate(E, Phi[l], D[l]) for l in range(1, L_opt + 1)]
         child_sets = [dv.translate(xs[l + 1]) for l, dv in enumerate(child_devs)]
         why = checker.feasible(child_sets, xs[1:], H)
         if why is not None:
@@ -644,9 +676,8 @@ def find_transition(
             candidates += 1
             if params.stop_when_found:
                 traj = path_trajectory(i)
-                if if_reachable(traj):
-                    found_node = i
-                    return result(True, traj, "", iters)
+                if accept(traj):
+                    return result(True, traj, "", iters, certificates.get(id(traj)))
                 unreachable += 1
 
     # FindTraj (17)-(18): least M / k_M first; then UpdateTimes, GenAllTraj, IfReachable
@@ -657,12 +688,11 @@ def find_transition(
         if params.stop_when_found:
             break  # every candidate was already tried as it appeared
         traj = path_trajectory(i)
-        if if_reachable(traj):
+        if accept(traj):
             unreachable += tried_unreachable
-            return result(True, traj, "", iters)
+            return result(True, traj, "", iters, certificates.get(id(traj)))
         tried_unreachable += 1
     unreachable += tried_unreachable
-    del found_node
     if candidates == 0:
         top = ", ".join(f"{k} ({v})" for k, v in rejections.most_common(3)) or "none"
         reason = (
@@ -673,6 +703,7 @@ def find_transition(
     else:
         reason = (
             f"all {candidates} nodes inside {target} have root paths whose uncertain sets "
-            f"meet {source} after meeting {target} (IfReachable (24) fails)"
+            f"meet {source} after meeting {target} (IfReachable (24) fails) or fail the "
+            "independent re-check"
         )
     return result(False, None, reason, iters)

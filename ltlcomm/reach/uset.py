@@ -9,7 +9,7 @@ common case). The support function is closed-form and vectorised over directions
 questions "does the set meet a polytope (or its interior)?" and "does it contain x?" are
 one linear program each.
 
-This module is the search's own arithmetic. The certifier (:mod:`ltlcomm.reach.certify`)
+This module is the search's own arithmetic. The certifier (:mod:`ltlcomm.reach.certificate`)
 recomputes the sets from scratch with :mod:`ltlcomm.geometry` instead.
 
 Examples
@@ -420,3 +420,51 @@ def path_sets(
 def propagate(E: UncertainSet, Phi_l: FloatArray, D_l: UncertainSet) -> UncertainSet:
     """The deviation set ``Phi_l E + D_l`` after ``l`` held steps (the core of (14))."""
     return E.affine_map(Phi_l).minkowski_sum(D_l)
+
+
+# --- the explicit baseline (vertex enumeration, as TuLiP/MPT do) --------------------------
+
+
+def _hull_vertices(points: FloatArray) -> FloatArray:
+    from scipy.spatial import ConvexHull, QhullError
+
+    pts = np.unique(np.round(points, 12), axis=0)
+    if pts.shape[0] <= pts.shape[1] + 1:
+        return pts
+    try:
+        hull = ConvexHull(pts)
+    except QhullError:  # flat point sets: keep them all (correct, just not reduced)
+        return pts
+    return np.asarray(pts[hull.vertices], dtype=float)
+
+
+def explicit(S: UncertainSet) -> UncertainSet:
+    """``S`` as one V-polytope: all vertices enumerated, reduced by a convex hull.
+
+    Exponential in the number of zonotope generators; the baseline, not the method.
+    """
+    pts = np.zeros((1, S.dim))
+    if S.G.shape[1]:
+        signs = np.array(np.meshgrid(*[[-1.0, 1.0]] * S.G.shape[1])).reshape(S.G.shape[1], -1)
+        pts = _hull_vertices((S.G @ signs).T)
+    for P in S.parts:
+        pts = _hull_vertices((pts[:, None, :] + P[None, :, :]).reshape(-1, S.dim))
+    return UncertainSet(S.c.copy(), np.zeros((S.dim, 0)), (pts,))
+
+
+def explicit_sum(S: UncertainSet, T: UncertainSet) -> UncertainSet:
+    """The Minkowski sum of two explicit sets by pairwise vertex sums and a hull."""
+    return explicit(S.minkowski_sum(T))
+
+
+def explicit_disturbance_sums(A: FloatArray, W: Any, L_max: int) -> list[UncertainSet]:
+    """:func:`disturbance_sums` with every ``D_l`` an explicit V-polytope."""
+    lazy = disturbance_sums(A, W, 1)
+    Wset = explicit(lazy[1])
+    n = A.shape[0]
+    out = [explicit(UncertainSet.point(np.zeros(n)))]
+    power = np.eye(n)
+    for _ in range(int(L_max)):
+        out.append(explicit_sum(out[-1], Wset.affine_map(power)))
+        power = A @ power
+    return out
