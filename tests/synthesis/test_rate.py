@@ -162,3 +162,22 @@ def test_least_repetitions_is_least(a_z, b_z, a_d, b_d, rho) -> None:
     assert Fraction(k * a_z + a_d, k * b_z + b_d) < rho
     assert k == 0 or Fraction((k - 1) * a_z + a_d, (k - 1) * b_z + b_d) >= rho
     assert not math.isnan(k)
+
+
+def test_exclusive_letters_when_the_labelling_is_exclusive(monkeypatch) -> None:
+    import ltlcomm.omega as omega
+
+    calls = []
+    original = omega.translate
+
+    def spy(f, backend="auto", **kwargs):
+        calls.append(kwargs.get("exclusive"))
+        return original(f, backend, **kwargs)
+
+    monkeypatch.setattr(omega, "translate", spy)
+    exclusive = _ts([("a", "b", 1, 10), ("b", "a", 1, 10)])
+    both = TransitionSystem(
+        ["a", "b"], "a", {"a": {"a"}, "b": {"a", "b"}}, [("a", "b", 1, 10), ("b", "a", 1, 10)]
+    )
+    assert synthesize(exclusive, "G F b").rate == synthesize(both, "G F b").rate
+    assert calls == [True, False]
