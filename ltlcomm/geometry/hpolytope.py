@@ -36,10 +36,14 @@ class HPolytope(LazySet):
 
     Parameters
     ----------
-    A : array_like, shape (m, n)
-    b : array_like, shape (m,)
-    Aeq : array_like, shape (p, n), optional
-    beq : array_like, shape (p,), optional
+    A : array_like
+        Shape ``(m, n)``.
+    b : array_like
+        Shape ``(m,)``.
+    Aeq : array_like, optional
+        Shape ``(p, n)``.
+    beq : array_like, optional
+        Shape ``(p,)``.
     exact : bool
         Store Fractions and answer every question in exact rational arithmetic
         (``cdd.gmp`` for conversions and LPs). Floats given in exact mode are converted to

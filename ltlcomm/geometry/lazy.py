@@ -52,10 +52,12 @@ class ReachSet(LazySet):
 
     Parameters
     ----------
-    center : array_like, shape (n,)
+    center : array_like
+        Shape ``(n,)``.
     terms : sequence of (M_j, P_j)
         ``M_j`` of shape ``(n, P_j.dim)``, ``P_j`` an HPolytope, VPolytope or Zonotope.
-    generators : array_like, shape (n, g), optional
+    generators : array_like, optional
+        Shape ``(n, g)``.
         The zonotope part.
     exact : bool
         Answers in exact arithmetic (every number converted to a Fraction).
@@ -377,7 +379,8 @@ class DisturbanceSums:
 
     Parameters
     ----------
-    A : array_like, shape (n, n)
+    A : array_like
+        Shape ``(n, n)``.
     W : HPolytope, VPolytope or Zonotope in ``R^n``
     exact : bool, optional
         Defaults to ``W.exact``.
@@ -469,9 +472,11 @@ def uncertain_set(
     ----------
     X0 : LazySet
         The uncertain set at the start of the hold (a ReachSet, a region, ...).
-    x0_hat, x_hat : array_like, shape (n,)
+    x0_hat, x_hat : array_like
+        Shape ``(n,)``.
         Nominal states at the start and at step ``l``.
-    Phi : array_like, shape (n, n)
+    Phi : array_like
+        Shape ``(n, n)``.
         ``A^l + sum_{l'=1}^{l} A^{l'-1} B K``.
     disturbance : LazySet, optional
         ``sum_{l'<l} A^{l'} W``, e.g. ``DisturbanceSums(A, W)[l]``.

@@ -30,17 +30,9 @@ __all__ = ["LPResult", "solve_lp"]
 
 @dataclass(frozen=True)
 class LPResult:
-    """Outcome of :func:`solve_lp`.
-
-    Attributes
-    ----------
-    status : str
-        ``"optimal"``, ``"infeasible"`` or ``"unbounded"``.
-    value : float or Fraction or None
-        The optimal objective value (None unless optimal).
-    x : numpy.ndarray or None
-        An optimal point (Fractions in exact mode; None unless optimal).
-    """
+    """Outcome of :func:`solve_lp`: ``status`` is ``"optimal"``, ``"infeasible"`` or
+    ``"unbounded"``; ``value`` the optimal objective value and ``x`` an optimal point
+    (Fractions in exact mode), both None unless optimal."""
 
     status: str
     value: float | Fraction | None
@@ -63,13 +55,15 @@ def solve_lp(
 
     Parameters
     ----------
-    c : array_like, shape (n,)
+    c : array_like
+        Shape ``(n,)``.
         Objective coefficients.
     A_ub, b_ub : array_like, optional
         Inequalities ``A_ub x <= b_ub``.
     A_eq, b_eq : array_like, optional
         Equalities ``A_eq x = b_eq``.
-    lower, upper : array_like of shape (n,), optional
+    lower, upper : array_like, optional
+        Shape ``(n,)``.
         Bounds; use ``-inf`` / ``inf`` (or None for the whole argument) for a free side.
     maximize : bool
         Maximize instead of minimize.

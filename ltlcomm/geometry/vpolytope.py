@@ -21,7 +21,8 @@ class VPolytope(LazySet):
 
     Parameters
     ----------
-    points : array_like, shape (k, n)
+    points : array_like
+        Shape ``(k, n)``.
     exact : bool
         Store Fractions; answers in exact arithmetic.
 

@@ -24,8 +24,10 @@ class Zonotope(LazySet):
 
     Parameters
     ----------
-    center : array_like, shape (n,)
-    generators : array_like, shape (n, g)
+    center : array_like
+        Shape ``(n,)``.
+    generators : array_like
+        Shape ``(n, g)``.
         One generator per column (``g = 0`` is the single point ``c``).
     exact : bool
 
