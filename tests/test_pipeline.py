@@ -7,6 +7,8 @@ from fractions import Fraction
 from pathlib import Path
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from ltlcomm.control import simulate_runs
 from ltlcomm.logic import holds
@@ -107,3 +109,121 @@ def test_readme_example_runs():
         exec(compile(blocks[0], "README.md", "exec"), {})
     finally:
         os.chdir(cwd)
+
+
+# --- the paper's example (examples/paper.toml, about 15 s of CPU) ---------------------------
+
+PAPER = ROOT / "examples" / "paper.toml"
+
+
+@pytest.fixture(scope="module")
+def paper():
+    return run(PAPER, jobs=2)
+
+
+def test_paper_plan_meets_rho_bar(paper):
+    assert paper.has_plan, paper.plan
+    assert paper.plan.rate < Fraction(1, 10)
+    assert holds(
+        paper.problem.formula,
+        [frozenset({s}) for s in paper.plan.prefix],
+        [frozenset({s}) for s in paper.plan.cycle],
+    )
+
+
+@pytest.mark.parametrize("model", ["vertex", "uniform"])
+def test_paper_theorem_1_over_many_runs(paper, model):
+    import numpy as np
+
+    from ltlcomm.pipeline import _sample_set
+
+    prob = paper.problem
+    x0s = _sample_set(prob.initial_set("p4"), 50, np.random.default_rng(3))
+    sims = simulate_runs(
+        paper.plan,
+        prob.system,
+        prob.K,
+        x0s,
+        periods=2,
+        disturbance=model,
+        seed=4,
+        regions=prob.workspace,
+        formula=prob.formula,
+        initial_sets={r: prob.initial_set(r) for r in prob.region_names},
+    )
+    assert sum(len(s.violations) for s in sims) == 0
+    assert all(s.satisfied and s.follows_plan for s in sims)
+    assert {s.measured_rate for s in sims} == {paper.plan.rate}
+
+
+def test_paper_tree_rerun_is_the_edge_of_t(paper):
+    from ltlcomm.pipeline import tree_for_pair
+
+    res = tree_for_pair(paper.problem, paper.build.seed, "p1", "p3")
+    edge = paper.ts.graph.edges["p1", "p3"]
+    assert res.found and (res.trajectory.M, res.trajectory.k_M) == (edge["w1"], edge["w2"])
+    assert res.tree.size > 1
+
+
+def test_docs_paper_numbers_are_current(paper):
+    """docs/paper.md, the README and tutorial 06 quote these numbers of `make demo`
+    (build seed 0); if the reach layer changes, rerun `make demo` and update them."""
+    edge = paper.ts.graph.edges["p1", "p3"]
+    assert (edge["w1"], edge["w2"]) == (9, 82)
+    assert paper.ts.graph.number_of_edges() == 12
+    assert paper.plan.cycle in (("p2", "p1"), ("p1", "p2"))
+    assert paper.plan.rate == Fraction(5, 53)
+    rates = {o.cycle: o.rate for o in paper.options}
+    r123 = [r for c, r in rates.items() if set(c) == {"p1", "p2", "p3"} and len(c) == 3]
+    assert min(r123) == Fraction(15, 146) > Fraction(1, 10)  # Fig. 5: R1 R2 R3 above
+
+
+# --- random feasible problems through the real pipeline ---------------------------------------
+
+
+@st.composite
+def small_problems(draw):
+    import tomllib
+
+    data = tomllib.loads(SMALL.read_text())
+    # three 1x1 regions in three distinct cells of a 3 x 3 grid over the 6 x 6 map
+    # (centres 2.2 apart, jittered by up to 0.2), no obstacle
+    cells = draw(st.lists(st.integers(0, 8), min_size=3, max_size=3, unique=True))
+    centres = [
+        (
+            2.2 * (c % 3 - 1) + draw(st.floats(-0.2, 0.2)),
+            2.2 * (c // 3 - 1) + draw(st.floats(-0.2, 0.2)),
+        )
+        for c in cells
+    ]
+    names = ["a", "b", "c"]
+    data["regions"] = [
+        {"name": n, "lo": [x - 0.5, y - 0.5], "hi": [x + 0.5, y + 0.5]}
+        for n, (x, y) in zip(names, centres, strict=True)
+    ]
+    data["workspace"].pop("obstacles", None)
+    data["initial"]["x0"] = [centres[0][0], centres[0][1], 0.0, 0.0]
+    gf = draw(st.lists(st.sampled_from(names), min_size=1, max_size=3, unique=True))
+    data["specification"]["formula"] = " & ".join(f"G F {n}" for n in gf) + (
+        " & F " + draw(st.sampled_from(names))
+    )
+    data["rrt"]["N_max"] = 200
+    data["rrt"]["seed"] = draw(st.integers(0, 1000))
+    data["simulation"]["runs"] = 10
+    return data
+
+
+@settings(max_examples=5)
+@given(data=small_problems())
+def test_random_problems_keep_theorem_1(data):
+    from ltlcomm.problem import Problem
+
+    problem = Problem.from_dict(data)
+    res = run(problem, jobs=1)
+    if not res.has_plan:
+        assert res.plan.reason  # a NoPlan says why in words
+        return
+    assert res.plan.rate < Fraction(problem.rho_bar)
+    for sim in res.simulations:
+        assert sim.violations == ()
+        assert sim.satisfied and sim.measured_rate == res.plan.rate
