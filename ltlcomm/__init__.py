@@ -74,6 +74,9 @@ _EXPORTS: dict[str, str] = {
     "simplex": "ltlcomm.geometry",
     "unit_ball_inf": "ltlcomm.geometry",
     "Workspace": "ltlcomm.geometry",
+    "LazySet": "ltlcomm.geometry",
+    "Zonotope": "ltlcomm.geometry",
+    "ReachSet": "ltlcomm.geometry",
     # dynamics, reachability, abstraction
     "LinearSystem": "ltlcomm.dynamics",
     "dlqr": "ltlcomm.dynamics",
