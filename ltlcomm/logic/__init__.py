@@ -1,5 +1,15 @@
 """The logic layer: next-free LTL formulas, their syntax and their semantics on lassos.
 
+=========================  =============================================================
+:mod:`~.ast`               the syntax tree (frozen dataclasses ``And``, ``Until``, ...)
+:mod:`~.parser`            :func:`parse` (Spot's syntax, LALR grammar ``ltl.lark``)
+:mod:`~.printer`           ``str(f)`` (Spot), :func:`to_spin`, :func:`to_lbt`
+:mod:`~.normal`            :func:`nnf`, :func:`simplify` and its rewrite rules
+:mod:`~.semantics`         :func:`holds` on lasso words ``prefix . cycle^omega``
+:mod:`~.word`              :func:`parse_word`, :func:`format_word` (Spot's word syntax)
+:mod:`~.generate`          :func:`random_formula`, :func:`random_word` (seeded)
+=========================  =============================================================
+
 Examples
 --------
 >>> from ltlcomm.logic import parse, holds
