@@ -50,7 +50,30 @@ Letter = Iterable[str]
 
 
 def letters(word: Iterable[Letter], what: str) -> list[frozenset[str]]:
-    """Coerce a sequence of letters to frozensets of atom names (validating them)."""
+    """Coerce a sequence of letters to a list of frozensets of atom names.
+
+    Parameters
+    ----------
+    word
+        The letters; each an iterable of atom names.
+    what
+        How to call the sequence in error messages (``"prefix"``, ``"cycle"``).
+
+    Returns
+    -------
+    list of frozenset
+
+    Raises
+    ------
+    TypeError
+        When the sequence or a letter is a string (``"p1"`` instead of ``{"p1"}``), or a
+        letter is not iterable.
+
+    Examples
+    --------
+    >>> [sorted(x) for x in letters([{"a"}, ("a", "b"), []], "prefix")]
+    [['a'], ['a', 'b'], []]
+    """
     if isinstance(word, str):
         raise TypeError(f"{what} must be a sequence of letters, got the string {word!r}")
     out = []
