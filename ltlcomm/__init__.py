@@ -47,6 +47,7 @@ _EXPORTS: dict[str, str] = {
     "CertificationError": "ltlcomm.errors",
     "CheckpointError": "ltlcomm.errors",
     "ProblemError": "ltlcomm.errors",
+    "SimulationError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",
@@ -87,6 +88,7 @@ _EXPORTS: dict[str, str] = {
     "Problem": "ltlcomm.problem",
     "run": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
+    "SimulationResult": "ltlcomm.control",
 }
 
 __all__ = ["__version__", *sorted(_EXPORTS)]
