@@ -31,6 +31,7 @@ A triangle ``a -> b -> c -> a`` and a two-cycle ``a <-> c``:
 from __future__ import annotations
 
 import math
+import operator
 from collections.abc import Hashable, Mapping, Sequence
 from dataclasses import dataclass, field
 from fractions import Fraction
@@ -47,7 +48,6 @@ from ltlcomm.errors import GraphError
 __all__ = ["CycleRatio", "min_cycle_ratio", "scc_cycle_ratios", "walk_ratio"]
 
 _INT64_SAFE = 2**62
-_MISSING = object()
 
 
 @dataclass(frozen=True)
@@ -108,12 +108,23 @@ class _Arrays:
         # (the raw dict of dicts: the view classes cost seconds on 10^6 edges)
         adj = G._succ if isinstance(getattr(G, "_succ", None), dict) else G.adj
         get = index.__getitem__
+        get1, get2 = operator.itemgetter(w1), operator.itemgetter(w2)
         for u, nbrs in adj.items():
             src_l.extend([index[u]] * len(nbrs))
             dst_l.extend(map(get, nbrs))
             datas = nbrs.values()
-            a.extend([d.get(w1, _MISSING) for d in datas])
-            b.extend([d.get(w2, _MISSING) for d in datas])
+            try:
+                a.extend(map(get1, datas))
+                b.extend(map(get2, datas))
+            except KeyError:
+                for v, d in nbrs.items():
+                    for name in (w1, w2):
+                        if name not in d:
+                            raise GraphError(
+                                f"edge ({u!r}, {v!r}) has no weight attribute {name!r}; "
+                                f"every edge needs {w1!r} and {w2!r}"
+                            ) from None
+                raise
         m = len(a)
         types = set(map(type, a)) | set(map(type, b))
         scale = 1
@@ -124,12 +135,6 @@ class _Arrays:
         else:
             for k in range(m):
                 u, v = nodes[src_l[k]], nodes[dst_l[k]]
-                for val, name in ((a[k], w1), (b[k], w2)):
-                    if val is _MISSING:
-                        raise GraphError(
-                            f"edge ({u!r}, {v!r}) has no weight attribute {name!r}; "
-                            f"every edge needs {w1!r} and {w2!r}"
-                        )
                 a[k] = _as_fraction(a[k], w1, u, v)
                 b[k] = _as_fraction(b[k], w2, u, v)
                 if b[k] <= 0:
