@@ -210,11 +210,19 @@ def least_time_lasso(
         ]
         layers[0][(s, L.first(s))] = (0, None)
         found_here: tuple[int, int, int, Any] | None = None  # total, cost, S, closing key
+        # (v, M) reached earlier at a cost <= this one dominates: every continuation of the
+        # later walk is also a continuation of the earlier one, sooner and no dearer
+        cheapest: dict[tuple[State, Relation], int] = {}
         for t in range(horizon + 1):
             layer = layers[t]
             if not layer:
                 continue
-            for (v, M), (cost, _) in list(layer.items()):
+            for key0, (cost, _) in list(layer.items()):
+                seen = cheapest.get(key0)
+                if seen is not None and seen <= cost:
+                    continue
+                cheapest[key0] = cost
+                v, M = key0
                 for w, c, dt in out[v]:
                     t2 = t + dt
                     if t2 > horizon:
