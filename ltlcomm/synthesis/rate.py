@@ -38,9 +38,13 @@ from typing import Any
 
 import networkx as nx
 
+from ltlcomm.errors import NotSupportedError
 from ltlcomm.graphs import scc_cycle_ratios, walk_ratio
 
-__all__ = ["ComponentSuffix", "component_suffix", "least_repetitions"]
+__all__ = ["MAX_SUFFIX_STATES", "ComponentSuffix", "component_suffix", "least_repetitions"]
+
+MAX_SUFFIX_STATES = 10**6
+"""Longest suffix (states per period) built for an infimum that is not attained."""
 
 Node = Any
 
@@ -176,6 +180,12 @@ def component_suffix(
     a_d = sum(C.edges[u, v]["w1"] for u, v in _pairs(detour))
     b_d = sum(C.edges[u, v]["w2"] for u, v in _pairs(detour))
     k = 1 if rho_bar is None else least_repetitions(a_z, b_z, a_d, b_d, rho_bar)
+    if k * len(z_cycle) + len(detour) > MAX_SUFFIX_STATES:
+        raise NotSupportedError(
+            f"rho_bar = {rho_bar} is so close to the least achievable rate {lam} (not "
+            f"attained) that the suffix must repeat the best cycle k = {k} times, more than "
+            f"{MAX_SUFFIX_STATES} states per period; raise rho_bar a little"
+        )
     suffix = tuple(z_cycle * k + detour)
     rate = Fraction(k * a_z + a_d, k * b_z + b_d)
     assert rate == walk_ratio(C, suffix)

@@ -263,6 +263,9 @@ def synthesize(
         A bad `rho_bar` or `objective`, or ``objective="time"`` without `rho_bar`.
     TypeError
         `ts` is not a TransitionSystem or the specification is neither formula nor automaton.
+    NotSupportedError
+        The best infimum is not attained and `rho_bar` is so close to it that the suffix
+        would exceed :data:`~ltlcomm.synthesis.rate.MAX_SUFFIX_STATES` states.
     """
     if not isinstance(ts, TransitionSystem):
         raise TypeError(f"ts must be a TransitionSystem, got {type(ts).__name__}")

@@ -181,3 +181,11 @@ def test_exclusive_letters_when_the_labelling_is_exclusive(monkeypatch) -> None:
     )
     assert synthesize(exclusive, "G F b").rate == synthesize(both, "G F b").rate
     assert calls == [True, False]
+
+
+def test_bound_too_close_to_an_unattained_infimum() -> None:
+    # 6 / (10 k + 9) < 1e-7 needs k of about 6 million: refused with a clear message
+    from ltlcomm.errors import NotSupportedError
+
+    with pytest.raises(NotSupportedError, match="raise rho_bar a little"):
+        synthesize(_not_attained(), "G F c", rho_bar="1/10000000")
