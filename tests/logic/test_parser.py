@@ -326,7 +326,11 @@ def test_bad_input_raises_located_error(text, fragment):
     # the caret sits under the reported column of the quoted line
     lines = message.splitlines()
     caret = next(i for i, ln in enumerate(lines) if ln.strip() == "^")
-    assert lines[caret].index("^") - 4 <= err.column - 1 + 3  # window may add '...'
+    quoted = lines[caret - 1]
+    assert quoted.startswith("    ") and not quoted.startswith("    ...")  # short inputs
+    source_line = text.split("\n")[err.line - 1].replace("\t", " ").replace("\r", " ")
+    assert quoted[4:] == source_line
+    assert lines[caret].index("^") - 4 == err.column - 1
 
 
 def test_caret_points_at_the_offending_token():
