@@ -227,3 +227,25 @@ def test_random_problems_keep_theorem_1(data):
     for sim in res.simulations:
         assert sim.violations == ()
         assert sim.satisfied and sim.measured_rate == res.plan.rate
+
+
+def test_paper_runs_stay_in_the_uncertain_sets_of_lemma_1(paper):
+    """x_k in X_k along the transition p1 -> p3 for worst-case runs (Lemma 1), checked with
+    the reach layer's sets (one LP per state) -- independent of the trace checks."""
+    import numpy as np
+
+    from ltlcomm.pipeline import _sample_set
+    from ltlcomm.reach import Trajectory
+
+    prob = paper.problem
+    traj = Trajectory.from_dict(dict(paper.ts.graph.edges["p1", "p3"]["payload"]))
+    sets = traj.uncertain_sets()
+    x0s = _sample_set(prob.initial_set("p1"), 6, np.random.default_rng(8))
+    sims = simulate_runs(
+        traj, prob.system, prob.K, x0s, disturbance="vertex", seed=9, regions=prob.workspace
+    )
+    for sim in sims:
+        assert sim.violations == () and sim.trace == ("p1", "p3")
+        assert all(S.contains(x, tol=1e-7) for S, x in zip(sets, sim.states, strict=True))
+    # the sets are small enough that the check can fail: a state 0.5 away is outside
+    assert not sets[-1].contains(sims[0].states[-1] + 0.5)
