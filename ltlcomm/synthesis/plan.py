@@ -81,7 +81,9 @@ class Plan:
     infimum: Fraction
     """For objective "rate": the least rate over all accepting runs in the strongly
     connected component of the product that holds the cycle (its minimum cycle ratio), which
-    is the least over all accepting runs. For objective "time": that overall least rate."""
+    is the least over all accepting runs (unless that component's suffix would be too long,
+    see :data:`~ltlcomm.synthesis.rate.MAX_SUFFIX_STATES`). For objective "time": the least
+    over all accepting runs."""
     attained: bool
     """Whether some accepting run has rate `infimum` (a cycle through an accepting state)."""
     objective: Literal["rate", "time"] = "rate"

@@ -38,7 +38,6 @@ from typing import Any
 
 import networkx as nx
 
-from ltlcomm.errors import NotSupportedError
 from ltlcomm.graphs import scc_cycle_ratios, walk_ratio
 
 __all__ = ["MAX_SUFFIX_STATES", "ComponentSuffix", "component_suffix", "least_repetitions"]
@@ -63,8 +62,9 @@ class ComponentSuffix:
     """A cycle of ratio `infimum` (through an accepting state when attained)."""
     suffix: tuple[Node, ...] | None
     """A closed walk through an accepting state (product nodes): the optimal cycle when
-    attained; otherwise ``best_cycle`` k times plus the detour, or None when rho_bar was
-    given and ``infimum >= rho_bar``."""
+    attained; otherwise ``best_cycle`` k times plus the detour. None when rho_bar was given
+    and ``infimum >= rho_bar`` (then `repetitions` is 0), or when the suffix would be longer
+    than :data:`MAX_SUFFIX_STATES` (then `repetitions` is the k it would need)."""
     rate: Fraction | None
     """The rate of `suffix`."""
     repetitions: int
@@ -149,6 +149,8 @@ def component_suffix(
         key = (entry + t, t, cyc)
         if best_att is None or key[:2] < best_att[:2]:
             best_att = key
+    if best_att is not None and rho_bar is not None and lam >= rho_bar:
+        return ComponentSuffix(nodes, lam, True, tuple(best_att[2]), None, None, 0)
     if best_att is not None:
         att = tuple(best_att[2])
         return ComponentSuffix(nodes, lam, True, att, att, walk_ratio(C, att), 1)
@@ -181,11 +183,7 @@ def component_suffix(
     b_d = sum(C.edges[u, v]["w2"] for u, v in _pairs(detour))
     k = 1 if rho_bar is None else least_repetitions(a_z, b_z, a_d, b_d, rho_bar)
     if k * len(z_cycle) + len(detour) > MAX_SUFFIX_STATES:
-        raise NotSupportedError(
-            f"rho_bar = {rho_bar} is so close to the least achievable rate {lam} (not "
-            f"attained) that the suffix must repeat the best cycle k = {k} times, more than "
-            f"{MAX_SUFFIX_STATES} states per period; raise rho_bar a little"
-        )
+        return ComponentSuffix(nodes, lam, False, best, None, None, k)
     suffix = tuple(z_cycle * k + detour)
     rate = Fraction(k * a_z + a_d, k * b_z + b_d)
     assert rate == walk_ratio(C, suffix)

@@ -41,9 +41,10 @@ from typing import Any, Literal
 
 import networkx as nx
 
+from ltlcomm.errors import NotSupportedError
 from ltlcomm.graphs import Product, TransitionSystem, accepting_components, product
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
-from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix
+from ltlcomm.synthesis.rate import MAX_SUFFIX_STATES, ComponentSuffix, component_suffix
 from ltlcomm.synthesis.time import least_time_lasso
 
 __all__ = ["as_rate_bound", "synthesize"]
@@ -319,7 +320,19 @@ def _rate_plan(
         walk = _rotate(a.suffix, dist)
         return (a.infimum, not a.attained, dist[walk[0]] + _walk_time(P.graph, walk))
 
-    usable = [a for a in answers if a.suffix is not None]
+    usable = [
+        a
+        for a in answers
+        if a.suffix is not None and (rho is None or (a.rate is not None and a.rate < rho))
+    ]
+    if not usable:
+        worst = max(answers, key=lambda a: a.repetitions)  # the one refused as too long
+        raise NotSupportedError(
+            f"rho_bar = {format_rate(rho or Fraction(0))} is so close to the least achievable "
+            f"rate {format_rate(worst.infimum)} (not attained) that the suffix would repeat the "
+            f"best cycle k = {worst.repetitions} times, more than {MAX_SUFFIX_STATES} states "
+            "per period; raise rho_bar a little"
+        )
     best = min(usable, key=key)
     assert best.suffix is not None
     walk = _rotate(best.suffix, dist)

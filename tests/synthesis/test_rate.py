@@ -189,3 +189,32 @@ def test_bound_too_close_to_an_unattained_infimum() -> None:
 
     with pytest.raises(NotSupportedError, match="raise rho_bar a little"):
         synthesize(_not_attained(), "G F c", rho_bar="1/10000000")
+
+
+def test_too_long_suffix_falls_back_to_another_component() -> None:
+    # from x: component {a, b, c} (infimum 0, not attained) or component {d, e} with d
+    # labelled c (rate 1/2000000, attained). At rho_bar = 1e-6 the first would need
+    # k of about 600000; the second meets the bound.
+    ts = TransitionSystem(
+        ["x", "a", "b", "c", "d", "e"],
+        "x",
+        {"x": set(), "a": {"a"}, "b": {"b"}, "c": {"c"}, "d": {"c"}, "e": {"e"}},
+        [
+            ("x", "a", 0, 1),
+            ("x", "d", 0, 1),
+            ("a", "b", 0, 5),
+            ("b", "a", 0, 5),
+            ("b", "c", 3, 2),
+            ("c", "a", 3, 2),
+            ("d", "e", 1, 10**6),
+            ("e", "d", 0, 10**6),
+        ],
+    )
+    plan = synthesize(ts, "G F c", rho_bar="1/1000000")
+    assert set(plan.cycle) == {"d", "e"} and plan.attained
+    assert plan.rate == plan.infimum == Fraction(1, 2 * 10**6)
+    # with 1e-7 neither component works: the unattained one is refused with the k needed
+    from ltlcomm.errors import NotSupportedError
+
+    with pytest.raises(NotSupportedError, match="k = "):
+        synthesize(ts, "G F c", rho_bar="1/10000000")
