@@ -302,9 +302,13 @@ def synthesize(
             formula=formula,
         )
     if objective == "rate":
-        return _rate_plan(P, answers, dist, paths, rho, formula)
-    assert rho is not None
-    return _time_plan(P, answers, dist, paths, rho, formula)
+        plan = _rate_plan(P, answers, dist, paths, rho, formula)
+    else:
+        assert rho is not None
+        plan = _time_plan(P, answers, dist, paths, rho, formula)
+    # Theorem 1 needs the strict inequality; a plan that misses it is a bug here
+    assert rho is None or plan.rate < rho, (plan.rate, rho)
+    return plan
 
 
 def _rate_plan(
