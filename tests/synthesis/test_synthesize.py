@@ -14,7 +14,7 @@ from fractions import Fraction
 import networkx as nx
 import numpy as np
 
-from ltlcomm.graphs import product
+from ltlcomm.graphs import accepting_lassos, product
 from ltlcomm.logic import holds, parse, random_formula
 from ltlcomm.omega import translate
 from ltlcomm.synthesis import NoPlan, Plan, synthesize
@@ -85,11 +85,18 @@ def test_rate_objective_against_brute_force(random_ts, walk_rate, t_lassos) -> N
             if holds(f, [ts.label(s) for s in p], [ts.label(s) for s in c])
         ]
         if oracle is None:
+            assert next(accepting_lassos(P), None) is None
             assert isinstance(res, NoPlan) and res.kind == "no-accepting-run", (str(f), res)
             assert not satisfying  # no run of T satisfies f, by the semantics alone
             counts["no-accepting-run"] += 1
             continue
         inf, attained = oracle
+        # the simple accepting lassos of the product (the graph layer's generator): their
+        # best cycle rate is the infimum exactly when it is attained
+        lassos = list(accepting_lassos(P, limit=20000))
+        if len(lassos) < 20000:
+            best_lasso = min(lasso.ratio(P.graph) for lasso in lassos)
+            assert best_lasso >= inf and (best_lasso == inf) == attained
         # the infimum is a lower bound on every satisfying simple lasso of T
         for _, c in satisfying:
             assert walk_rate(ts.graph, list(c)) >= inf
