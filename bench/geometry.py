@@ -4,10 +4,13 @@ For each system and each hold length l = 1..20 the set
 
     X_l = x̂_l + Phi_l (X_0 - x̂_0) ⊕ sum_{l'<l} A^{l'} W,   Phi_l = A^l + sum A^{l'-1} B K,
 
-is checked three ways: containment in the state box X (``subset_of``: one support
-evaluation per facet), disjointness from an obstacle far from the set (decided by the
-support-function prefilter), and disjointness from an obstacle that meets the set (the LP
-path: one LP). Lazy = ``ltlcomm.geometry.uncertain_set`` + ``DisturbanceSums`` (built
+is checked five ways: containment in the state box X (``subset_of``: one support
+evaluation per facet) and disjointness (``disjoint_from(O, interior=True)``) from four
+obstacles placed so that each decision path of ``disjoint_from`` is taken once: a box far
+away (a facet of the box separates: support prefilter), a box around the nominal state (a
+witness point), a thin simplex just beyond the set (Gilbert's separating-hyperplane
+search) and the same simplex touching the set (distance 0: the LP). The path taken is
+recorded per step. Lazy = ``ltlcomm.geometry.uncertain_set`` + ``DisturbanceSums`` (built
 incrementally); explicit = what vertex-based tools (MPT, TuLiP) do: vertices of
 Phi_l X_0, Minkowski sums with every A^{l'} W by pairwise vertex sums and a hull after each
 summand (the disturbance sum kept incrementally from l-1 to l), the facets of the result,
@@ -96,7 +99,8 @@ def system(name: str, seed: int) -> dict[str, Any]:
         u = 0.1 * rng.normal(size=n // 2)
         X = box(-50 * np.ones(n), 50 * np.ones(n))
     K = dare_gain(A, B)
-    x0 = X0.chebyshev_center()[0]
+    lo, hi = X0.bounding_box()
+    x0 = (lo + hi) / 2  # the nominal start: the centre of the initial set
     return {"A": A, "B": B, "K": K, "W": W, "X0": X0, "x0": x0, "u": u, "X": X, "n": n}
 
 
@@ -118,28 +122,49 @@ def nominal_and_phis(S: dict[str, Any]) -> tuple[list[np.ndarray], list[np.ndarr
 def obstacles(
     S: dict[str, Any], x_hat: np.ndarray, Xl: Any
 ) -> tuple[HPolytope, HPolytope, HPolytope, HPolytope]:
-    """Four obstacle boxes, one per decision path of ``disjoint_from``: far from the set
+    """Four obstacles, one per decision path of ``disjoint_from``: a box far from the set
     (first coordinate +30: a facet of the box separates, found by the support prefilter),
-    around the nominal state (overlapping: the centre of the set is a witness), a small
-    box just beyond the set in a diagonal direction (disjoint, no facet of the box
-    separates: the separating-hyperplane search decides), and the same box moved to touch
-    the set at one corner (interiors disjoint, distance 0: only the LP decides)."""
+    a box around the nominal state (overlapping: the centre of the set is a witness), and a
+    thin simplex pointing away from the set along a diagonal direction d, once a little
+    beyond it (disjoint, no facet of the simplex separates: the separating-hyperplane
+    search decides) and once with its apex on the set's support point (touching, distance
+    0: only the LP decides)."""
     n = S["n"]
     far_lo = x_hat - 1.0
     far_lo[0] += 30.0
     far = box(far_lo, far_lo + 2.0)
     near = box(x_hat - 0.05, x_hat + 0.05)
     d = np.ones(n) / np.sqrt(n)
-    top = Xl.support_vector(d)
-    delta = 0.05
-    r = 0.5 * delta / np.sqrt(n)  # the box's extent along d is r * sqrt(n) < delta
-    hard = box(top + delta * d - r, top + delta * d + r)
-    touch_center = top + r * np.sqrt(n) * d  # the box's lowest corner along d is `top`
-    touch = box(touch_center - r, touch_center + r)
-    return far, near, hard, touch
+    top = np.asarray(Xl.support_vector(d), dtype=float)
+    rng = np.random.default_rng(12345)
+    U = rng.normal(size=(n, n))
+    U -= np.outer(U @ d, d)  # perturbations orthogonal to d
+    spikes = 0.1 * (d + 0.2 * U / np.linalg.norm(U, axis=1, keepdims=True))
+
+    def simplex_at(apex: np.ndarray) -> HPolytope:
+        return VPolytope(np.vstack([apex, apex + spikes])).to_h()
+
+    return far, near, simplex_at(top + 0.05 * d), simplex_at(top)
 
 
-# --- lazy ---------------------------------------------------------------------------------
+def decision_path(X: Any, O: HPolytope, tol: float = 1e-9) -> str:
+    """Which test of ``disjoint_from(O, interior=True)`` decides (replicates its order):
+    P = a facet of O separates (support prefilter), W = a witness point of X lies in
+    int(O), G = Gilbert's separation search finds a hyperplane, L = the LP."""
+    from ltlcomm.geometry.lazyset import _gilbert_separation
+
+    A = np.asarray(O.A, float)
+    nr = np.linalg.norm(A, axis=1)
+    A, b = A / nr[:, None], np.asarray(O.b, float) / nr
+    low = -np.asarray(X.support_many(-A), float)
+    if np.any(low - b >= -tol):
+        return "P"
+    w = X._witness(False)
+    if w is not None and np.all(b - A @ w > tol):
+        return "W"
+    if _gilbert_separation(X, O):
+        return "G"
+    return "L"
 
 
 def _median_time(fn: Any, repeats: int) -> tuple[float, Any]:
@@ -178,9 +203,11 @@ def run_lazy(name: str, seed: int, repeats: int) -> list[dict[str, Any]]:
         t_touch, dtouch = _median_time(
             lambda Xl=Xl, touch=touch: Xl.disjoint_from(touch, interior=True), repeats
         )
+        paths = "".join(decision_path(Xl, O) for O in (far, near, hard, touch))
         rows.append(
             {
                 "system": name,
+                "paths": paths,
                 "n": S["n"],
                 "l": l,
                 "generators": int(Xl.generators.shape[1]),
@@ -426,7 +453,7 @@ def print_table(table: list[dict[str, Any]], notes: dict[str, Any], timeout: flo
         f"{'system':17} {'l':>2} {'gens':>4} | {'build':>6} {'subset':>6} {'far':>6} "
         f"{'near':>6} {'sep':>6} {'LP':>6} | {'build':>9} {'subset':>6} {'far':>6} {'near':>6} "
         f"{'sep':>6} {'LP':>6} "
-        f"{'verts':>6} | {'ratio':>6} {'checks':>6}"
+        f"{'verts':>6} | {'ratio':>6} {'checks':>6} path"
     )
     print(head)
     print("-" * len(head))
@@ -450,12 +477,15 @@ def print_table(table: list[dict[str, Any]], notes: dict[str, Any], timeout: flo
             )
         else:
             expl = f"{'(not finished in ' + str(int(timeout)) + ' s)':>56} | {'-':>6} {'-':>6}"
-        print(f"{lazy} | {expl}")
+        print(f"{lazy} | {expl} {r['paths']}")
     print(
         "times in ms (medians of --repeats runs); lazy | explicit. far / near / sep / LP: "
-        "disjointness from an obstacle\ndecided by the support prefilter / a witness point / "
-        "the separating-hyperplane search / the LP (touching).\nratio = explicit / lazy for "
-        "build + subset + LP; checks = the same for subset + LP only (explicit set built)."
+        "disjointness from an obstacle:\na box far away / a box around the nominal state / a "
+        "thin simplex just beyond the set / the simplex touching it. path: the test that\n"
+        "decided each of "
+        "the four in the lazy check (P = facet prefilter, W = witness point, G = separation\n"
+        "search, L = LP). ratio = explicit / lazy for build + subset + touching check; checks = "
+        "the same\nfor subset + touching check only (the explicit set already built)."
     )
     for name, note in notes.items():
         print(

@@ -92,14 +92,42 @@ def h_to_generators(
     for i in range(rows.shape[0]):
         if i in gen.lin_set:
             lines.append(rows[i, 1:])
-        elif rows[i, 0] != 0:
+        elif rows[i, 0] != 0 and (
+            exact or abs(rows[i, 0]) > 1e-10 * max(1.0, float(np.abs(rows[i, 1:]).max()))
+        ):
             pts.append(rows[i, 1:] / rows[i, 0])
         else:
             rays.append(rows[i, 1:])
     points = _arr(pts, n, exact)
+    if points.shape[0] == 0 and (rays or lines):
+        # cdd lists a cone (homogeneous system) by its rays and lines only; the polyhedron
+        # is not empty, so add one point of it: the origin when it is feasible, else an LP
+        zero = np.zeros(n, dtype=object if exact else float)
+        if exact:
+            zero = fraction_array(zero)
+        if all(v >= 0 for v in b) and all(v == 0 for v in beq):
+            points = zero.reshape(1, n)
+        else:
+            x = _feasible_point(A, b, Aeq, beq, exact)
+            if x is not None:
+                points = x.reshape(1, n)
     if not exact:
         points = _dedupe(points)
     return points, _arr(rays, n, exact), _arr(lines, n, exact)
+
+
+def _feasible_point(
+    A: np.ndarray, b: np.ndarray, Aeq: np.ndarray, beq: np.ndarray, exact: bool
+) -> np.ndarray | None:
+    n = A.shape[1]
+    mat = _h_matrix(A, b, Aeq, beq, exact)
+    mat.obj_type = cdd.LPObjType.MAX
+    mat.obj_func = [0] * (n + 1)
+    lp = _mod(exact).linprog_from_matrix(mat)
+    _mod(exact).linprog_solve(lp)
+    if lp.status != cdd.LPStatusType.OPTIMAL:
+        return None
+    return _arr([list(lp.primal_solution)], n, exact)[0]
 
 
 def _dedupe(points: np.ndarray) -> np.ndarray:

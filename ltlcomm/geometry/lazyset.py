@@ -307,6 +307,7 @@ class LazySet(ABC):
             upper=np.append(L.hi, 1.0),
             maximize=True,
             exact=mode,
+            presolve=False,
         )
         if res.status == "infeasible":
             return True

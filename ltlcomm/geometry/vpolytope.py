@@ -140,8 +140,13 @@ class VPolytope(LazySet):
             if self.is_empty():
                 self._cache["h"] = _empty(self.dim, self.exact)
             else:
-                A, b, Aeq, beq = _convert.generators_to_h(self.vertices(), exact=self.exact)
-                self._cache["h"] = HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
+                V = self.vertices()
+                A, b, Aeq, beq = _convert.generators_to_h(V, exact=self.exact)
+                H = HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
+                # the vertices are known: no enumeration needed later (support vectors
+                # in any dimension come from them)
+                H._cache["gens"] = (V, V[:0], V[:0])
+                self._cache["h"] = H
         return self._cache["h"]
 
     def affine_map(self, M: Any, t: Any = None) -> VPolytope:

@@ -310,3 +310,40 @@ def test_vpolytope_round_trip_and_zonotope_sum():
     Z = Zonotope([0, 0], [[0.5], [0]])
     S = TRIANGLE.minkowski_sum(Z)
     assert S.support([1, 0]) == pytest.approx(1.5) and S.support([-1, 0]) == pytest.approx(0.5)
+
+
+@settings(max_examples=50)
+@given(seeds, dims, st.integers(1, 6))
+def test_is_empty_and_is_bounded_against_exact_cdd_and_lps(seed, n, m):
+    # random halfspaces, often empty or unbounded; oracles: the exact generators of
+    # cdd.gmp (no points = empty, rays or lines = unbounded) and scipy's linprog directly
+    from scipy.optimize import linprog
+
+    rng = np.random.default_rng(seed)
+    A = rng.integers(-3, 4, size=(m, n)).astype(float)
+    b = rng.integers(-3, 4, size=m).astype(float)
+    P = HPolytope(A, b)
+    Pe = HPolytope(A, b, exact=True)
+    pts, rays, lines = Pe.generators()
+    empty = pts.shape[0] == 0
+    feas = linprog(np.zeros(n), A_ub=A, b_ub=b, bounds=[(None, None)] * n)
+    assert empty == (feas.status == 2)
+    assert P.is_empty() == empty == Pe.is_empty()
+    bounded = empty or (rays.shape[0] == 0 and lines.shape[0] == 0)
+    if not empty:
+        unb = any(
+            linprog(-s * np.eye(n)[i], A_ub=A, b_ub=b, bounds=[(None, None)] * n).status == 3
+            for i in range(n)
+            for s in (1, -1)
+        )
+        assert bounded == (not unb)
+    assert P.is_bounded() == bounded == Pe.is_bounded()
+
+
+def test_exact_equality_has_no_tolerance():
+    P = box([0, 0], ["1/3", 1], exact=True)
+    Q = HPolytope([[3, 0], [-1, 0], [0, 1], [0, -1]], [1, 0, 1, 0], exact=True)
+    assert P.equals(Q) and Q.equals(P)
+    assert not P.equals(box([0, 0], ["333333333/1000000000", 1], exact=True))
+    # float mode with its tolerance calls these equal
+    assert box([0, 0], [1 / 3, 1]).equals(box([0, 0], [0.3333333333, 1]), tol=1e-9)

@@ -102,8 +102,10 @@ def test_exact_reachset_by_hand():
     assert R.subset_of(box([0, 0], ["1/3", 1], exact=True))  # no tolerance needed or used
     # the float 1/3 is a little below 1/3: exact mode sees it, float mode's tolerance hides it
     assert not R.subset_of(box([0, 0], ["1/3", 1]))
-    assert ReachSet.from_set(box([0, 0], [1, 1])).affine_map([[1 / 3, 0], [0, 1]]).subset_of(
-        box([0, 0], [1 / 3, 1])
+    assert (
+        ReachSet.from_set(box([0, 0], [1, 1]))
+        .affine_map([[1 / 3, 0], [0, 1]])
+        .subset_of(box([0, 0], [1 / 3, 1]))
     )
     assert not R.subset_of(box([0, 0], ["333333/1000000", 1], exact=True))
     right = box(["1/3", 0], [1, 1], exact=True)
@@ -160,8 +162,10 @@ def test_disturbance_sums_by_hand():
 def test_disturbance_sums_match_explicit_sums(seed, n, polytopic):
     rng = np.random.default_rng(seed)
     A = _grid(rng, (n, n), 0.5) + 0.5 * np.eye(n)
-    W = random_vpolytope(rng, n, npoints=n + 2, scale=0.3) if polytopic else box(
-        -np.full(n, 0.25), np.full(n, 0.5)
+    W = (
+        random_vpolytope(rng, n, npoints=n + 2, scale=0.3)
+        if polytopic
+        else box(-np.full(n, 0.25), np.full(n, 0.5))
     )
     sums = DisturbanceSums(A, W)
     for l in (1, 2, 4):
