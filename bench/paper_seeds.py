@@ -5,7 +5,7 @@ list the rates of the satisfying simple cycles R1 R2 (p1 p2) and R1 R2 R3 (p1 p2
 orientation, the lower rate). The paper's Fig. 5 says the first is below rho_bar and the
 second above. Baseline in the same run: the rate of the plan actually chosen.
 
-Run: .venv/bin/python bench/paper_seeds.py [first_seed] [last_seed]   (~15 s per seed on
+Run: .venv/bin/python bench/paper_seeds.py [first_seed] [last_seed] [problem.toml]  (~15 s per seed on
 2 cores); writes bench/results/paper_seeds.json.
 """
 
@@ -33,7 +33,9 @@ def best_rate(options, regions):
 
 
 def main(first: int = 0, last: int = 9) -> list[dict]:
-    problem = Problem.from_toml(ROOT / "examples" / "paper.toml")
+    problem = Problem.from_toml(
+        sys.argv[3] if len(sys.argv) > 3 else ROOT / "examples" / "paper.toml"
+    )
     rows = []
     print(
         f"{'seed':>4} {'edges':>5} {'build s':>7} {'plan cycle':<22} {'plan rate':>9} "
@@ -89,5 +91,5 @@ def main(first: int = 0, last: int = 9) -> list[dict]:
 
 
 if __name__ == "__main__":
-    args = [int(a) for a in sys.argv[1:3]]
+    args = [int(a) for a in sys.argv[1:3]]  # optional third argument: another problem file
     main(*args)
