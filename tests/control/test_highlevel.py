@@ -7,6 +7,8 @@ from types import SimpleNamespace
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from ltlcomm.control.highlevel import Schedule, Segment, schedule, segment_from_edge
 from ltlcomm.errors import SimulationError
@@ -94,3 +96,32 @@ def test_edge_names_win_over_payload_names():
         SimpleNamespace(src="A", dst="B", w1=1, w2=3, payload=seg("x", "y", (0, 3)))
     )
     assert (s.source, s.target) == ("A", "B")
+
+
+@given(
+    cycle_holds=st.lists(
+        st.lists(st.integers(1, 6), min_size=1, max_size=4), min_size=2, max_size=4
+    ),
+    prefix_holds=st.lists(st.lists(st.integers(1, 6), min_size=1, max_size=4), max_size=2),
+    periods=st.integers(0, 3),
+)
+def test_nominal_times_are_the_cumulative_holds(cycle_holds, prefix_holds, periods):
+    """(45): k*_0 = 0, k*_{m+1} = k*_m + L*_m over the prefix and `periods` cycles."""
+
+    def times(hs):
+        return tuple(int(t) for t in np.concatenate([[0], np.cumsum(hs)]))
+
+    p_names = [f"P{i}" for i in range(len(prefix_holds))] + ["C0"]
+    prefix = [seg(p_names[i], p_names[i + 1], times(hs)) for i, hs in enumerate(prefix_holds)]
+    c_names = [f"C{i}" for i in range(len(cycle_holds))] + ["C0"]
+    cycle = [seg(c_names[i], c_names[i + 1], times(hs)) for i, hs in enumerate(cycle_holds)]
+    sch = Schedule(tuple(prefix), tuple(cycle))
+    L_star = [h for hs in [*prefix_holds, *cycle_holds * periods] for h in hs]
+    if not L_star:
+        with pytest.raises(SimulationError, match="no edges"):
+            sch.nominal(periods)
+        return
+    xs, us, ks = sch.nominal(periods)
+    assert ks == tuple(int(k) for k in np.concatenate([[0], np.cumsum(L_star)[:-1]]))
+    assert us.shape[0] == sch.steps(periods) == sum(L_star)
+    assert xs.shape[0] == us.shape[0] + 1
