@@ -60,6 +60,7 @@ def gains(A: np.ndarray, B: np.ndarray) -> dict[str, np.ndarray]:
         "LQR Q=I, R=0.1": dlqr(A, B, np.eye(2), [[0.1]]),
         "held LQR L=8": held_dlqr(A, B, 8, np.eye(2), [[1.0]]),
         "held LQR L=13 (ours)": held_dlqr(A, B, 13, np.diag([1.0, 10.0]), [[1.0]]),
+        "held LQR L=20": held_dlqr(A, B, 20, np.eye(2), [[1.0]]),
     }
 
 
@@ -160,7 +161,7 @@ def main() -> dict:
     Ls4 = (1, 4, 8, 10, 11, 12, 13, 14, 16, 20)
     print(f"{'gain':<22}" + "".join(f"{'L=' + str(L):>7}" for L in Ls4))
     out["contraction"] = {}
-    for name in ("-K (53)", "held LQR L=8", "held LQR L=13 (ours)"):
+    for name in ("-K (53)", "held LQR L=8", "held LQR L=13 (ours)", "held LQR L=20"):
         row = []
         for L in Ls4:
             final, _ = transition_widths(A, B, G[name], W_OURS, holds=(L,) * max(1, 80 // L))
