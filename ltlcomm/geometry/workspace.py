@@ -31,6 +31,11 @@ class Workspace:
     regions : mapping str -> HPolytope
         Labelled regions of interest (their names are the propositions); they must be
         pairwise disjoint as closed sets, which is checked here.
+    free_cells : iterable of HPolytope, optional
+        Convex cells whose union is the free space, for a non-convex free space given
+        directly (a corridor map). When given, a point is free only inside some cell, and
+        a set only when it lies inside one cell (a sufficient test: a convex set spanning
+        two overlapping cells is rejected).
 
     Raises
     ------
@@ -57,6 +62,8 @@ class Workspace:
         bounds: HPolytope,
         obstacles: Iterable[HPolytope] = (),
         regions: Mapping[str, HPolytope] | None = None,
+        *,
+        free_cells: Iterable[HPolytope] = (),
     ) -> None:
         if not isinstance(bounds, HPolytope):
             raise GeometryError(f"bounds must be an HPolytope, got {type(bounds).__name__}")
@@ -74,7 +81,11 @@ class Workspace:
             self._check_set(R, f"regions[{name!r}]")
             if R.is_empty():
                 raise GeometryError(f"regions[{name!r}] is empty")
+        cells = tuple(free_cells)
+        for k, C in enumerate(cells):
+            self._check_set(C, f"free_cells[{k}]")
         self.obstacles: tuple[HPolytope, ...] = obs
+        self.free_cells: tuple[HPolytope, ...] = cells
         self._regions = regs
         self.check_regions_disjoint()
 
@@ -121,7 +132,9 @@ class Workspace:
     def contains(self, x: Any, tol: float = 1e-9) -> bool:
         """Whether ``x`` is in the free space: inside ``bounds`` and in no obstacle's
         interior."""
-        return self.bounds.contains(x, tol=tol) and not self.in_obstacle(x, tol=tol)
+        if not self.bounds.contains(x, tol=tol) or self.in_obstacle(x, tol=tol):
+            return False
+        return not self.free_cells or any(C.contains(x, tol=tol) for C in self.free_cells)
 
     def region_of(self, x: Any, tol: float = 1e-9) -> str | None:
         """The name of the region containing ``x``, or None."""
@@ -140,8 +153,9 @@ class Workspace:
     ) -> bool:
         """Whether the convex set ``S`` lies in the free space: ``S ⊆ bounds`` (one
         support evaluation per facet), ``S`` misses every obstacle's interior (one LP
-        each, after cheap separation tests), and ``S`` is disjoint (closed) from every
-        region named in ``avoid_regions``.
+        each, after cheap separation tests), ``S`` lies inside one free cell (when cells
+        are given), and ``S`` is disjoint (closed) from every region named in
+        ``avoid_regions``.
 
         Raises
         ------
@@ -157,6 +171,10 @@ class Workspace:
         if S.dim != self.dim:
             raise DimensionError(f"S has dimension {S.dim}, but the workspace has {self.dim}")
         if not S.subset_of(self.bounds, exact=exact, tol=tol):
+            return False
+        if self.free_cells and not any(
+            S.subset_of(C, exact=exact, tol=tol) for C in self.free_cells
+        ):
             return False
         for O in self.obstacles:
             if not S.disjoint_from(O, interior=True, exact=exact, tol=tol):
@@ -183,6 +201,8 @@ class Workspace:
         outline = polygon_2d(self.bounds, dims)
         closed = np.vstack([outline, outline[:1]])
         ax.plot(closed[:, 0], closed[:, 1], color="black", linewidth=1)
+        for C in self.free_cells:
+            C.plot(ax=ax, dims=dims, color="0.9", alpha=0.5)
         for O in self.obstacles:
             O.plot(ax=ax, dims=dims, color="0.4", alpha=0.8)
         for name, R in self._regions.items():

@@ -72,3 +72,15 @@ def test_free_space_set_check_against_sampling(seed):
     )
     if not corners_ok:
         assert not free
+
+
+def test_free_cells_make_a_non_convex_free_space():
+    # an L-shaped corridor: the bottom strip and the left strip of [0, 10]^2
+    cells = [box([0, 0], [10, 2]), box([0, 0], [2, 10])]
+    ws = Workspace(box([0, 0], [10, 10]), free_cells=cells, regions={"a": box([8, 0], [9, 1])})
+    assert ws.contains([9, 1]) and ws.contains([1, 9]) and not ws.contains([5, 5])
+    assert ws.set_in_free_space(box([3, 0.5], [6, 1.5]))
+    assert ws.set_in_free_space(box([0.5, 0.5], [1.5, 1.5]))  # in both cells
+    assert not ws.set_in_free_space(box([1, 1], [3, 3]))  # pokes out of the L
+    with pytest.raises(DimensionError, match=r"free_cells\[0\]"):
+        Workspace(box([0, 0], [1, 1]), free_cells=[box([0], [1])])
