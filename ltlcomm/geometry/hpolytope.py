@@ -210,9 +210,15 @@ class HPolytope(LazySet):
 
     def is_bounded(self) -> bool:
         """True when the set contains no ray (the empty set is bounded)."""
-        if self._box_bounds(self.exact) is not None:
-            return True
-        return LazySet.is_bounded(self)
+        if "bounded" not in self._cache:
+            if self._box_bounds(self.exact) is not None:
+                self._cache["bounded"] = True
+            elif "gens" in self._cache:
+                _, rays, lines = self._cache["gens"]
+                self._cache["bounded"] = rays.shape[0] == 0 and lines.shape[0] == 0
+            else:
+                self._cache["bounded"] = LazySet.is_bounded(self)
+        return bool(self._cache["bounded"])
 
     # --- support ----------------------------------------------------------------------
 
@@ -273,7 +279,7 @@ class HPolytope(LazySet):
         if box is not None:
             lo, hi = box
             return np.where(d > 0, hi, np.where(d < 0, lo, (lo + hi) / 2))
-        if "gens" in self._cache or (self._use_vertices() and self.is_bounded()):
+        if self._use_vertices():
             pts, rays, lines = self._gens_mode(False)
             if pts.shape[0] == 0 or rays.shape[0] or lines.shape[0]:
                 return None

@@ -276,10 +276,9 @@ class LazySet(ABC):
                 inside = bool(np.all(sf > tol)) if interior else bool(np.all(sf >= -tol))
             if inside and eq_ok:
                 return False
-        if not mode and H.is_bounded():
-            verdict = _gilbert_separation(self, H)
-            if verdict:
-                return True
+        # needs cheap support vectors of both sets (bounded ones), else gives up at once
+        if not mode and _gilbert_separation(self, H):
+            return True
         L = self._lifted(mode)
         k = L.T.shape[1]
         # variables (z, tau)

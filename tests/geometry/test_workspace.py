@@ -52,26 +52,27 @@ def test_workspace_errors_name_the_problem():
         Workspace(box([0, 0], [1, 1]), regions={"A": "box"})
 
 
-@settings(max_examples=30)
+@settings(max_examples=60)
 @given(seeds)
-def test_free_space_set_check_against_sampling(seed):
-    # a set judged free has no sampled point in an obstacle interior or outside the bounds
+def test_free_space_set_check_against_closed_form(seed):
+    # S a random box; oracle: closed-form tests for the bounds, the box obstacle and the
+    # triangle obstacle {x >= 7, y >= 7, x + y <= 17} (interiors meet iff the open
+    # intervals overlap), plus sampled points of S for the free-point test
     rng = np.random.default_rng(seed)
     ws = _ws()
     c = rng.uniform(0, 10, size=2)
     r = rng.uniform(0.1, 1.5, size=2)
-    S = box(c - r, c + r)
-    X = S.sample(200, rng)
-    free = ws.set_in_free_space(S)
-    all_free = all(ws.contains(x) for x in X)
-    if free:
-        assert all_free
-    # and a box whose corners and centre... exact sampling oracle for boxes:
-    corners_ok = all(ws.bounds.contains(v) for v in S.vertices()) and not any(
-        ws.in_obstacle(x, tol=1e-9) for x in X
-    )
-    if not corners_ok:
-        assert not free
+    lo, hi = c - r, c + r
+    inside = bool(np.all(lo >= 0) and np.all(hi <= 10))
+    hits_box = lo[0] < 6 and hi[0] > 4 and lo[1] < 6 and hi[1] > 0
+    a, b = max(lo[0], 7.0), max(lo[1], 7.0)
+    hits_triangle = a < hi[0] and b < hi[1] and a + b < 17
+    expected = inside and not hits_box and not hits_triangle
+    S = box(lo, hi)
+    assert ws.set_in_free_space(S) == expected
+    assert ws.set_in_free_space(ReachSet.from_set(S)) == expected
+    if expected:
+        assert all(ws.contains(x) for x in S.sample(100, rng))
 
 
 def test_free_cells_make_a_non_convex_free_space():
