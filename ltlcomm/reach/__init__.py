@@ -9,7 +9,14 @@ alone.
 
 from ltlcomm.reach.certificate import CertificationReport, Check, certify
 from ltlcomm.reach.params import RRTParams
-from ltlcomm.reach.rrt import RRTStats, RRTTree, TransitionResult, find_transition
+from ltlcomm.reach.rrt import (
+    RRTStats,
+    RRTTree,
+    TransitionResult,
+    find_transition,
+    if_close,
+    steer,
+)
 from ltlcomm.reach.trajectory import Trajectory
 from ltlcomm.reach.uset import UncertainSet
 
@@ -24,4 +31,6 @@ __all__ = [
     "UncertainSet",
     "certify",
     "find_transition",
+    "if_close",
+    "steer",
 ]

@@ -57,7 +57,7 @@ from ltlcomm.reach.params import RRTParams
 from ltlcomm.reach.trajectory import Trajectory
 from ltlcomm.reach.uset import Halfspaces, UncertainSet, as_halfspaces
 
-__all__ = ["RRTStats", "RRTTree", "TransitionResult", "find_transition"]
+__all__ = ["RRTStats", "RRTTree", "TransitionResult", "find_transition", "if_close", "steer"]
 
 FloatArray = NDArray[np.float64]
 
@@ -158,6 +158,52 @@ class TransitionResult:
             "stats": self.stats.to_dict(),
             "params": self.params.to_dict(),
         }
+
+
+def steer(
+    Apow: FloatArray, Gam: FloatArray, Gpinv: FloatArray, x_near: FloatArray, x_samp: FloatArray
+) -> tuple[FloatArray, FloatArray]:
+    """Steer (10)-(11) for every hold ``L = 1..L_max`` at once.
+
+    ``Apow[L]`` is ``A^L``, ``Gam[L]`` is ``Gamma_L`` (index 0 unused) and ``Gpinv[L-1]``
+    the pseudo-inverse of ``Gamma_L``, so ``u_L = Gamma_L^+ (x_samp - A^L x_near)`` is the
+    least-squares input. Returns ``(ends, inputs)``, row ``L - 1`` for hold ``L``.
+
+    Examples
+    --------
+    >>> from ltlcomm.reach.uset import closed_loop_maps
+    >>> Apow, Gam, _ = closed_loop_maps(np.eye(1), np.eye(1), np.zeros((1, 1)), 2)
+    >>> Gpinv = np.stack([np.linalg.pinv(Gam[l]) for l in (1, 2)])
+    >>> ends, us = steer(Apow, Gam, Gpinv, np.array([0.0]), np.array([3.0]))
+    >>> ends.ravel().tolist(), us.ravel().tolist()       # x+ = x + u reaches 3 exactly
+    ([3.0, 3.0], [3.0, 1.5])
+    """
+    free_part = np.einsum("lij,j->li", Apow[1:], x_near)  # (L_max, n)
+    us = np.einsum("lij,lj->li", Gpinv, x_samp - free_part)  # (L_max, m)
+    ends = free_part + np.einsum("lij,lj->li", Gam[1:], us)
+    return ends, us
+
+
+def if_close(dist: ArrayLike, epsilon: float) -> int:
+    """IfClose (12) over ``L = 1, 2, ...``: the hold ``L_opt`` that Algorithm 1 keeps.
+
+    ``dist[L - 1]`` is ``||x_L - x_samp||``. Hold ``L`` replaces the current best when it
+    ends closer than the best, or closer than ``epsilon``; so among the holds within
+    ``epsilon`` the largest wins.
+
+    Examples
+    --------
+    >>> if_close([3.0, 2.0, 0.4, 0.45, 1.0], epsilon=0.5)
+    4
+    >>> if_close([1.0, 2.0, 3.0], epsilon=0.5)
+    1
+    """
+    d = np.asarray(dist, dtype=float)
+    best = 1
+    for L in range(2, d.size + 1):
+        if d[L - 1] < d[best - 1] or d[L - 1] < epsilon:
+            best = L
+    return best
 
 
 # --- the problem, prepared once per call ------------------------------------------------
@@ -629,14 +675,8 @@ def find_transition(
         p = int(np.argmin(d2))  # FindNearest (9); ties: the earliest node
         x_near = states[p]
         # Steer (10) for every L at once, then IfClose (12) in increasing L
-        free_part = np.einsum("lij,j->li", Apow[1:], x_near)  # (Lmax, n)
-        us = np.einsum("lij,lj->li", Gpinv, x_samp - free_part)  # (Lmax, m)
-        ends = free_part + np.einsum("lij,lj->li", Gam[1:], us)
-        dist = np.linalg.norm(ends - x_samp, axis=1)
-        L_opt = 1
-        for L in range(2, Lmax + 1):
-            if dist[L - 1] < dist[L_opt - 1] or dist[L - 1] < params.epsilon:
-                L_opt = L
+        ends, us = steer(Apow, Gam, Gpinv, x_near, x_samp)
+        L_opt = if_close(np.linalg.norm(ends - x_samp, axis=1), params.epsilon)
         u = us[L_opt - 1]
         # GenTraj and UncertainSets (14)
         xs = _uset.rollout(A, B, x_near, u, L_opt)
