@@ -318,25 +318,54 @@ class UncertainSet:
         res = self._lp(obj, A_ub, b_ub, 1)
         return bool(res.status == 0 and res.fun <= tol)
 
-    def project_polygon(self, dims: Sequence[int] = (0, 1), k: int = 64) -> FloatArray:
-        """An outer polygon of the 2-D projection (``k`` support directions), for plots.
+    def project_polygon(self, dims: Sequence[int] = (0, 1)) -> FloatArray:
+        """The vertices (counter-clockwise) of the projection onto ``dims``, for plots.
 
-        Returns the vertices (rows, counter-clockwise) of the intersection of the ``k``
-        supporting half-planes; tight at those directions.
+        Exact: the projected zonotope part by sorting its generators by angle, the vertex
+        summands by a planar hull of pairwise sums.
+
+        Examples
+        --------
+        >>> UncertainSet.box([0.0, 0.0, 5.0], [1.0, 2.0, 3.0]).project_polygon((0, 1)).tolist()
+        [[-1.0, -2.0], [1.0, -2.0], [1.0, 2.0], [-1.0, 2.0]]
         """
-        i, j = dims
-        th = np.linspace(0, 2 * np.pi, k, endpoint=False)
-        D2 = np.stack([np.cos(th), np.sin(th)], axis=1)
-        D = np.zeros((k, self.dim))
-        D[:, i] = D2[:, 0]
-        D[:, j] = D2[:, 1]
-        h = self.support_many(D)
-        pts = []
-        for a in range(k):
-            b_ = (a + 1) % k
-            M = np.array([D2[a], D2[b_]])
-            pts.append(np.linalg.solve(M, [h[a], h[b_]]))
-        return np.array(pts)
+        i, j = int(dims[0]), int(dims[1])
+        c = self.c[[i, j]]
+        gens = self.G[[i, j], :].T
+        gens = gens[np.linalg.norm(gens, axis=1) > 1e-15]
+        # orient every generator into the upper half-plane, sort by angle
+        flip = (gens[:, 1] < 0) | ((gens[:, 1] == 0) & (gens[:, 0] < 0))
+        gens = np.where(flip[:, None], -gens, gens)
+        gens = gens[np.argsort(np.arctan2(gens[:, 1], gens[:, 0]), kind="stable")]
+        start = c - gens.sum(axis=0)
+        lower = start + np.vstack([np.zeros((1, 2)), np.cumsum(2 * gens, axis=0)])
+        pts = np.vstack([lower, 2 * c - lower[1:-1]]) if gens.shape[0] else c[None, :]
+        for P in self.parts:
+            Q = P[:, [i, j]]
+            pts = (pts[:, None, :] + Q[None, :, :]).reshape(-1, 2)
+        return _planar_hull(pts)
+
+
+def _planar_hull(pts: FloatArray) -> FloatArray:
+    """Counter-clockwise hull vertices of planar points (monotone chain)."""
+    P = np.unique(np.round(pts, 12), axis=0)
+    if P.shape[0] <= 2:
+        return P
+
+    def cross(o: FloatArray, a: FloatArray, b: FloatArray) -> float:
+        return float((a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]))
+
+    lower: list[FloatArray] = []
+    for p in P:
+        while len(lower) >= 2 and cross(lower[-2], lower[-1], p) <= 0:
+            lower.pop()
+        lower.append(p)
+    upper: list[FloatArray] = []
+    for p in P[::-1]:
+        while len(upper) >= 2 and cross(upper[-2], upper[-1], p) <= 0:
+            upper.pop()
+        upper.append(p)
+    return np.array(lower[:-1] + upper[:-1])
 
 
 def disturbance_sums(A: FloatArray, W: Any, L_max: int) -> list[UncertainSet]:

@@ -164,3 +164,20 @@ def test_planar_separation_is_exact_for_zonotopes(seed, closed):
     if np.any(low > H.b) or np.any(low >= H.b):
         return  # a facet of H separates: the planar test is not reached in the search
     assert _separated_planar(S, H, 1e-9, closed) == (depth < 0)
+
+
+@settings(max_examples=40)
+@given(S=usets(n=3))
+def test_projected_polygon_is_the_hull_of_the_projected_vertices(S):
+    # Oracle: enumerate all vertices in 3-D, project, take scipy's planar hull.
+    pts = (explicit(S).c + explicit(S).parts[0])[:, :2]
+    poly = S.project_polygon((0, 1))
+    try:
+        hull = ConvexHull(pts)
+    except Exception:
+        return  # flat projection
+    np.testing.assert_allclose(
+        sorted(map(tuple, np.round(poly, 8))),
+        sorted(map(tuple, np.round(pts[hull.vertices], 8))),
+        atol=1e-7,
+    )
