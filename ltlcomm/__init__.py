@@ -83,6 +83,9 @@ _EXPORTS: dict[str, str] = {
     "dlqr": "ltlcomm.dynamics",
     "held_dlqr": "ltlcomm.dynamics",
     "find_transition": "ltlcomm.reach",
+    "RRTParams": "ltlcomm.reach",
+    "Trajectory": "ltlcomm.reach",
+    "certify": "ltlcomm.reach",
     "build_transition_system": "ltlcomm.abstraction",
     # end to end
     "Problem": "ltlcomm.problem",
