@@ -33,7 +33,7 @@ if TYPE_CHECKING:  # pragma: no cover
 
 __all__ = ["plot_runs", "plot_trajectory", "plot_tree"]
 
-COMM_STYLE = {
+COMM_STYLE: dict[str, Any] = {
     "marker": "o",
     "markersize": 6,
     "markerfacecolor": "none",
