@@ -162,9 +162,18 @@ def decision_path(X: Any, O: HPolytope, tol: float = 1e-9) -> str:
     w = X._witness(False)
     if w is not None and np.all(b - A @ w > tol):
         return "W"
-    if _gilbert_separation(X, O):
+    if _gilbert_separation(X, O, interior=True, tol=tol):
         return "G"
     return "L"
+
+
+def forced_lp(X: Any, O: HPolytope, tol: float = 1e-9) -> bool:
+    """The LP of ``disjoint_from(O, interior=True)`` alone, skipping the cheap tests."""
+    A = np.asarray(O.A, float)
+    nr = np.linalg.norm(A, axis=1)
+    A, b = A / nr[:, None], np.asarray(O.b, float) / nr
+    E = np.zeros((0, X.dim))
+    return X._disjoint_lp(A, b, E, np.zeros(0), interior=True, mode=False, tol=tol)
 
 
 def _median_time(fn: Any, repeats: int) -> tuple[float, Any]:
@@ -203,6 +212,9 @@ def run_lazy(name: str, seed: int, repeats: int) -> list[dict[str, Any]]:
         t_touch, dtouch = _median_time(
             lambda Xl=Xl, touch=touch: Xl.disjoint_from(touch, interior=True), repeats
         )
+        t_lp, dlp = _median_time(lambda Xl=Xl, touch=touch: forced_lp(Xl, touch), repeats)
+        if dlp != dtouch:
+            raise SystemExit(f"the LP alone disagrees with disjoint_from for {name}, l={l}")
         paths = "".join(decision_path(Xl, O) for O in (far, near, hard, touch))
         rows.append(
             {
@@ -216,12 +228,13 @@ def run_lazy(name: str, seed: int, repeats: int) -> list[dict[str, Any]]:
                 "lazy_disjoint_far_s": t_far,
                 "lazy_disjoint_near_s": t_near,
                 "lazy_disjoint_sep_s": t_hard,
-                "lazy_disjoint_lp_s": t_touch,
+                "lazy_disjoint_touch_s": t_touch,
+                "lazy_disjoint_lp_s": t_lp,
                 "subset": bool(sub),
                 "disjoint_far": bool(dfar),
                 "disjoint_near": bool(dnear),
                 "disjoint_sep": bool(dhard),
-                "disjoint_lp": bool(dtouch),
+                "disjoint_touch": bool(dtouch),
             }
         )
     return rows
@@ -299,12 +312,12 @@ def run_explicit_worker(name: str, seed: int) -> None:
                     "explicit_disjoint_far_s": t_far,
                     "explicit_disjoint_near_s": t_near,
                     "explicit_disjoint_sep_s": t_hard,
-                    "explicit_disjoint_lp_s": t_touch,
+                    "explicit_disjoint_touch_s": t_touch,
                     "subset": sub,
                     "disjoint_far": bool(dfar),
                     "disjoint_near": bool(dnear),
                     "disjoint_sep": bool(dhard),
-                    "disjoint_lp": bool(dtouch),
+                    "disjoint_touch": bool(dtouch),
                 }
             ),
             flush=True,
@@ -381,7 +394,7 @@ def main(argv: list[str] | None = None) -> int:
                     "disjoint_far",
                     "disjoint_near",
                     "disjoint_sep",
-                    "disjoint_lp",
+                    "disjoint_touch",
                 ):
                     if e[key] != row[key]:
                         raise SystemExit(
@@ -390,10 +403,10 @@ def main(argv: list[str] | None = None) -> int:
                 row.update({k: v for k, v in e.items() if k not in ("l",)})
                 lazy_total = row["lazy_build_s"] + row["lazy_subset_s"] + row["lazy_disjoint_lp_s"]
                 expl_total = (
-                    e["explicit_build_s"] + e["explicit_subset_s"] + e["explicit_disjoint_lp_s"]
+                    e["explicit_build_s"] + e["explicit_subset_s"] + e["explicit_disjoint_touch_s"]
                 )
                 row["ratio_total"] = expl_total / lazy_total
-                row["ratio_checks"] = (e["explicit_subset_s"] + e["explicit_disjoint_lp_s"]) / (
+                row["ratio_checks"] = (e["explicit_subset_s"] + e["explicit_disjoint_touch_s"]) / (
                     row["lazy_subset_s"] + row["lazy_disjoint_lp_s"]
                 )
             else:
@@ -439,11 +452,13 @@ def targets(table: list[dict[str, Any]], timeout: float) -> dict[str, Any]:
             r["lazy_disjoint_far_s"],
             r["lazy_disjoint_near_s"],
             r["lazy_disjoint_sep_s"],
+            r["lazy_disjoint_touch_s"],
         )
-        out["n20_l20_worst_check_without_lp_ms"] = 1e3 * cheap
-        out["n20_l20_lp_disjoint_ms"] = 1e3 * r["lazy_disjoint_lp_s"]
-        out["n20_l20_target_under_5ms_without_lp"] = cheap < 5e-3
-        out["n20_l20_target_under_5ms_lp_path"] = r["lazy_disjoint_lp_s"] < 5e-3
+        out["n20_l20_worst_check_ms"] = 1e3 * cheap
+        out["n20_l20_forced_lp_ms"] = 1e3 * r["lazy_disjoint_lp_s"]
+        out["n20_l20_paths"] = r["paths"]
+        out["n20_l20_target_under_5ms_every_check"] = cheap < 5e-3
+        out["n20_l20_target_under_5ms_forced_lp"] = r["lazy_disjoint_lp_s"] < 5e-3
         out["n20_l20_explicit_finished"] = "explicit" not in r
     return out
 
@@ -451,8 +466,8 @@ def targets(table: list[dict[str, Any]], timeout: float) -> dict[str, Any]:
 def print_table(table: list[dict[str, Any]], notes: dict[str, Any], timeout: float) -> None:
     head = (
         f"{'system':17} {'l':>2} {'gens':>4} | {'build':>6} {'subset':>6} {'far':>6} "
-        f"{'near':>6} {'sep':>6} {'LP':>6} | {'build':>9} {'subset':>6} {'far':>6} {'near':>6} "
-        f"{'sep':>6} {'LP':>6} "
+        f"{'near':>6} {'sep':>6} {'touch':>6} {'LP*':>6} | {'build':>9} {'subset':>6} "
+        f"{'far':>6} {'near':>6} {'sep':>6} {'touch':>6} "
         f"{'verts':>6} | {'ratio':>6} {'checks':>6} path"
     )
     print(head)
@@ -465,13 +480,13 @@ def print_table(table: list[dict[str, Any]], notes: dict[str, Any], timeout: flo
             f"{r['system']:17} {r['l']:>2} {r['generators']:>4} | {ms(r['lazy_build_s'])} "
             f"{ms(r['lazy_subset_s'])} {ms(r['lazy_disjoint_far_s'])} "
             f"{ms(r['lazy_disjoint_near_s'])} {ms(r['lazy_disjoint_sep_s'])} "
-            f"{ms(r['lazy_disjoint_lp_s'])}"
+            f"{ms(r['lazy_disjoint_touch_s'])} {ms(r['lazy_disjoint_lp_s'])}"
         )
         if "explicit_build_s" in r:
             expl = (
                 f"{1e3 * r['explicit_build_s']:9.1f} {ms(r['explicit_subset_s'])} "
                 f"{ms(r['explicit_disjoint_far_s'])} {ms(r['explicit_disjoint_near_s'])} "
-                f"{ms(r['explicit_disjoint_sep_s'])} {ms(r['explicit_disjoint_lp_s'])} "
+                f"{ms(r['explicit_disjoint_sep_s'])} {ms(r['explicit_disjoint_touch_s'])} "
                 f"{r['vertices']:>6} | "
                 f"{r['ratio_total']:6.0f} {r['ratio_checks']:6.1f}"
             )
@@ -479,13 +494,13 @@ def print_table(table: list[dict[str, Any]], notes: dict[str, Any], timeout: flo
             expl = f"{'(not finished in ' + str(int(timeout)) + ' s)':>56} | {'-':>6} {'-':>6}"
         print(f"{lazy} | {expl} {r['paths']}")
     print(
-        "times in ms (medians of --repeats runs); lazy | explicit. far / near / sep / LP: "
+        "times in ms (medians of --repeats runs); lazy | explicit. far / near / sep / touch: "
         "disjointness from an obstacle:\na box far away / a box around the nominal state / a "
-        "thin simplex just beyond the set / the simplex touching it. path: the test that\n"
-        "decided each of "
-        "the four in the lazy check (P = facet prefilter, W = witness point, G = separation\n"
-        "search, L = LP). ratio = explicit / lazy for build + subset + touching check; checks = "
-        "the same\nfor subset + touching check only (the explicit set already built)."
+        "thin simplex just beyond the set / the simplex touching it. LP*: the\ntouching check "
+        "by the LP alone (cheap tests skipped: the worst case). path: the test that decided "
+        "far/near/sep/touch\n(P = facet prefilter, W = witness point, G = separation search, "
+        "L = LP). ratio = explicit / lazy for build + subset + LP*;\nchecks = the same for "
+        "subset + LP* only (the explicit set already built; explicit disjointness is one LP)."
     )
     for name, note in notes.items():
         print(

@@ -277,8 +277,23 @@ class LazySet(ABC):
             if inside and eq_ok:
                 return False
         # needs cheap support vectors of both sets (bounded ones), else gives up at once
-        if not mode and _gilbert_separation(self, H):
+        if not mode and _gilbert_separation(self, H, interior=interior, tol=tol):
             return True
+        return self._disjoint_lp(A, b, Aeq, beq, interior=interior, mode=mode, tol=tol)
+
+    def _disjoint_lp(
+        self,
+        A: np.ndarray,
+        b: np.ndarray,
+        Aeq: np.ndarray,
+        beq: np.ndarray,
+        *,
+        interior: bool,
+        mode: bool,
+        tol: float,
+    ) -> bool:
+        """The LP of :meth:`disjoint_from` alone (rows of ``A`` already scaled in float
+        mode); the benchmark times it separately."""
         L = self._lifted(mode)
         k = L.T.shape[1]
         # variables (z, tau)
@@ -350,14 +365,19 @@ class LazySet(ABC):
         return plot_set(self, ax=ax, dims=dims, **style)
 
 
-def _gilbert_separation(S: LazySet, H: LazySet, iterations: int = 60) -> bool:
-    """Float search for a hyperplane strictly separating ``S`` and ``H`` (Gilbert's
-    algorithm on the Minkowski difference ``S - H``, support vectors only).
+def _gilbert_separation(
+    S: LazySet, H: LazySet, *, interior: bool = False, tol: float = 1e-9, iterations: int = 80
+) -> bool:
+    """Float search for a hyperplane separating ``S`` and ``H`` (Gilbert's algorithm on
+    the Minkowski difference ``S - H``, support vectors only).
 
-    Returns True only with a certificate: a direction ``d`` with
-    ``h_S(d) < -h_H(-d)``, the support values recomputed by :meth:`support_many`; False
-    means "not decided" (the caller then solves the LP). Needs cheap support vectors of
-    both sets; otherwise returns False at once.
+    Returns True only with a certificate: a unit direction ``d`` with
+    ``g = h_S(d) + h_H(-d) < -tol`` (closed sets; ``<= tol`` for ``interior=True``), the
+    support values recomputed by :meth:`support_many`. Any unit ``d`` bounds the LP value
+    of :meth:`LazySet.disjoint_from` from above, ``tau* <= g`` (if ``x`` in ``S`` has the
+    ball of radius ``tau`` around it inside ``H``, then ``x - tau d`` is in ``H``), so the
+    certificate gives the LP's answer. False means "not decided" (the caller then solves
+    the LP); it also gives up at once without cheap support vectors of both sets.
     """
     wS = S._witness(False)
     wH = H._witness(False)
@@ -365,24 +385,26 @@ def _gilbert_separation(S: LazySet, H: LazySet, iterations: int = 60) -> bool:
         return False
     z = np.asarray(wS, dtype=float) - np.asarray(wH, dtype=float)
     for _ in range(iterations):
-        nz = float(z @ z)
-        if nz <= 1e-24:
-            return False  # the difference reaches 0: they probably meet
-        d = -z
+        nz = float(np.sqrt(z @ z))
+        if nz <= 1e-15:
+            return False  # the difference reaches 0: they meet (or touch)
+        d = -z / nz
         a = S._cheap_support_vector(d)
         b = H._cheap_support_vector(-d)
         if a is None or b is None:
             return False
         s = a - b  # support vector of S - H in direction d
-        if float(d @ s) < -1e-9 * np.sqrt(nz):
+        g = float(d @ s)  # = h_S(d) + h_H(-d)
+        if (g <= tol) if interior else (g < -tol):
             # certificate, recomputed from the support functions
             hs = float(S._support_many(d.reshape(1, -1), False)[0])
             hh = float(H._support_many(-d.reshape(1, -1), False)[0])
-            if hs + hh < 0:
+            gg = hs + hh
+            if (gg <= tol) if interior else (gg < -tol):
                 return True
         step = s - z
         den = float(step @ step)
-        if den <= 1e-24:
+        if den <= 1e-30:
             return False
         gamma = min(1.0, max(0.0, float(-(z @ step)) / den))
         if gamma == 0.0:

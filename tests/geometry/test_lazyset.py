@@ -48,7 +48,17 @@ def test_each_decision_path_by_hand():
     assert not _gilbert_separation(Z, over)
     touch = box([2, 1], [3, 2])  # touches the vertex (2, 1) only
     assert Z.disjoint_from(touch, interior=True) and not Z.disjoint_from(touch)
-    assert not _gilbert_separation(Z, touch)  # distance 0: the LP decides
+    assert not _gilbert_separation(Z, touch)  # distance 0: closed sets meet
+    # interiors: a unit d with h_Z(d) + h_touch(-d) <= 0 exists (d = (1, 1)/sqrt 2)
+    assert _gilbert_separation(Z, touch, interior=True)
+    A = np.asarray(touch.A, float)
+    E = np.zeros((0, 2))
+    assert Z._disjoint_lp(
+        A, np.asarray(touch.b, float), E, np.zeros(0), interior=True, mode=False, tol=1e-9
+    )
+    assert not Z._disjoint_lp(
+        A, np.asarray(touch.b, float), E, np.zeros(0), interior=False, mode=False, tol=1e-9
+    )
 
 
 @settings(max_examples=60)
@@ -74,8 +84,11 @@ def test_disjoint_from_agrees_with_lp_oracle(seed, n, kind):
         if abs(tau) > 1e-7:
             assert S.disjoint_from(H) == (tau < 0)
             assert S.disjoint_from(H, interior=True) == (tau <= 0)
-            if _gilbert_separation(S, H):  # the search never claims a false separation
+            # the search never claims a false separation (closed or interior sense)
+            if _gilbert_separation(S, H):
                 assert tau < 0
+            if _gilbert_separation(S, H, interior=True):
+                assert tau <= 0
 
 
 @settings(max_examples=40)
