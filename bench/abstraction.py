@@ -6,18 +6,24 @@ ordered pairs with 2 worker processes, using ltlcomm's lazy uncertain sets (supp
 functions, one LP or closed form per facet), against the same build with explicit uncertain
 sets (vertex enumeration of every Minkowski sum, as MPT/TuLiP-style tools do) as the
 baseline, in the same run. The paper reports 4398 s in MATLAB; the targets are < 10 s and
-a ratio >= 20.
+a ratio >= 20. The explicit baseline is too slow for the file's N_max = 500 (one pair ran
+past 900 s), so the comparison runs both representations on all 12 pairs at a smaller
+N_max (--baseline-n-max, default 30), which understates the ratio.
 
 Part 2, "sweep": the paper's Fig. 6 setting. For n = 5, 10, 15, 20 and N_I = 2, 4, 6
 regions: m = 5 inputs, A and B with entries drawn uniformly from [0, 1], X = {||x||_inf <=
 15}, regions random full-dimensional simplices (n + 1 vertices) drawn in X. To keep the
 problem meaningful, A is rescaled to spectral radius 1 (a random positive matrix has a
 Perron eigenvalue of about n/2, so the raw A would blow any set up within a step or two;
-radius 1 is the double integrator's neutral open loop), K is the LQR gain dlqr(A, B, I, I),
-W = {||w||_inf <= 0.01}, and each simplex lies in its own box of half-width 2 around a
-center, centers at least 5 apart in the inf-norm (so the regions are disjoint). The time to
-build T (all N_I (N_I - 1) ordered pairs, 2 workers) is measured per setting, with the
-number of pairs found and the tree nodes grown, saved as a table and as a plot like Fig. 6.
+radius 1 is the double integrator's neutral open loop), K is the LQR gain of the 3-step held
+system (held_dlqr(A, B, 3, I, I); the one-step dlqr gain makes A^L + Gamma_L K unstable for
+holds L >= 3, so every long hold would be rejected and the tree would not grow), L_max = 5
+(all held closed loops contract; the table reports max_L rho(A^L + Gamma_L K)), sampling
+"near" (PAPER_NOTES point 8), N_max = 200, W = {||w||_inf <= 0.01}, and each simplex lies in
+its own box of half-width 2 around a center, centers at least 5 apart in the inf-norm (so the
+regions are disjoint). The time to build T (all N_I (N_I - 1) ordered pairs, 2 workers) is
+measured per setting, with the number of pairs found and the tree nodes grown, saved as a
+table and as a plot like Fig. 6.
 Target: the whole sweep under 10 minutes.
 
 Run:  .venv/bin/python bench/abstraction.py [--part paper|sweep|all] [--jobs 2] [--seed 0]
@@ -46,6 +52,7 @@ RESULTS = ROOT / "bench" / "results"
 sys.path.insert(0, str(ROOT))
 
 from ltlcomm.abstraction import build_transition_system  # noqa: E402
+from ltlcomm.dynamics import held_spectral_radii  # noqa: E402
 from ltlcomm.problem import Problem  # noqa: E402
 
 
@@ -82,24 +89,34 @@ def timed_build(problem: Problem, jobs: int, seed: int) -> tuple[float, Any, Any
 # --- part 1 ----------------------------------------------------------------------------
 
 
-def paper(jobs: int, seed: int) -> dict[str, Any]:
+def paper(jobs: int, seed: int, baseline_n_max: int | None) -> dict[str, Any]:
     path = ROOT / "examples" / "paper.toml"
     data = tomllib.loads(path.read_text())
-    lazy_problem = Problem.from_dict(data, source=str(path))
-    explicit_data = copy.deepcopy(data)
-    explicit_data.setdefault("rrt", {})["sets"] = "explicit"
-    explicit_problem = Problem.from_dict(explicit_data, source=str(path) + " (explicit)")
+    n_max = int(data.get("rrt", {}).get("N_max", 500))
+    full = Problem.from_dict(data, source=str(path))
+    t_full, _, rep_full = timed_build(full, jobs, seed)
+    print(f"Part 1: {path.relative_to(ROOT)}, {jobs} workers, seed {seed}, N_max = {n_max}")
+    print(rep_full.table())
+    print(f"build of T with lazy sets: {t_full:.2f} s (target < 10 s; the paper: 4398 s)")
+    print()
 
-    t_lazy, _ts_lazy, rep_lazy = timed_build(lazy_problem, jobs, seed)
-    t_expl, _ts_expl, rep_expl = timed_build(explicit_problem, jobs, seed)
+    # The baseline: the same build with explicit sets. At the file's N_max one pair alone
+    # ran past 900 s (measured), so by default both representations are compared at a
+    # smaller N_max, all 12 pairs, same workers and seeds. Explicit sets get more vertices
+    # deeper in the tree while lazy sets cost the same per node, so the ratio at a small
+    # N_max understates the ratio at the file's N_max.
+    b_n_max = n_max if baseline_n_max is None else baseline_n_max
     rows = []
-    for name, t, rep in (
-        ("lazy (ltlcomm)", t_lazy, rep_lazy),
-        ("explicit (vertex enumeration)", t_expl, rep_expl),
-    ):
+    reps = {}
+    for sets in ("lazy", "explicit"):
+        d = copy.deepcopy(data)
+        d.setdefault("rrt", {}).update({"sets": sets, "N_max": b_n_max})
+        t, _, rep = timed_build(Problem.from_dict(d, source=f"{path} ({sets})"), jobs, seed)
+        reps[sets] = (t, rep)
         rows.append(
             {
-                "uncertain sets": name,
+                "uncertain sets": sets,
+                "N_max": b_n_max,
                 "pairs": len(rep.pairs),
                 "found": len(rep.found),
                 "nodes": rep.nodes,
@@ -107,35 +124,41 @@ def paper(jobs: int, seed: int) -> dict[str, Any]:
                 "sum of pair times [s]": f"{sum(p.seconds for p in rep.pairs):.2f}",
             }
         )
-    same = [(p.source, p.target, p.found, p.communications, p.steps) for p in rep_lazy.pairs] == [
-        (p.source, p.target, p.found, p.communications, p.steps) for p in rep_expl.pairs
-    ]
-    print(f"Part 1: {path.relative_to(ROOT)}, {jobs} workers, seed {seed}")
-    print(table(rows, list(rows[0])))
+    (t_lazy, rep_lazy), (t_expl, rep_expl) = reps["lazy"], reps["explicit"]
+
+    def answers(rep: Any) -> list[Any]:
+        return [
+            (p.source, p.target, p.found, p.communications, p.steps, p.nodes) for p in rep.pairs
+        ]
+
+    same = answers(rep_lazy) == answers(rep_expl)
     print(
-        f"ratio explicit / lazy: {t_expl / t_lazy:.1f}x (target >= 20x); lazy build "
-        f"{t_lazy:.2f} s (target < 10 s; the paper: 4398 s)"
+        f"baseline: the same build with explicit (vertex-enumerated) uncertain sets, "
+        f"N_max = {b_n_max}"
     )
-    print(f"same edges and weights with both kinds of sets: {same}")
-    print()
-    print("per pair (lazy):")
-    print(rep_lazy.table())
+    print(table(rows, list(rows[0])))
+    print(f"ratio explicit / lazy: {t_expl / t_lazy:.1f}x (target >= 20x)")
+    print(f"same trees and answers with both kinds of sets: {same}")
     return {
         "problem": str(path.relative_to(ROOT)),
         "jobs": jobs,
         "seed": seed,
-        "lazy_seconds": t_lazy,
-        "explicit_seconds": t_expl,
+        "N_max": n_max,
+        "lazy_full_seconds": t_full,
+        "lazy_full_pairs": rep_full.to_dict()["pairs"],
+        "baseline_N_max": b_n_max,
+        "baseline_lazy_seconds": t_lazy,
+        "baseline_explicit_seconds": t_expl,
         "ratio": t_expl / t_lazy,
         "same_answers": same,
         "rows": rows,
-        "lazy_pairs": rep_lazy.to_dict()["pairs"],
-        "explicit_pairs": rep_expl.to_dict()["pairs"],
+        "baseline_explicit_pairs": rep_expl.to_dict()["pairs"],
     }
 
 
 # --- part 2 ----------------------------------------------------------------------------
 
+HOLD = 3  # the hold length the gain is designed for (held_dlqr)
 RADIUS = 2.0  # half-width of the box each random simplex lies in
 SPACING = 5.0  # least inf-norm distance between the centers of two regions
 
@@ -164,7 +187,7 @@ def random_problem_data(
         "constraints": {"state": {"radius": 15.0}},
         "regions": regions,
         "initial": {"region": "r1", "x0": x0.tolist()},
-        "gain": {"method": "dlqr", "Q": 1.0, "R": 1.0},
+        "gain": {"method": "held_dlqr", "hold": HOLD, "Q": 1.0, "R": 1.0},
         "rrt": {"L_max": l_max, "N_max": n_max, "sampling": "near", "seed": 0},
     }
 
@@ -181,10 +204,12 @@ def sweep(
                 random_problem_data(n, n_regions, rng, n_max=n_max, l_max=l_max)
             )
             t, _, rep = timed_build(problem, jobs, seed)
+            radii = held_spectral_radii(problem.system.A, problem.system.B, problem.K, l_max)
             rows.append(
                 {
                     "n": n,
                     "N_I": n_regions,
+                    "max held radius": round(float(radii.max()), 3),
                     "pairs": len(rep.pairs),
                     "found": len(rep.found),
                     "nodes": rep.nodes,
@@ -252,14 +277,20 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--dims", type=int, nargs="+", default=[5, 10, 15, 20])
     ap.add_argument("--regions", type=int, nargs="+", default=[2, 4, 6])
-    ap.add_argument("--n-max", type=int, default=500, help="N_max of the sweep")
-    ap.add_argument("--l-max", type=int, default=10, help="L_max of the sweep")
+    ap.add_argument("--n-max", type=int, default=200, help="N_max of the sweep")
+    ap.add_argument("--l-max", type=int, default=5, help="L_max of the sweep")
+    ap.add_argument(
+        "--baseline-n-max",
+        type=int,
+        default=30,
+        help="N_max of the lazy-vs-explicit comparison (0: the file's N_max)",
+    )
     args = ap.parse_args()
     out_path = RESULTS / "abstraction.json"
     results: dict[str, Any] = json.loads(out_path.read_text()) if out_path.exists() else {}
     results["machine"] = machine()
     if args.part in ("paper", "all"):
-        results["paper"] = paper(args.jobs, args.seed)
+        results["paper"] = paper(args.jobs, args.seed, args.baseline_n_max or None)
         print()
     if args.part in ("sweep", "all"):
         results["sweep"] = sweep(
