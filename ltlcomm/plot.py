@@ -51,8 +51,27 @@ def _axes(ax: Axes | None) -> Axes:
 
 
 def _workspace(ax: Axes, workspace: Any, dims: tuple[int, int]) -> None:
-    if workspace is not None:
-        workspace.plot(ax=ax, dims=dims)
+    """Draw bounds, obstacles and labelled regions, each clipped to the bounds.
+
+    Regions of a ``[position; velocity]`` state are usually cylinders (any velocity), so
+    they are intersected with the bounds before they are projected.
+    """
+    if workspace is None:
+        return
+    from ltlcomm.geometry.plotting import polygon_2d
+
+    bounds = workspace.bounds
+    outline = polygon_2d(bounds, dims)
+    closed = np.vstack([outline, outline[:1]])
+    ax.plot(closed[:, 0], closed[:, 1], color="black", linewidth=1)
+    for O in workspace.obstacles:
+        O.intersection(bounds).plot(ax=ax, dims=dims, color="0.4", alpha=0.8)
+    for name, R in workspace.regions.items():
+        clipped = R.intersection(bounds)
+        clipped.plot(ax=ax, dims=dims, alpha=0.5)
+        cx, cy = np.asarray(polygon_2d(clipped, dims), dtype=float).mean(axis=0)
+        ax.annotate(name, (cx, cy), ha="center", va="center")
+    ax.set_aspect("equal", adjustable="datalim")
 
 
 def plot_tree(

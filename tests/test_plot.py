@@ -68,3 +68,21 @@ def test_runs_draw_one_line_each_in_the_chosen_dims():
     assert len(ax.lines) == 2
     np.testing.assert_array_equal(ax.lines[0].get_xydata(), [[2, 3], [3, 4]])
     assert ax.lines[1].get_color() == "green"
+
+
+def test_cylinder_regions_of_a_4d_state_are_clipped_to_the_bounds():
+    from ltlcomm.geometry import HPolytope
+
+    A = np.zeros((4, 4))
+    A[0, 0], A[1, 0], A[2, 1], A[3, 1] = 1, -1, 1, -1
+    region = HPolytope(A, [2, -1, 2, -1])  # 1 <= x0, x1 <= 2, any velocity
+    ws = Workspace(
+        box([0, 0, -1, -1], [4, 4, 1, 1]), [box([3, 0, -1, -1], [4, 1, 1, 1])], {"r": region}
+    )
+    from ltlcomm.plot import _workspace
+
+    _, ax = plt.subplots()
+    _workspace(ax, ws, (0, 1))
+    assert len(ax.patches) == 2  # the obstacle and the clipped region
+    assert [t.get_text() for t in ax.texts] == ["r"]
+    np.testing.assert_allclose(ax.texts[0].xy, (1.5, 1.5))

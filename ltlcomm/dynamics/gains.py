@@ -46,10 +46,14 @@ def dlqr(A: ArrayLike, B: ArrayLike, Q: ArrayLike, R: ArrayLike) -> NDArray[np.f
 
     Parameters
     ----------
-    A : (n, n) array_like
-    B : (n, m) array_like
-    Q : (n, n) array_like, symmetric positive semidefinite
-    R : (m, m) array_like, symmetric positive definite
+    A : array_like
+        Shape (n, n).
+    B : array_like
+        Shape (n, m).
+    Q : array_like
+        Shape (n, n), symmetric positive semidefinite.
+    R : array_like
+        Shape (m, m), symmetric positive definite.
 
     Returns
     -------

@@ -135,10 +135,10 @@ class LinearSystem:
 
     Parameters
     ----------
-    A : (n, n) array_like
-        State matrix.
-    B : (n, m) array_like
-        Input matrix.
+    A : array_like
+        Shape (n, n); state matrix.
+    B : array_like
+        Shape (n, m); input matrix.
     W : set or None
         The disturbance set, a polytope of dimension ``n`` (an
         :class:`~ltlcomm.geometry.HPolytope`, or any set with ``dim``); ``None`` means no

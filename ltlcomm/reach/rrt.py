@@ -445,8 +445,8 @@ def find_transition(
         dimension constrains the first ``p`` coordinates (a position region).
     source, target : str
         Region names, ``source != target``.
-    K : (m, n) array_like
-        The feedback gain (``u = K (x - x_hat) + u_hat`` at communication times).
+    K : array_like
+        Shape (m, n); the feedback gain (``u = K (x - x_hat) + u_hat`` at communication times).
     params : RRTParams, optional
         The algorithm's parameters (defaults: the paper's ``L_max = 20``, ``N_max = 500``).
     seed : int or numpy.random.Generator

@@ -81,25 +81,20 @@ class Trajectory:
     ----------
     source, target : str
         The region names.
-    states : (k_M + 1, n) array_like
-        The nominal states ``x_hat_0..x_hat_{k_M}`` ((22)).
-    inputs : (k_M, m) array_like
-        The nominal inputs ``u_hat_0..u_hat_{k_M - 1}``, constant between communications.
+    states : array_like
+        Shape (k_M + 1, n); the nominal states ``x_hat_0..x_hat_{k_M}`` ((22)).
+    inputs : array_like
+        Shape (k_M, m); the nominal inputs ``u_hat_0..u_hat_{k_M - 1}``, constant
+        between communications.
     comm_times : sequence of int
         ``k_0 = 0 < k_1 < ... < k_M``; the plant communicates at ``k_0..k_{M-1}``.
-    K : (m, n) array_like
-        The gain of the feedback ``u = K (x - x_hat) + u_hat`` at communication times.
+    K : array_like
+        Shape (m, n); the gain of the feedback ``u = K (x - x_hat) + u_hat`` at communication times.
     initial_set : polytope
         ``X_0``, the initial states covered.
     system : LinearSystem
         The plant (its ``W`` enters the sets).
 
-    Attributes
-    ----------
-    M : int
-        The number of communications, the weight ``W1`` of the edge (30).
-    k_M : int
-        The number of time steps, the weight ``W2``.
     """
 
     source: str
@@ -134,10 +129,12 @@ class Trajectory:
 
     @property
     def M(self) -> int:
+        """The number of communications, the weight ``W1`` of the edge (30)."""
         return len(self.comm_times) - 1
 
     @property
     def k_M(self) -> int:
+        """The number of time steps, the weight ``W2`` of the edge (30)."""
         return self.comm_times[-1]
 
     @property
