@@ -9,7 +9,8 @@ own arithmetic (:mod:`ltlcomm.reach.uset`), and checks
 * the data: comm times ``0 = k_0 < ... < k_M``, inputs constant between communications,
   nominal states following ``x_{k+1} = A x_k + B u_k`` up to rounding;
 * ``X_0`` inside ``R_i`` (the transition starts in the source);
-* (C.2): every ``X_k`` inside the bounds (and the system's ``X``), disjoint from every
+* (C.2): every ``X_k`` inside the bounds (and the system's ``X``, and one of the
+  workspace's free cells when it has them), disjoint from every
   other region (closed sets), not meeting the interior of any obstacle; every input the
   feedback can produce inside ``U`` when the system has one;
 * (C.1): ``X_{k_M}`` inside ``R_j`` (and inside ``target_set`` when given);
@@ -278,6 +279,19 @@ def certify(
                 f"(C.2) inside {label}",
                 k is None,
                 f"all {len(sets)} sets inside {label}" if k is None else f"X_{k} leaves {label}",
+                k,
+            )
+        )
+    cells = [_lift(C, n, exact) for C in getattr(workspace, "free_cells", ()) or ()]
+    if cells:
+        k = first_failure(lambda S: any(S.subset_of(C, **kw) for C in cells))
+        checks.append(
+            Check(
+                "(C.2) inside one free cell",
+                k is None,
+                f"each of the {len(sets)} sets lies in a free cell"
+                if k is None
+                else f"X_{k} lies in no single free cell",
                 k,
             )
         )

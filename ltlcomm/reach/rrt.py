@@ -227,6 +227,7 @@ class _Checker:
     contain: list[Halfspaces]  # sets must lie inside each of these (bounds, X)
     avoid: list[Halfspaces]  # closed-disjoint from these (other regions)
     obstacles: list[Halfspaces]  # interior-disjoint from these
+    cells: list[Halfspaces] = field(default_factory=list)  # inside one of these, if any
     lps: int = 0
     dirs: FloatArray = field(init=False)
     slices: dict[str, slice] = field(init=False)
@@ -248,6 +249,8 @@ class _Checker:
             add(f"r{i}", -H.A)
         for i, H in enumerate(self.obstacles):
             add(f"o{i}", -H.A)
+        for i, H in enumerate(self.cells):
+            add(f"f{i}", H.A)
         self.dirs = np.vstack(blocks) if blocks else np.zeros((0, self.n))
 
     # A set S with precomputed supports h (over self.dirs) meets H ...
@@ -300,6 +303,12 @@ class _Checker:
         for i, C in enumerate(self.contain):
             if np.any(H[:, self.slices[f"c{i}"]] > C.b + self.tol):
                 return "outside the bounds" if i == 0 else "outside the state constraint"
+        if self.cells:
+            inside = np.zeros(H.shape[0], dtype=bool)
+            for i, C in enumerate(self.cells):
+                inside |= np.all(H[:, self.slices[f"f{i}"]] <= C.b + self.tol, axis=1)
+            if not np.all(inside):
+                return "outside the free cells"
         for l, S in enumerate(sets):
             for i, R in enumerate(self.avoid):
                 if self.meets(S, R, H[l, self.slices[f"r{i}"]], x_hats[l], closed=True):
@@ -506,7 +515,13 @@ def find_transition(
     # range becomes a cylinder over its position base, which has an exact planar test.
     others = [_drop_implied(R, contain[0], n) for R in others]
     obstacles = [_drop_implied(O, contain[0], n) for O in obstacles]
-    checker = _Checker(n=n, tol=params.lp_tol, contain=contain, avoid=others, obstacles=obstacles)
+    cells = [
+        as_halfspaces(C, n, name=f"cell {k}")
+        for k, C in enumerate(getattr(workspace, "free_cells", ()) or ())
+    ]
+    checker = _Checker(
+        n=n, tol=params.lp_tol, contain=contain, avoid=others, obstacles=obstacles, cells=cells
+    )
 
     if initial_set is None:
         initial_set = regions[source]
@@ -598,6 +613,8 @@ def find_transition(
         for R in others:
             if R.contains(x, tol=0.0):
                 return False
+        if cells and not any(C.contains(x, tol=0.0) for C in cells):
+            return False
         return all(not np.all(O.A @ x < O.b) for O in obstacles)
 
     radii = np.broadcast_to(np.asarray(params.sample_radius, dtype=float), (n,))

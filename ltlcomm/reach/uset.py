@@ -109,10 +109,13 @@ def as_halfspaces(P: Any, n: int, *, name: str = "") -> Halfspaces:
     # written in the full dimension) is screened by the vertices of its base.
     used = np.flatnonzero(np.any(np.abs(A) > 0, axis=0))
     q = int(used.max()) + 1 if used.size else 0
+    # Vertices only serve the cheap screening tests; enumerate them only when that is
+    # cheap (a base of dimension <= 3, or a simplex), never the 2^n corners of a box.
     if 0 < q < p:
-        V = _vertices_of(_Base(A[:, :q], b))
+        if q <= 3 or A.shape[0] <= q + 1:
+            V = _vertices_of(_Base(A[:, :q], b))
         p = q
-    elif p == A.shape[1]:
+    elif p == A.shape[1] and (p <= 3 or A.shape[0] <= p + 1):
         V = _vertices_of(P)
     if A.shape[1] < n:
         A = np.hstack([A, np.zeros((A.shape[0], n - A.shape[1]))])

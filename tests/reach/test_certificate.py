@@ -130,3 +130,16 @@ def test_found_4d_trajectory_is_certified(vehicle, vehicle_cb):
     report = certify(t, vehicle.system, vehicle.workspace, vehicle.K, vehicle.initial_set("c"))
     assert report.ok, report.summary()
     assert len(report.checks) >= 9 and not report.failures
+
+
+def test_a_set_straddling_two_free_cells_fails_c2():
+    # X_2 = [2.3, 2.7] lies in neither [-4, 2.6] nor [2.4, 8] alone
+    cells = [box([-4], [2.6]), box([2.4], [8])]
+    ws = Workspace(box([-4], [8]), [], dict(WS.regions), free_cells=cells)
+    report = certify(traj(**GOOD), workspace=ws)
+    assert names(report) == {"(C.2) inside one free cell"}
+    assert report.failures[0].step == 2
+    wide = Workspace(
+        box([-4], [8]), [], dict(WS.regions), free_cells=[box([-4], [2.8]), box([2.2], [8])]
+    )
+    assert certify(traj(**GOOD), workspace=wide).ok

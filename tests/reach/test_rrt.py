@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from ltlcomm.errors import DimensionError, GeometryError, LinearSystemError
-from ltlcomm.geometry import box
+from ltlcomm.geometry import box, simplex
 from ltlcomm.reach import Trajectory, certify, find_transition, if_close, steer
 from ltlcomm.reach.uset import as_halfspaces, closed_loop_maps
 
@@ -254,3 +254,31 @@ def test_infeasible_initial_set_is_reported(plane):
     assert not res.found
     assert "the initial set is infeasible" in res.reason
     assert res.stats.iterations == 0
+
+
+def test_free_cells_are_honoured(plane):
+    from ltlcomm.geometry import Workspace
+
+    ws = plane.workspace
+    # an L-shaped free space: along the bottom-left, up, then along the top to the right
+    cells = [box([0, 0], [2, 4]), box([0, 1.9], [6, 4]), box([4, 0], [6, 4])]
+    cws = Workspace(ws.bounds, ws.obstacles, dict(ws.regions), free_cells=cells)
+    params = dataclasses.replace(plane.params, goal_bias=0.1)
+    res = find_transition(plane.system, cws, "a", "b", plane.K, params, seed=0)
+    assert res.found, res.reason
+    assert res.stats.rejections.get("outside the free cells", 0) > 0
+    report = certify(res.trajectory, workspace=cws)
+    assert report.ok and any(c.name == "(C.2) inside one free cell" for c in report.checks)
+    for S in res.trajectory.sets:
+        assert any(S.subset_of(as_halfspaces(C, 2)) for C in cells)
+
+
+def test_high_dimensional_boxes_are_not_vertex_enumerated():
+    import time
+
+    n = 20
+    t0 = time.perf_counter()
+    H = as_halfspaces(box([-15] * n, [15] * n), n)
+    assert H.vertices is None and time.perf_counter() - t0 < 1.0
+    S = as_halfspaces(simplex(n), n)
+    assert S.vertices is not None and S.vertices.shape == (n + 1, n)
