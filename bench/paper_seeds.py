@@ -5,8 +5,8 @@ list the rates of the satisfying simple cycles R1 R2 (p1 p2) and R1 R2 R3 (p1 p2
 orientation, the lower rate). The paper's Fig. 5 says the first is below rho_bar and the
 second above. Baseline in the same run: the rate of the plan actually chosen.
 
-Run: .venv/bin/python bench/paper_seeds.py [first_seed] [last_seed] [problem.toml]  (~15 s per seed on
-2 cores); writes bench/results/paper_seeds.json.
+Run: .venv/bin/python bench/paper_seeds.py [first_seed] [last_seed] [problem.toml]
+(~15 s per seed on 2 cores); writes bench/results/paper_seeds.json.
 """
 
 from __future__ import annotations
