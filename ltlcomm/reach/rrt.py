@@ -378,17 +378,8 @@ def _initial_center(initial_set: Any, X0: UncertainSet) -> FloatArray:
     return X0.c.copy()
 
 
-def _sampler(
-    rng: np.random.Generator,
-    bounds: Halfspaces,
-    n: int,
-    free: Any,
-    params: RRTParams,
-    target: Halfspaces,
-) -> tuple[Any, FloatArray, FloatArray]:
-    lo, hi = UncertainSet.point(np.zeros(n)).c, None
-    # The bounding box of the bounds polytope, by LP-free support of its vertices when
-    # known, else by linear programs.
+def _lp_box(H: Halfspaces, n: int) -> tuple[FloatArray | None, FloatArray | None]:
+    """The bounding box of ``{A x <= b}`` by 2 n linear programs (None if unbounded)."""
     from scipy.optimize import linprog
 
     lo = np.empty(n)
@@ -397,21 +388,32 @@ def _sampler(
         for sign, arr in ((1.0, hi), (-1.0, lo)):
             c = np.zeros(n)
             c[i] = -sign
-            res = linprog(
-                c, A_ub=bounds.A, b_ub=bounds.b, bounds=[(None, None)] * n, method="highs"
-            )
+            res = linprog(c, A_ub=H.A, b_ub=H.b, bounds=[(None, None)] * n, method="highs")
             if res.status != 0:
-                raise GeometryError(
-                    "the workspace bounds must be a bounded polytope of the state space "
-                    f"(coordinate {i} is unbounded); add bounds for every state coordinate"
-                )
+                return None, None
             arr[i] = sign * -res.fun
-    t_lo = lo.copy()
-    t_hi = hi.copy()
-    tv = target.vertices
-    if tv is not None:
-        t_lo[: target.p] = np.maximum(lo[: target.p], tv.min(axis=0))
-        t_hi[: target.p] = np.minimum(hi[: target.p], tv.max(axis=0))
+    return lo, hi
+
+
+def _sampler(
+    rng: np.random.Generator,
+    bounds: Halfspaces,
+    n: int,
+    free: Any,
+    params: RRTParams,
+    target: Halfspaces,
+) -> tuple[Any, FloatArray, FloatArray]:
+    lo, hi = _lp_box(bounds, n)
+    if lo is None or hi is None:
+        raise GeometryError(
+            "the workspace bounds must be a bounded polytope of the state space; add "
+            "bounds for every state coordinate"
+        )
+    # goal-biased samples come from the bounding box of (target and bounds)
+    both = Halfspaces(np.vstack([bounds.A, target.A]), np.concatenate([bounds.b, target.b]))
+    t_lo, t_hi = _lp_box(both, n)
+    if t_lo is None or t_hi is None:
+        t_lo, t_hi = lo, hi
 
     def draw(box_lo: FloatArray, box_hi: FloatArray, accept: Any) -> FloatArray | None:
         for _ in range(params.max_sample_tries):
