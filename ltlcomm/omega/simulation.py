@@ -72,6 +72,11 @@ def letter_classes(
     return sorted(m for m in picks if m is not None)
 
 
+def _overlap(g: Guard, h: Guard) -> bool:
+    """Whether some letter satisfies both guards (cube-wise, no complement needed)."""
+    return any(not (p1 & n2 or p2 & n1) for p1, n1 in g.cubes for p2, n2 in h.cubes)
+
+
 def _marked(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> list[int]:
     if isinstance(aut, GeneralizedBuchiAutomaton):
         return [sum(1 << x for x in m) for m in aut.marks]
@@ -159,17 +164,16 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
     edges: list[tuple[int, Guard, int, int]] = []
     for c, outs in by_src.items():
         for d1, m1, g1 in outs:
-            better = [
-                g2
-                for d2, m2, g2 in outs
-                if (d2, m2) != (d1, m1)
-                and m1 & ~m2 == 0
-                and above(d1, d2)
-                and (not above(d2, d1) or m1 != m2)
-            ]
             g = g1
-            for g2 in better:
-                g = g & ~g2
+            for d2, m2, g2 in outs:
+                if (
+                    (d2, m2) != (d1, m1)
+                    and m1 & ~m2 == 0
+                    and above(d1, d2)
+                    and (not above(d2, d1) or m1 != m2)
+                    and _overlap(g, g2)
+                ):
+                    g = g & ~g2
             g = g.restrict_exclusive() if exclusive else g.minimize()
             if not g.is_false:
                 edges.append((c, g, d1, m1))

@@ -11,10 +11,12 @@ normal form over "now" literals and "next" obligations, from the fixpoint rules
 
 with terms that another term dominates (weaker guard and fewer obligations) removed on the
 fly. Each eventuality ``e`` (``U``, ``F``, ``M`` subformula) gives one acceptance set: the
-edges whose target does not postpone ``e`` (``e`` is not among the target's obligations).
-An obligation set only holds ``e`` when ``e`` was postponed, so a run is accepting exactly
-when every pending eventuality is fulfilled, which is the standard correctness argument of
-these constructions.
+edges that do not *promise* ``e`` (Couvreur's rule: a term promises ``e`` when it
+postpones ``e`` to the next step). A run is accepting exactly when no eventuality is
+postponed forever. Because acceptance is read from the promises, not from the target
+state, obligation sets can be simplified (``F x`` is dropped next to ``G F x``, more
+generally any conjunct ``c`` next to ``G(... & c)``), which
+keeps ``G F p1 & ... & G F pk`` at one state instead of 2^k.
 
 Examples
 --------
@@ -52,18 +54,19 @@ from ltlcomm.omega.guard import Guard
 
 __all__ = ["tableau"]
 
-# a term: (pos, neg, obligations)
-Term = tuple[int, int, frozenset[Formula]]
+# a term: (pos, neg, obligations, promises)
+Term = tuple[int, int, frozenset[Formula], frozenset[Formula]]
 
 
 def _dominated(t: Term, u: Term) -> bool:
-    """Whether term ``u`` makes ``t`` redundant (u's guard is weaker, fewer obligations)."""
-    return u[0] & t[0] == u[0] and u[1] & t[1] == u[1] and u[2] <= t[2]
+    """Whether term ``u`` makes ``t`` redundant (weaker guard, fewer obligations, fewer
+    postponed eventualities)."""
+    return u[0] & t[0] == u[0] and u[1] & t[1] == u[1] and u[2] <= t[2] and u[3] <= t[3]
 
 
 def _prune(terms: list[Term]) -> list[Term]:
     uniq = list(dict.fromkeys(terms))
-    uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), len(t[2])))
+    uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), len(t[2]), len(t[3])))
     kept: list[Term] = []
     for t in uniq:
         if not any(_dominated(t, u) for u in kept):
@@ -73,12 +76,12 @@ def _prune(terms: list[Term]) -> list[Term]:
 
 def _product(xs: list[Term], ys: list[Term]) -> list[Term]:
     out = []
-    for p1, n1, o1 in xs:
-        for p2, n2, o2 in ys:
+    for p1, n1, o1, r1 in xs:
+        for p2, n2, o2, r2 in ys:
             p, n = p1 | p2, n1 | n2
             if p & n:
                 continue
-            out.append((p, n, o1 | o2))
+            out.append((p, n, o1 | o2, r1 | r2))
     return _prune(out)
 
 
@@ -96,37 +99,57 @@ class _Expander:
     def _expand(self, f: Formula) -> list[Term]:
         empty: frozenset[Formula] = frozenset()
         if isinstance(f, Constant):
-            return [(0, 0, empty)] if f.value else []
+            return [(0, 0, empty, empty)] if f.value else []
         if isinstance(f, Atom):
-            return [(self.bit[f.name], 0, empty)]
+            return [(self.bit[f.name], 0, empty, empty)]
         if isinstance(f, Not):
             if not isinstance(f.operand, Atom):  # pragma: no cover - nnf guarantees it
                 raise NotSupportedError(f"negation of a non-atom in NNF: {f}")
-            return [(0, self.bit[f.operand.name], empty)]
+            return [(0, self.bit[f.operand.name], empty, empty)]
         if isinstance(f, And):
             return _product(self.expand(f.left), self.expand(f.right))
         if isinstance(f, Or):
             return _prune(self.expand(f.left) + self.expand(f.right))
-        me = [(0, 0, frozenset((f,)))]
+        me = frozenset((f,))
+        # postponing an eventuality promises it; postponing W, R, G promises nothing
+        later = [(0, 0, me, me if isinstance(f, Finally | Until | StrongRelease) else empty)]
         if isinstance(f, Finally):
-            return _prune(self.expand(f.operand) + me)
+            return _prune(self.expand(f.operand) + later)
         if isinstance(f, Globally):
-            return _product(self.expand(f.operand), me)
+            return _product(self.expand(f.operand), later)
         if isinstance(f, Until | WeakUntil):
-            return _prune(self.expand(f.right) + _product(self.expand(f.left), me))
+            return _prune(self.expand(f.right) + _product(self.expand(f.left), later))
         if isinstance(f, Release | StrongRelease):
-            return _product(self.expand(f.right), _prune(self.expand(f.left) + me))
+            return _product(self.expand(f.right), _prune(self.expand(f.left) + later))
         raise NotSupportedError(  # pragma: no cover - nnf removes everything else
             f"the tableau does not handle {type(f).__name__} (formula {f})"
         )
 
     def expand_state(self, state: frozenset[Formula]) -> list[Term]:
-        terms: list[Term] = [(0, 0, frozenset())]
+        terms: list[Term] = [(0, 0, frozenset(), frozenset())]
         for f in sorted(state, key=str):
             terms = _product(terms, self.expand(f))
             if not terms:
                 break
-        return terms
+        return _prune([(p, n, _simplify_obligations(o), r) for p, n, o, r in terms])
+
+
+def _simplify_obligations(obligations: frozenset[Formula]) -> frozenset[Formula]:
+    """Drop every conjunct ``c`` of ``G(... & c & ...)`` from the other obligations: the
+    ``G`` implies it and re-creates ``c`` at every step (an eventuality ``c`` is then
+    fulfilled or promised again), so the promise already recorded on the transition
+    keeps the acceptance condition exact."""
+    drop: set[Formula] = set()
+    for g in obligations:
+        if isinstance(g, Globally):
+            stack = [g.operand]
+            while stack:
+                c = stack.pop()
+                if isinstance(c, And):
+                    stack += [c.left, c.right]
+                else:
+                    drop.add(c)
+    return obligations - drop if drop else obligations
 
 
 def _eventualities(f: Formula) -> list[Formula]:
@@ -171,23 +194,22 @@ def tableau(
     ids: dict[frozenset[Formula], int] = {start: 0}
     order = [start]
     queue = deque([start])
-    grouped: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    grouped: dict[tuple[int, int, frozenset[Formula]], list[tuple[int, int]]] = {}
     while queue:
         s = queue.popleft()
         src = ids[s]
-        for p, n, nxt in ex.expand_state(s):
+        for p, n, nxt, promised in ex.expand_state(s):
             dst = ids.get(nxt)
             if dst is None:
                 dst = ids[nxt] = len(order)
                 order.append(nxt)
                 queue.append(nxt)
-            grouped.setdefault((src, dst), []).append((p, n))
+            grouped.setdefault((src, dst, promised), []).append((p, n))
     edges = []
     marks = []
-    for (src, dst), cubes in grouped.items():
+    for (src, dst, promised), cubes in grouped.items():
         edges.append(Edge(src, Guard(tuple(cubes), atoms_t).minimize(), dst))
-        target = order[dst]
-        marks.append(frozenset(i for i, e in enumerate(events) if e not in target))
+        marks.append(frozenset(i for i, e in enumerate(events) if e not in promised))
     names = [" & ".join(sorted(str(g) for g in s)) if s else "true" for s in order]
     return GeneralizedBuchiAutomaton(
         num_states=len(order),
