@@ -282,3 +282,21 @@ def test_high_dimensional_boxes_are_not_vertex_enumerated():
     assert H.vertices is None and time.perf_counter() - t0 < 1.0
     S = as_halfspaces(simplex(n), n)
     assert S.vertices is not None and S.vertices.shape == (n + 1, n)
+
+
+def test_goal_biased_samples_land_in_a_small_target_set(vehicle):
+    # a 4-D target set (position square x velocity box) is a tiny part of the map; the
+    # goal-biased samples must come from its bounding box, not from the whole map
+    params = dataclasses.replace(vehicle.params, goal_bias=0.9, N_max=40, max_sample_tries=50)
+    res = find_transition(
+        vehicle.system,
+        vehicle.workspace,
+        "c",
+        "b",
+        vehicle.K,
+        params,
+        seed=0,
+        initial_set=vehicle.initial_set("c"),
+        target_set=vehicle.initial_set("b"),
+    )
+    assert res.stats.rejections.get("no free sample", 0) == 0
