@@ -30,7 +30,7 @@ def test_found_transitions_keep_their_promise(seed, w, k, L_max, mc):
     b = rng.uniform([5.0, 0.2], [6.8, 3.8])
     o = rng.uniform([3.0, 0.0], [4.0, 2.5])
     regions = {"a": box(a, a + 1), "b": box(b, b + 1)}
-    ws = Workspace(box([0, 0], [8, 5]), [box(o, o + [0.8, 2.0])], regions)
+    ws = Workspace(box([0, 0], [8, 5]), [box(o, np.add(o, (0.8, 2.0)))], regions)
     W = box([-w, -w], [w, w]) if w > 0 else None
     system = LinearSystem(np.eye(2), np.eye(2), W=W)
     K = -k * np.eye(2)
