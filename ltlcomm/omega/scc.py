@@ -83,19 +83,10 @@ def tarjan(adj: Sequence[Sequence[int]], roots: Sequence[int] | None = None) -> 
 
 @dataclass(frozen=True, slots=True)
 class SCC:
-    """A strongly connected component.
-
-    Attributes
-    ----------
-    states
-        Its states.
-    trivial
-        True for a single state without a self-loop (no run stays there).
-    marks
-        The acceptance marks on its internal edges (for a Büchi automaton: ``{0}`` when it
-        holds an accepting state and is non-trivial).
-    accepting
-        Whether some run that stays in it forever is accepting.
+    """A strongly connected component: its ``states``; ``trivial`` when it is a single
+    state without a self-loop (no run stays there); ``marks``, the acceptance marks on its
+    internal edges (for a Büchi automaton ``{0}`` when it holds an accepting state and is
+    non-trivial); ``accepting``, whether some run that stays in it forever is accepting.
     """
 
     states: frozenset[int]
