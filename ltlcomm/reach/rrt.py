@@ -18,9 +18,12 @@ GenTraj, UncertainSets (14)
     ``X_l = x_l + (A^l + Gamma_l K)(X_0 - x_0) + sum_{l'<l} A^{l'} W``;
 IfFeasible (15)
     every ``X_l`` inside ``X_ij``: inside the workspace bounds (and the system's state
-    constraint), disjoint (closed) from every region other than ``R_i`` and ``R_j``, not
-    meeting the interior of any obstacle, and, when the system has an input constraint,
-    every input the feedback can produce inside it;
+    constraint, and one of the workspace's free cells when it has them), disjoint
+    (closed) from every region other than ``R_i`` and ``R_j``, not meeting the interior
+    of any obstacle, and, when the system has an input constraint, every input the
+    feedback can produce inside it. Position boxes are tested exactly in the plane (a
+    separating edge normal of the projected zonotope or of the box), everything else by
+    facet screening and then one linear program;
 
 then a new node ``(x_L, X_L)`` and its edge. After the loop,
 

@@ -300,3 +300,12 @@ def test_goal_biased_samples_land_in_a_small_target_set(vehicle):
         target_set=vehicle.initial_set("b"),
     )
     assert res.stats.rejections.get("no free sample", 0) == 0
+
+
+def test_results_pickle_for_worker_processes(plane_ab):
+    import pickle
+
+    r = pickle.loads(pickle.dumps(plane_ab))
+    assert r.found and r.trajectory.to_dict() == plane_ab.trajectory.to_dict()
+    np.testing.assert_array_equal(r.tree.states, plane_ab.tree.states)
+    assert r.certificate.ok
