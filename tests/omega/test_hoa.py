@@ -180,3 +180,20 @@ def test_round_trip_property(data, automaton_strategy):
     assert read_hoa(to_hoa(aut)) == aut
     gba = data.draw(automaton_strategy(max_states=3, generalized=True))
     assert read_hoa(to_hoa(gba), generalized=True) == gba
+
+
+@pytest.mark.skipif(not __import__("ltlcomm").omega.spot_available(), reason="no Spot")
+def test_reads_spot_generalized_and_implicit_output(corpus):
+    # Spot's default output: transition-based generalized Büchi; with option "i",
+    # implicit labels where Spot can use them; "s" state labels; "m" mixed acceptance.
+    import spot
+
+    rng = np.random.default_rng(11)
+    for f, atoms in corpus[:120]:
+        small = spot.translate(str(f), "small", "high")
+        complete = spot.translate(str(f), "deterministic", "complete")
+        for tgba, opt in [(small, ""), (small, "s"), (small, "k"), (complete, "i")]:
+            aut = read_hoa(tgba.to_str("hoa", opt))
+            for _ in range(10):
+                u, v = random_word(rng, atoms, int(rng.integers(0, 3)), int(rng.integers(1, 3)))
+                assert aut.accepts(u, v) == holds(f, u, v), (str(f), opt)
