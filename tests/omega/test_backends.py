@@ -56,3 +56,16 @@ def test_cli_translate(capsys):
     assert capsys.readouterr().out.startswith('digraph "automaton"')
     assert main(["translate", "G X p"]) == 2
     assert "X (next) is not allowed" in capsys.readouterr().err
+
+
+def test_spot_missing_raises_backend_unavailable(monkeypatch):
+    import sys
+
+    from ltlcomm.errors import BackendUnavailable
+    from ltlcomm.omega.backends import spot_available
+
+    monkeypatch.setitem(sys.modules, "spot", None)  # makes `import spot` fail
+    assert not spot_available()
+    with pytest.raises(BackendUnavailable, match=r"pip install 'ltlcomm\[spot\]'"):
+        translate("G F p", "spot")
+    assert translate("G F p", "auto").metadata["backend"] == "tableau"
