@@ -31,8 +31,9 @@ def test_example_is_valid(path):
 
 @pytest.mark.parametrize("path", EXAMPLES, ids=lambda p: p.name)
 def test_example_matches_the_schema(path):
-    jsonschema = pytest.importorskip("jsonschema")
     import tomllib
+
+    import jsonschema  # a dev dependency: its absence is a broken install, not a skip
 
     from ltlcomm.problem import problem_schema
 
