@@ -120,6 +120,22 @@ def main() -> None:
             print(f"  {b:10} timeout ({max(args.timeout, 30.0)} s)")
     import spot
 
+    # Spot's own treatment of exclusive propositions (what ltl2tgba --exclusive-ap does):
+    # conjoin G(at most one proposition) to the formula before translating
+    pairs = [f"!(p{i} & p{j})" for i in range(1, 5) for j in range(i + 1, 5)]
+    constrained = f"({PAPER}) & G({' & '.join(pairs)})"
+    t0 = time.perf_counter()
+    native = spot.translate(constrained, "Buchi", "state-based", "small", "high")
+    paper["spot-exclusive-ap"] = {
+        "states": native.num_states(),
+        "edges": native.num_edges(),
+        "seconds": time.perf_counter() - t0,
+    }
+    print(
+        f"  {'spot, G(at most one) conjoined':30} {native.num_states():3d} states "
+        f"{native.num_edges():3d} edges"
+    )
+
     result = {
         "benchmark": "translate",
         "seed": args.seed,
