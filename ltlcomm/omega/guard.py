@@ -368,7 +368,7 @@ class Guard:
     def minimize(self) -> Guard:
         """An equivalent guard covered by prime implicants (Quine-McCluskey on the support).
 
-        The support is small in practice; above 12 atoms in the support only absorption
+        The support is small in practice; above 8 atoms in the support only absorption
         is applied.
         """
         if len(self.cubes) <= 1:
@@ -378,7 +378,7 @@ class Guard:
             used |= p | n
         vars_ = [i for i in range(len(self.atoms)) if used >> i & 1]
         k = len(vars_)
-        if k > 12:
+        if k > 8:
             return self
         # minterms over the support variables (local bit j = atom vars_[j])
         local = {v: 1 << j for j, v in enumerate(vars_)}

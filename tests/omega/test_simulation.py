@@ -53,3 +53,22 @@ def test_reduction_keeps_the_language(data, automaton_strategy, word_strategy):
         u = data.draw(st.lists(st.sampled_from(letters), max_size=3))
         v = data.draw(st.lists(st.sampled_from(letters), min_size=1, max_size=3))
         assert exc.accepts(u, v) == aut.accepts(u, v)
+
+
+def test_many_atoms_use_symbolic_letter_classes():
+    # 13 atoms: above the enumeration limit, the alphabet is split symbolically
+    atoms = [f"q{i:02d}" for i in range(13)]
+    from ltlcomm.logic import holds
+
+    f = f"({atoms[0]} U ({' & '.join(atoms[1:7])})) & G F ({' | '.join(atoms[7:])})"
+    aut = __import__("ltlcomm").translate(f, backend="tableau")
+    reps = letter_classes([e.guard for e in aut.edges], aut.atoms)
+    assert 2 <= len(reps) < 2**13
+    full = set(atoms[1:7])
+    for u, v in [
+        ([{atoms[0]}, full], [{atoms[8]}, set()]),
+        ([], [full]),
+        ([{atoms[0]}], [{atoms[0]}]),
+        ([full], [{atoms[12]}]),
+    ]:
+        assert aut.accepts(u, v) == holds(f, u, v)
