@@ -8,7 +8,11 @@ sets (vertex enumeration of every Minkowski sum, as MPT/TuLiP-style tools do) as
 baseline, in the same run. The paper reports 4398 s in MATLAB; the targets are < 10 s and
 a ratio >= 20. The explicit baseline is too slow for the file's N_max = 500 (one pair ran
 past 900 s), so the comparison runs both representations on all 12 pairs at a smaller
-N_max (--baseline-n-max, default 30), which understates the ratio.
+N_max (--baseline-n-max, default 10; the ratio then understates the one at N_max = 500, as
+explicit sets grow with the depth of the tree), each build in a child process with
+checkpoints and a wall-clock limit (--baseline-limit, default 300 s): if the explicit build
+hits the limit, the pairs it finished are compared one by one and the whole-build ratio is
+reported as a lower bound.
 
 Part 2, "sweep": the paper's Fig. 6 setting. For n = 5, 10, 15, 20 and N_I = 2, 4, 6
 regions: m = 5 inputs, A and B with entries drawn uniformly from [0, 1], X = {||x||_inf <=
@@ -89,7 +93,7 @@ def timed_build(problem: Problem, jobs: int, seed: int) -> tuple[float, Any, Any
 # --- part 1 ----------------------------------------------------------------------------
 
 
-def paper(jobs: int, seed: int, baseline_n_max: int | None) -> dict[str, Any]:
+def paper(jobs: int, seed: int, baseline_n_max: int | None, limit: float) -> dict[str, Any]:
     path = ROOT / "examples" / "paper.toml"
     data = tomllib.loads(path.read_text())
     n_max = int(data.get("rrt", {}).get("N_max", 500))
@@ -107,38 +111,52 @@ def paper(jobs: int, seed: int, baseline_n_max: int | None) -> dict[str, Any]:
     # N_max understates the ratio at the file's N_max.
     b_n_max = n_max if baseline_n_max is None else baseline_n_max
     rows = []
-    reps = {}
+    results = {}
     for sets in ("lazy", "explicit"):
         d = copy.deepcopy(data)
         d.setdefault("rrt", {}).update({"sets": sets, "N_max": b_n_max})
-        t, _, rep = timed_build(Problem.from_dict(d, source=f"{path} ({sets})"), jobs, seed)
-        reps[sets] = (t, rep)
+        results[sets] = limited_build(d, jobs, seed, limit)
+        t, pairs, complete = results[sets]
         rows.append(
             {
                 "uncertain sets": sets,
                 "N_max": b_n_max,
-                "pairs": len(rep.pairs),
-                "found": len(rep.found),
-                "nodes": rep.nodes,
-                "time [s]": f"{t:.2f}",
-                "sum of pair times [s]": f"{sum(p.seconds for p in rep.pairs):.2f}",
+                "pairs done": f"{len(pairs)}/12",
+                "found": sum(p["found"] for p in pairs),
+                "nodes": sum(p["stats"].get("nodes", 0) for p in pairs),
+                "time [s]": f"{t:.2f}" if complete else f"> {t:.0f} (stopped)",
+                "sum of pair times [s]": f"{sum(p['seconds'] for p in pairs):.2f}",
             }
         )
-    (t_lazy, rep_lazy), (t_expl, rep_expl) = reps["lazy"], reps["explicit"]
-
-    def answers(rep: Any) -> list[Any]:
-        return [
-            (p.source, p.target, p.found, p.communications, p.steps, p.nodes) for p in rep.pairs
-        ]
-
-    same = answers(rep_lazy) == answers(rep_expl)
+    (t_lazy, p_lazy, _), (t_expl, p_expl, expl_complete) = results["lazy"], results["explicit"]
+    by_pair = {(p["source"], p["target"]): p for p in p_lazy}
+    per_pair = [
+        {
+            "pair": f"{p['source']}->{p['target']}",
+            "lazy [s]": round(by_pair[(p["source"], p["target"])]["seconds"], 3),
+            "explicit [s]": round(p["seconds"], 3),
+            "ratio": round(p["seconds"] / by_pair[(p["source"], p["target"])]["seconds"], 1),
+            "same answer": (p["found"], p["communications"], p["steps"], p["stats"]["nodes"])
+            == (
+                by_pair[(p["source"], p["target"])]["found"],
+                by_pair[(p["source"], p["target"])]["communications"],
+                by_pair[(p["source"], p["target"])]["steps"],
+                by_pair[(p["source"], p["target"])]["stats"]["nodes"],
+            ),
+        }
+        for p in p_expl
+    ]
+    ratio = t_expl / t_lazy
     print(
         f"baseline: the same build with explicit (vertex-enumerated) uncertain sets, "
-        f"N_max = {b_n_max}"
+        f"N_max = {b_n_max}, {jobs} workers, wall-clock limit {limit:.0f} s"
     )
     print(table(rows, list(rows[0])))
-    print(f"ratio explicit / lazy: {t_expl / t_lazy:.1f}x (target >= 20x)")
-    print(f"same trees and answers with both kinds of sets: {same}")
+    if per_pair:
+        print("pairs the explicit build finished (worker time per pair):")
+        print(table(per_pair, list(per_pair[0])))
+    bound = "" if expl_complete else "at least "
+    print(f"ratio explicit / lazy (whole build): {bound}{ratio:.1f}x (target >= 20x)")
     return {
         "problem": str(path.relative_to(ROOT)),
         "jobs": jobs,
@@ -147,13 +165,58 @@ def paper(jobs: int, seed: int, baseline_n_max: int | None) -> dict[str, Any]:
         "lazy_full_seconds": t_full,
         "lazy_full_pairs": rep_full.to_dict()["pairs"],
         "baseline_N_max": b_n_max,
+        "baseline_limit_seconds": limit,
         "baseline_lazy_seconds": t_lazy,
         "baseline_explicit_seconds": t_expl,
-        "ratio": t_expl / t_lazy,
-        "same_answers": same,
+        "baseline_explicit_complete": expl_complete,
+        "ratio": ratio,
+        "ratio_is_lower_bound": not expl_complete,
         "rows": rows,
-        "baseline_explicit_pairs": rep_expl.to_dict()["pairs"],
+        "per_pair": per_pair,
     }
+
+
+_WORKER = """
+import json, sys
+from ltlcomm.abstraction import build_transition_system
+from ltlcomm.problem import Problem
+data, jobs, seed, ck = json.loads(sys.stdin.read())
+build_transition_system(Problem.from_dict(data), jobs=jobs, seed=seed, checkpoint_dir=ck)
+"""
+
+
+def limited_build(
+    data: dict[str, Any], jobs: int, seed: int, limit: float
+) -> tuple[float, list[dict[str, Any]], bool]:
+    """Build T in a child process (own process group) with checkpoints; stop it after
+    ``limit`` seconds. Returns (wall time, the finished pairs' results, finished?)."""
+    import signal
+    import subprocess
+    import tempfile
+
+    with tempfile.TemporaryDirectory() as ck:
+        start = time.perf_counter()
+        proc = subprocess.Popen(
+            [sys.executable, "-c", _WORKER],
+            stdin=subprocess.PIPE,
+            start_new_session=True,
+            text=True,
+        )
+        assert proc.stdin is not None
+        proc.stdin.write(json.dumps([data, jobs, seed, ck]))
+        proc.stdin.close()
+        try:
+            proc.wait(timeout=limit)
+            complete = proc.returncode == 0
+            if not complete:
+                raise RuntimeError(f"the baseline build failed (exit code {proc.returncode})")
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+            complete = False
+        elapsed = time.perf_counter() - start
+        pairs = [json.loads(p.read_text())["result"] for p in sorted(Path(ck).glob("pair-*"))]
+    return elapsed, pairs, complete
 
 
 # --- part 2 ----------------------------------------------------------------------------
@@ -280,9 +343,15 @@ def main() -> None:
     ap.add_argument("--n-max", type=int, default=200, help="N_max of the sweep")
     ap.add_argument("--l-max", type=int, default=5, help="L_max of the sweep")
     ap.add_argument(
+        "--baseline-limit",
+        type=float,
+        default=300.0,
+        help="stop the explicit baseline build after this many seconds",
+    )
+    ap.add_argument(
         "--baseline-n-max",
         type=int,
-        default=30,
+        default=10,
         help="N_max of the lazy-vs-explicit comparison (0: the file's N_max)",
     )
     args = ap.parse_args()
@@ -290,7 +359,9 @@ def main() -> None:
     results: dict[str, Any] = json.loads(out_path.read_text()) if out_path.exists() else {}
     results["machine"] = machine()
     if args.part in ("paper", "all"):
-        results["paper"] = paper(args.jobs, args.seed, args.baseline_n_max or None)
+        results["paper"] = paper(
+            args.jobs, args.seed, args.baseline_n_max or None, args.baseline_limit
+        )
         print()
     if args.part in ("sweep", "all"):
         results["sweep"] = sweep(
