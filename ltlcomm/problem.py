@@ -611,11 +611,25 @@ def _hpoly(A: FloatArray, b: FloatArray, path: str) -> HPolytope:
 
 
 def _reduced(P: HPolytope, path: str) -> HPolytope:
-    # Lifting and intersecting with X leaves redundant rows; fewer rows, faster LPs later.
-    try:
-        return P.remove_redundancy()
-    except LtlcommError as exc:
-        raise _err(path, str(exc)) from None
+    """Drop the rows that lifting and intersecting with X made redundant (fewer rows, faster
+    LPs later). One LP per row: row i is redundant when max a_i x over the other rows is
+    <= b_i. (HPolytope.remove_redundancy enumerates vertices, which is exponential for a
+    simplex cut by a box in 15+ dimensions.)"""
+    from scipy.optimize import linprog
+
+    A, b = np.array(P.A, dtype=float), np.array(P.b, dtype=float)
+    keep = np.ones(len(b), dtype=bool)
+    for i in range(len(b)):
+        others = keep.copy()
+        others[i] = False
+        if not others.any():
+            continue
+        res = linprog(-A[i], A_ub=A[others], b_ub=b[others], bounds=(None, None), method="highs")
+        if res.status == 0 and -res.fun <= b[i] + 1e-9 * max(1.0, abs(b[i])):
+            keep[i] = False
+    if keep.all():
+        return P
+    return _hpoly(A[keep], b[keep], path)
 
 
 def _halfspaces(spec: SetSpec, path: str) -> tuple[FloatArray, FloatArray]:
