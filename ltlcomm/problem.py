@@ -98,6 +98,7 @@ the deviations of PAPER_NOTES point 6)::
     disturbance = "uniform"         # "uniform", "vertex" (worst case) or "zero"
     runs = 10                       # number of runs
     seed = 1
+    # (end of the example)
 
 **Sets.** Wherever a set is expected (``disturbance``, ``constraints.state``,
 ``constraints.input``, each obstacle, each region, ``velocity``) it is a table with exactly
@@ -1459,6 +1460,7 @@ periods = 3                     # suffix periods simulated
 disturbance = "uniform"         # "uniform", "vertex" (worst case) or "zero"
 runs = 10                       # number of runs
 seed = 1
+# (end of the example)
 """
 """The annotated example of the module docstring, as TOML text."""
 
