@@ -6,7 +6,7 @@ import json
 import os
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from ltlcomm.abstraction import (
@@ -204,3 +204,45 @@ def test_changed_problem_invalidates_checkpoints(small_dict, fake, tmp_path):
         Problem.from_dict(d), solver=fake, checkpoint_dir=ck, executor=SerialExecutor()
     )
     assert r.computed == 0
+
+
+@settings(max_examples=25, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@given(
+    st.lists(
+        st.sampled_from(["keep", "delete", "truncate", "garbage", "foreign"]),
+        min_size=6,
+        max_size=6,
+    )
+)
+def test_any_damage_recomputes_exactly_the_damaged_pairs(
+    tmp_path_factory, small_dict, fake, damage
+):
+    """Oracle: the uninterrupted build. Whatever happens to each checkpoint file, the
+    resumed build equals it and recomputes exactly the pairs whose file was damaged."""
+    small_problem = Problem.from_dict(small_dict())
+    ck = tmp_path_factory.mktemp("ck")
+    ref, _ = build_transition_system(
+        small_problem, solver=fake, checkpoint_dir=ck, executor=SerialExecutor()
+    )
+    files = sorted(ck.glob("pair-*.json"))
+    assert len(files) == 6
+    for f, what in zip(files, damage, strict=True):
+        if what == "delete":
+            f.unlink()
+        elif what == "truncate":
+            f.write_bytes(f.read_bytes()[: len(f.read_bytes()) // 2])
+        elif what == "garbage":
+            f.write_bytes(b"\x00\xff not json")
+        elif what == "foreign":
+            rec = json.loads(f.read_text())
+            rec["fingerprint"] = "0" * 64
+            f.write_text(json.dumps(rec))
+    ts, report = build_transition_system(
+        small_problem, solver=fake, checkpoint_dir=ck, executor=SerialExecutor()
+    )
+    recomputed = {
+        f"pair-{p.source}--{p.target}.json" for p in report.pairs if not p.from_checkpoint
+    }
+    assert recomputed == {f.name for f, w in zip(files, damage, strict=True) if w != "keep"}
+    assert len(report.warnings) == sum(w not in ("keep", "delete") for w in damage)
+    assert ts == ref and ts.to_json() == ref.to_json()
