@@ -180,7 +180,8 @@ def test_process_pool_equals_serial(small_problem):
 
 
 def test_dask_executor_equals_serial(small_problem):
-    distributed = pytest.importorskip("distributed")
+    import distributed  # the dask extra is part of the dev install: CI must exercise it
+
     ts1, _ = build_transition_system(small_problem, jobs=1)
     with (
         distributed.LocalCluster(

@@ -39,7 +39,8 @@ def test_make_executor_kinds():
 
 
 def test_make_executor_with_a_dask_scheduler():
-    distributed = pytest.importorskip("distributed")
+    import distributed  # the dask extra is part of the dev install: CI must exercise it
+
     with (
         distributed.LocalCluster(
             processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None
