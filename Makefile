@@ -48,8 +48,10 @@ lint: setup
 typecheck: setup
 	$(BIN)/mypy
 
+# --dist loadfile: the code blocks of one tutorial page share a namespace and must run in one
+# worker, in order.
 pytest: setup
-	$(BIN)/python -m pytest -n $(JOBS)
+	$(BIN)/python -m pytest -n $(JOBS) --dist loadfile
 
 docs: setup
 	$(BIN)/python -m sphinx -W --keep-going -q -b html docs docs/_build/html
