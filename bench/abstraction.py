@@ -16,19 +16,53 @@ reported as a lower bound.
 
 Part 2, "sweep": the paper's Fig. 6 setting. For n = 5, 10, 15, 20 and N_I = 2, 4, 6
 regions: m = 5 inputs, A and B with entries drawn uniformly from [0, 1], X = {||x||_inf <=
-15}, regions random full-dimensional simplices (n + 1 vertices) drawn in X. To keep the
-problem meaningful, A is rescaled to spectral radius 1 (a random positive matrix has a
-Perron eigenvalue of about n/2, so the raw A would blow any set up within a step or two;
-radius 1 is the double integrator's neutral open loop), K is the LQR gain of the 3-step held
-system (held_dlqr(A, B, 3, I, I); the one-step dlqr gain makes A^L + Gamma_L K unstable for
-holds L >= 3, so every long hold would be rejected and the tree would not grow), L_max = 5
-(all held closed loops contract; the table reports max_L rho(A^L + Gamma_L K)), sampling
-"near" (PAPER_NOTES point 8), N_max = 200, W = {||w||_inf <= 0.01}, and each simplex lies in
-its own box of half-width 2 around a center, centers at least 5 apart in the inf-norm (so the
-regions are disjoint). The time to build T (all N_I (N_I - 1) ordered pairs, 2 workers) is
-measured per setting, with the number of pairs found and the tree nodes grown, saved as a
-table and as a plot like Fig. 6.
-Target: the whole sweep under 10 minutes.
+15}, regions full-dimensional simplices (n + 1 vertices) in X, T built for all N_I (N_I - 1)
+ordered pairs (2 workers), each pair starting from the WHOLE source region (X_0 = R_i, as in
+the paper). The time to build T is measured per setting, with the number of pairs found and
+the tree nodes grown, saved as a table and as a plot like Fig. 6. Target: the whole sweep
+under 10 minutes.
+
+Taken literally, the setting finds no transition at all (an earlier version of this sweep
+found 0 in every setting), for reasons measured on n = 5, N_I = 2 and n = 10, 20:
+
+- Simplices drawn at random have tiny inradius (Chebyshev radii 0.33 and 0.016 at n = 5,
+  the earlier draw), smaller than the uncertain set can ever become (W alone adds
+  sum_l A^l W), so FindTraj (18) (last set INSIDE R_j) cannot hold.
+- A random positive A has a Perron eigenvalue about n/2 and its other eigenvalues about
+  sqrt(n/12); scaled to spectral radius 1 it is close to the rank-one v w^T (other
+  eigenvalues ~0.26 at n = 5, ~0.13 at n = 20). With m = 5 inputs the held dynamics then
+  steer the nominal state only near a (m + 1)-dimensional subspace: reaching the centre
+  of a region placed at random in X takes least-squares inputs of norm ~100 or more, and
+  the trees never came near the targets (minimal distance 13-29 at n = 10, 20).
+- Goal-biased sampling (RRTParams.goal_bias) draws by rejection from the target's
+  bounding box; a simplex fills ~2% of it at n = 5 but ~5e-6 at n = 10 (measured: 7 of 11
+  goal draws failed with 200000 tries each), so for n >= 10 the draws fail ("no free
+  sample") and cost max_sample_tries = 1000 tries each.
+
+The choices that make the sweep meaningful (all deviations from the paper's words):
+
+- A is rescaled to spectral radius 1 (a raw positive A blows any set up within a step;
+  radius 1 is the neutral open loop of the paper's double integrator).
+- K = held_dlqr(A, B, 3, I, I), the LQR gain of the 3-step held system; the held closed
+  loops A^L + Gamma_L K contract for L = 1..L_max = 5 (the table reports max_L of their
+  spectral radii). A larger state weight (Q = 100) changed nothing measurable.
+- Regions are REGULAR simplices of inradius r = min(1.5, 15 / n) (circumradius n r <= 15),
+  randomly rotated, instead of arbitrary random simplices: a guaranteed inradius, so the
+  contracted set can fit inside. (r = 1 vs 1.5 at n = 10, N_I = 6: 4 vs 10 of 30 found.)
+- The regions are placed where the system can go: their centres lie in U = range(Gamma_3)
+  intersected with the orthogonal complement of the left Perron vector w (A^3 nearly
+  annihilates w^perp, so one 3-step hold steers from any point of U to any other with a
+  moderate input). The first simplex gets a random centre in U and a random rotation that
+  maps the normals of 4 of its facets into U; every further region is the mirror image of
+  an earlier region across one of those facets, pushed out by a gap of 2 along the normal,
+  kept when it lies in X and meets no earlier region (one LP per pair). Regular simplices
+  drawn independently must be ~0.8 n r apart to be disjoint (measured), which put the
+  targets out of the trees' reach; mirror images are 2 r + gap apart.
+- W = {||w||_inf <= 0.01}; RRT: L_max = 5, N_max = 500, sampling "near" (PAPER_NOTES point
+  8) with sample_radius 2, goal_bias 0.2 at n = 5 only (where rejection sampling of the
+  target works; at n = 5, N_I = 6, r = 2: 26 of 30 found with it, 1 of 30 without) and 0 above,
+  stop_when_found False (every pair runs the full N_max iterations, as in the paper, so the
+  times are comparable across settings).
 
 Run:  .venv/bin/python bench/abstraction.py [--part paper|sweep|all] [--jobs 2] [--seed 0]
 Results: bench/results/abstraction.json, bench/results/abstraction_sweep.csv,
@@ -221,9 +255,113 @@ def limited_build(
 
 # --- part 2 ----------------------------------------------------------------------------
 
-HOLD = 3  # the hold length the gain is designed for (held_dlqr)
-RADIUS = 2.0  # half-width of the box each random simplex lies in
-SPACING = 5.0  # least inf-norm distance between the centers of two regions
+HOLD = 3  # the hold length the gain is designed for (held_dlqr) and the layout uses
+MAX_INRADIUS = 1.5  # the simplices' inradius: r = min(MAX_INRADIUS, 15 / n) (circumradius n r)
+GAP = 2.0  # the gap between a region and its mirror image (closed-disjoint regions)
+SAMPLE_RADIUS = 2.0  # RRTParams.sample_radius ("near" sampling)
+GOAL_BIAS_MAX_N = 5  # goal_bias = GOAL_BIAS for n <= this, else 0 (see the docstring)
+GOAL_BIAS = 0.2
+W_RADIUS = 0.01  # W = {||w||_inf <= W_RADIUS}
+
+
+def inradius(n: int) -> float:
+    """The regions' inradius: the largest up to MAX_INRADIUS whose circumradius fits X."""
+    return min(MAX_INRADIUS, 15.0 / n)
+
+
+def goal_bias(n: int) -> float:
+    return GOAL_BIAS if n <= GOAL_BIAS_MAX_N else 0.0
+
+
+def regular_simplex(n: int, r: float) -> np.ndarray:
+    """The n + 1 vertices (rows) of a regular simplex of inradius ``r`` centred at 0."""
+    E = np.eye(n + 1) - 1.0 / (n + 1)
+    S = E @ np.linalg.svd(E)[0][:, :n]  # the centred standard simplex in its hyperplane
+    return S * (r * n / np.linalg.norm(S[0]))  # circumradius n r <=> inradius r
+
+
+def facets(V: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Outward unit normals ``a_k`` and offsets ``b_k`` of a simplex; facet k is opposite
+    vertex k."""
+    rows, offs = [], []
+    for k in range(V.shape[0]):
+        P = np.delete(V, k, axis=0)
+        a = np.linalg.svd(P[1:] - P[0])[2][-1]
+        if a @ (V[k] - P[0]) > 0:
+            a = -a
+        rows.append(a)
+        offs.append(a @ P[0])
+    return np.array(rows), np.array(offs)
+
+
+def intersect(V1: np.ndarray, V2: np.ndarray) -> bool:
+    """Whether two simplices (vertex rows) meet (closed), by one linear program."""
+    from scipy.optimize import linprog
+
+    (A1, b1), (A2, b2) = facets(V1), facets(V2)
+    n = V1.shape[1]
+    res = linprog(
+        np.zeros(n),
+        A_ub=np.vstack([A1, A2]),
+        b_ub=np.concatenate([b1, b2]),
+        bounds=[(None, None)] * n,
+        method="highs",
+    )
+    return bool(res.status == 0)
+
+
+def steerable_subspace(A: np.ndarray, B: np.ndarray) -> np.ndarray:
+    """An orthonormal basis (columns) of U = range(Gamma_3) intersected with w^perp.
+
+    ``w`` is the left Perron vector of A. A random positive A scaled to spectral radius 1
+    is close to the rank-one ``v w^T`` (its other eigenvalues are about sqrt(n/12) / (n/2)
+    of the Perron one, 0.13 at n = 20), so ``A^3`` nearly annihilates ``w^perp`` and one
+    3-step hold ``x+ = A^3 x + Gamma_3 u`` reaches any point of U from any point of U
+    with a moderate input; a generic point of X, by contrast, needs inputs of size ~100.
+    """
+    from ltlcomm.dynamics import held_matrices
+
+    _, G = held_matrices(A, B, HOLD)
+    ev, evec = np.linalg.eig(A.T)
+    w = np.real(evec[:, int(np.argmax(np.abs(ev)))])
+    Ub = np.linalg.svd(G, full_matrices=False)[0]  # range(Gamma_3), m = 5 columns
+    wp = Ub.T @ w
+    proj = np.eye(Ub.shape[1]) - np.outer(wp, wp) / (wp @ wp)
+    return Ub @ np.linalg.svd(proj)[0][:, : Ub.shape[1] - 1]
+
+
+def simplex_layout(
+    n: int, n_regions: int, A: np.ndarray, B: np.ndarray, rng: np.random.Generator
+) -> list[np.ndarray]:
+    """Regular simplices of inradius r, closed-disjoint, inside X, centres in U.
+
+    The first simplex gets a random rotation that puts the normals of its facets
+    1..4 into U (the other n - 4 directions random) and a random centre in U; every
+    further region is the mirror image of an earlier one across one of those facets
+    (whose normals stay in U under the reflections), pushed out by GAP along the normal,
+    accepted when it lies in X and meets no earlier region (checked by LP).
+    """
+    r = inradius(n)
+    Ub = steerable_subspace(A, B)
+    k_u = Ub.shape[1]  # 4
+    S0 = regular_simplex(n, r)
+    normals = -S0[1 : k_u + 1] / np.linalg.norm(S0[1 : k_u + 1], axis=1, keepdims=True)
+    Nb = np.linalg.svd(normals.T, full_matrices=True)[0]  # first k_u columns span them
+    frame = Ub @ np.linalg.qr(rng.standard_normal((k_u, k_u)))[0]
+    Q = np.linalg.qr(np.column_stack([frame, rng.standard_normal((n, n - k_u))]))[0]
+    rotation = Q @ Nb.T  # maps span(normals) onto U
+    center = Ub @ rng.uniform(-1.0, 1.0, k_u)
+    regions = [center + S0 @ rotation.T]
+    for _ in range(10000):
+        if len(regions) == n_regions:
+            return regions
+        parent = regions[int(rng.integers(len(regions)))]
+        k = 1 + int(rng.integers(k_u))  # one of the facets whose normal lies in U
+        a, b = facets(parent)
+        R = parent - 2 * np.outer(parent @ a[k] - b[k], a[k]) + GAP * a[k]
+        if np.max(np.abs(R)) <= 15.0 and not any(intersect(R, P) for P in regions):
+            regions.append(R)
+    raise RuntimeError(f"no layout of {n_regions} disjoint simplices found for n = {n}")
 
 
 def random_problem_data(
@@ -233,31 +371,43 @@ def random_problem_data(
     A0 = rng.uniform(0, 1, size=(n, n))
     A = A0 / max(abs(np.linalg.eigvals(A0)))
     B = rng.uniform(0, 1, size=(n, m))
-    centers: list[np.ndarray] = []
-    while len(centers) < n_regions:
-        c = rng.uniform(-15 + RADIUS, 15 - RADIUS, size=n)
-        if all(np.max(np.abs(c - d)) >= SPACING for d in centers):
-            centers.append(c)
-    regions = []
-    for i, c in enumerate(centers):
-        vertices = c + rng.uniform(-RADIUS, RADIUS, size=(n + 1, n))
-        regions.append({"name": f"r{i + 1}", "vertices": vertices.tolist()})
-    x0 = np.mean(regions[0]["vertices"], axis=0)
+    vertices = simplex_layout(n, n_regions, A, B, rng)
+    regions = [{"name": f"r{i + 1}", "vertices": V.tolist()} for i, V in enumerate(vertices)]
     return {
         "name": f"fig6-n{n}-N{n_regions}",
         "system": {"time": "discrete", "A": A.tolist(), "B": B.tolist()},
-        "disturbance": {"radius": 0.01},
+        "disturbance": {"radius": W_RADIUS},
         "constraints": {"state": {"radius": 15.0}},
         "regions": regions,
-        "initial": {"region": "r1", "x0": x0.tolist()},
+        "initial": {"region": "r1", "x0": vertices[0].mean(axis=0).tolist()},
         "gain": {"method": "held_dlqr", "hold": HOLD, "Q": 1.0, "R": 1.0},
-        "rrt": {"L_max": l_max, "N_max": n_max, "sampling": "near", "seed": 0},
+        "rrt": {
+            "L_max": l_max,
+            "N_max": n_max,
+            "sampling": "near",
+            "sample_radius": SAMPLE_RADIUS,
+            "goal_bias": goal_bias(n),
+            "seed": 0,
+        },
     }
 
 
 def sweep(
     jobs: int, seed: int, dims: list[int], counts: list[int], n_max: int, l_max: int
 ) -> dict[str, Any]:
+    print(
+        "Part 2: the Fig. 6 setting (m = 5, A, B entries in [0, 1], X = {||x||_inf <= 15}, "
+        "regions full-dimensional simplices).\n"
+        "Deviations, chosen so that transitions exist (see the module docstring): A scaled "
+        "to spectral radius 1; K = held_dlqr(A, B, 3, I, I); regions regular simplices of "
+        f"inradius min({MAX_INRADIUS}, 15/n), randomly rotated, centred in U = range(Gamma_3) "
+        "and w^perp (the states one 3-step hold steers between), laid out as mirror images "
+        f"across facets with normals in U, gap {GAP}; X_0 = the whole source region; "
+        f"W = {{||w||_inf <= {W_RADIUS}}}; RRT: L_max = {l_max}, N_max = {n_max}, "
+        f'sampling "near", sample_radius {SAMPLE_RADIUS}, goal_bias {GOAL_BIAS} for '
+        f"n <= {GOAL_BIAS_MAX_N} else 0, stop_when_found False (the full N_max per pair).",
+        flush=True,
+    )
     rows = []
     total_start = time.perf_counter()
     for n in dims:
@@ -272,6 +422,8 @@ def sweep(
                 {
                     "n": n,
                     "N_I": n_regions,
+                    "r": round(inradius(n), 3),
+                    "goal_bias": goal_bias(n),
                     "max held radius": round(float(radii.max()), 3),
                     "pairs": len(rep.pairs),
                     "found": len(rep.found),
@@ -286,6 +438,7 @@ def sweep(
                 flush=True,
             )
     total = time.perf_counter() - total_start
+    print(table(rows, list(rows[0])))
     print(
         f"whole sweep: {total:.1f} s (target < 600 s), N_max = {n_max}, L_max = {l_max}, "
         f"{jobs} workers, seed {seed}"
@@ -303,11 +456,16 @@ def sweep(
         "L_max": l_max,
         "jobs": jobs,
         "seed": seed,
-        "W_radius": 0.01,
+        "W_radius": W_RADIUS,
         "A_spectral_radius": 1.0,
         "m": 5,
-        "region_box_half_width": RADIUS,
-        "center_spacing": SPACING,
+        "hold": HOLD,
+        "inradius": {str(n): inradius(n) for n in dims},
+        "goal_bias": {str(n): goal_bias(n) for n in dims},
+        "stop_when_found": False,
+        "gap": GAP,
+        "sample_radius": SAMPLE_RADIUS,
+        "sampling": "near",
     }
 
 
@@ -340,7 +498,7 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--dims", type=int, nargs="+", default=[5, 10, 15, 20])
     ap.add_argument("--regions", type=int, nargs="+", default=[2, 4, 6])
-    ap.add_argument("--n-max", type=int, default=200, help="N_max of the sweep")
+    ap.add_argument("--n-max", type=int, default=500, help="N_max of the sweep")
     ap.add_argument("--l-max", type=int, default=5, help="L_max of the sweep")
     ap.add_argument(
         "--baseline-limit",
