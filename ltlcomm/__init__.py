@@ -32,6 +32,8 @@ _EXPORTS: dict[str, str] = {
     "AutomatonError": "ltlcomm.errors",
     "AutomatonFormatError": "ltlcomm.errors",
     "NotSupportedError": "ltlcomm.errors",
+    "ParameterError": "ltlcomm.errors",
+    "ParameterTypeError": "ltlcomm.errors",
     "BackendError": "ltlcomm.errors",
     "BackendUnavailable": "ltlcomm.errors",
     "BackendTimeout": "ltlcomm.errors",

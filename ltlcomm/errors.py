@@ -30,6 +30,8 @@ __all__ = [
     "LtlcommError",
     "NonFiniteError",
     "NotSupportedError",
+    "ParameterError",
+    "ParameterTypeError",
     "ProblemError",
     "SimulationError",
     "StabilityError",
@@ -41,6 +43,16 @@ __all__ = [
 
 class LtlcommError(Exception):
     """Base class of every error ltlcomm raises on purpose."""
+
+
+class ParameterError(LtlcommError, ValueError):
+    """A function argument has a value the function cannot take (a negative length, an
+    empty cycle, an unknown option); the message names the argument and what it expects."""
+
+
+class ParameterTypeError(LtlcommError, TypeError):
+    """A function argument has the wrong type (a string where a sequence of letters is
+    expected); the message names the argument, the type given and the type expected."""
 
 
 # --- logic -----------------------------------------------------------------------------

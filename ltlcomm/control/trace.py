@@ -29,6 +29,8 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from ltlcomm.errors import ParameterError, ParameterTypeError
+
 __all__ = ["RegionTable", "collapse", "label_states", "region_table", "trace"]
 
 #: Tolerance of the region membership test ``A x <= b + tol`` (regions are closed).
@@ -49,7 +51,7 @@ class RegionTable:
     def __init__(self, regions: Any):
         mapping = getattr(regions, "regions", regions)
         if not isinstance(mapping, Mapping):
-            raise TypeError(
+            raise ParameterTypeError(
                 f"regions must be a Workspace or a mapping name -> polytope, got "
                 f"{type(regions).__name__}"
             )
@@ -67,7 +69,7 @@ class RegionTable:
         try:
             return self.names.index(name)
         except ValueError:
-            raise ValueError(
+            raise ParameterError(
                 f"unknown region {name!r}; the regions are {', '.join(self.names)}"
             ) from None
 
@@ -78,7 +80,7 @@ class RegionTable:
         for i, (A, b) in enumerate(self._tables):
             d = A.shape[1]
             if d > X.shape[1]:
-                raise ValueError(
+                raise ParameterError(
                     f"region {self.names[i]!r} has dimension {d} but the states have only "
                     f"{X.shape[1]} coordinates"
                 )
@@ -104,13 +106,13 @@ def _halfspaces(poly: Any, *, where: str) -> tuple[NDArray[np.float64], NDArray[
         try:
             A, b = poly
         except (TypeError, ValueError):
-            raise TypeError(
+            raise ParameterTypeError(
                 f"{where}: expected an HPolytope or a pair (A, b), got {type(poly).__name__}"
             ) from None
     A = np.atleast_2d(np.asarray(A, dtype=float))
     b = np.asarray(b, dtype=float).reshape(-1)
     if A.shape[0] != b.shape[0]:
-        raise ValueError(f"{where}: A has {A.shape[0]} rows but b has {b.shape[0]} entries")
+        raise ParameterError(f"{where}: A has {A.shape[0]} rows but b has {b.shape[0]} entries")
     return A, b
 
 

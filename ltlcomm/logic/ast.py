@@ -27,6 +27,8 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import Any, ClassVar, TypeVar
 
+from ltlcomm.errors import ParameterError, ParameterTypeError
+
 __all__ = [
     "FALSE",
     "TRUE",
@@ -118,7 +120,7 @@ class Formula:
     def _finish(self, children: tuple[Formula, ...]) -> None:
         for child in children:
             if not isinstance(child, Formula):
-                raise TypeError(
+                raise ParameterTypeError(
                     f"{type(self).__name__} expects Formula operands, got "
                     f"{type(child).__name__} {child!r}; parse text with ltlcomm.logic.parse"
                 )
@@ -210,7 +212,7 @@ class Constant(Formula):
 
     def __post_init__(self) -> None:
         if not isinstance(self.value, bool):
-            raise TypeError(f"Constant.value must be a bool, got {self.value!r}")
+            raise ParameterTypeError(f"Constant.value must be a bool, got {self.value!r}")
         self._finish(())
 
 
@@ -222,9 +224,9 @@ class Atom(Formula):
 
     def __post_init__(self) -> None:
         if not isinstance(self.name, str) or not self.name:
-            raise ValueError(f"an atom name must be a non-empty string, got {self.name!r}")
+            raise ParameterError(f"an atom name must be a non-empty string, got {self.name!r}")
         if not self.name.isprintable():
-            raise ValueError(
+            raise ParameterError(
                 f"an atom name cannot contain line breaks or control characters: {self.name!r}"
             )
         self._finish(())

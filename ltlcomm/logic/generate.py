@@ -21,6 +21,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from ltlcomm.errors import ParameterError
 from ltlcomm.logic.ast import (
     FALSE,
     TRUE,
@@ -106,12 +107,12 @@ def random_formula(
     (7, True)
     """
     if int(size) != size or size < 1:
-        raise ValueError(f"size must be a positive integer, got {size!r}")
+        raise ParameterError(f"size must be a positive integer, got {size!r}")
     names = list(atoms)
     if not names and constant_probability < 1:
-        raise ValueError("atoms must name at least one atom (or set constant_probability=1)")
+        raise ParameterError("atoms must name at least one atom (or set constant_probability=1)")
     if not unary and size > 1 and not binary:
-        raise ValueError("no operators to draw from: unary and binary are both empty")
+        raise ParameterError("no operators to draw from: unary and binary are both empty")
     leaves = [Atom(name) for name in names]
     # Top-down: decide the shape in preorder; bottom-up: build from the reversed preorder.
     plan: list[type[UnaryOperator] | type[BinaryOperator] | Formula] = []
@@ -126,7 +127,9 @@ def random_formula(
             plan.append(leaf)
         elif k == 2 or not binary or (unary and rng.random() < 1 / 3):
             if not unary:
-                raise ValueError(f"a node with {k} nodes needs a unary operator; unary is empty")
+                raise ParameterError(
+                    f"a node with {k} nodes needs a unary operator; unary is empty"
+                )
             plan.append(unary[int(rng.integers(len(unary)))])
             todo.append(k - 1)
         else:
@@ -181,9 +184,9 @@ def random_word(
     ((), (frozenset({'a'}), frozenset({'a'})))
     """
     if cycle_length < 1:
-        raise ValueError(f"cycle_length must be at least 1, got {cycle_length}")
+        raise ParameterError(f"cycle_length must be at least 1, got {cycle_length}")
     if prefix_length < 0:
-        raise ValueError(f"prefix_length must be non-negative, got {prefix_length}")
+        raise ParameterError(f"prefix_length must be non-negative, got {prefix_length}")
     names = list(atoms)
     draws = rng.random((prefix_length + cycle_length, len(names))) < density
     word = tuple(frozenset(n for n, on in zip(names, row, strict=True) if on) for row in draws)

@@ -28,7 +28,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 from lark.lexer import BasicLexer, LexerState
 
-from ltlcomm.errors import LtlSyntaxError
+from ltlcomm.errors import LtlSyntaxError, ParameterTypeError
 from ltlcomm.logic.ast import (
     FALSE,
     TRUE,
@@ -616,7 +616,7 @@ def parse(text: str) -> Formula:
     ltlcomm specifications are next-free: ...
     """
     if not isinstance(text, str):
-        raise TypeError(f"parse expects the formula as a str, got {type(text).__name__}")
+        raise ParameterTypeError(f"parse expects the formula as a str, got {type(text).__name__}")
     try:
         result = _parser().parse(text)
     except _Problem as problem:

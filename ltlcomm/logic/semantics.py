@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
+from ltlcomm.errors import ParameterError, ParameterTypeError
 from ltlcomm.logic.ast import (
     And,
     Atom,
@@ -75,18 +76,20 @@ def letters(word: Iterable[Letter], what: str) -> list[frozenset[str]]:
     [['a'], ['a', 'b'], []]
     """
     if isinstance(word, str):
-        raise TypeError(f"{what} must be a sequence of letters, got the string {word!r}")
+        raise ParameterTypeError(f"{what} must be a sequence of letters, got the string {word!r}")
     out = []
     for i, letter in enumerate(word):
         if isinstance(letter, str):
-            raise TypeError(
+            raise ParameterTypeError(
                 f"{what}[{i}] is the string {letter!r}; a letter is a set of atom names, "
                 f"e.g. {{{letter!r}}} (or set() for the letter where every atom is false)"
             )
         try:
             out.append(frozenset(letter))
         except TypeError:
-            raise TypeError(f"{what}[{i}] = {letter!r} is not an iterable of atom names") from None
+            raise ParameterTypeError(
+                f"{what}[{i}] = {letter!r} is not an iterable of atom names"
+            ) from None
     return out
 
 
@@ -178,7 +181,7 @@ def labelling(
         elif isinstance(node, StrongRelease):
             value = _sweep(kids[0], kids[1], loop, until_like=False, least=True)
         else:  # pragma: no cover - every node class is handled above
-            raise TypeError(f"unknown formula node {type(node).__name__}")
+            raise ParameterTypeError(f"unknown formula node {type(node).__name__}")
         table[node] = value
         return value
 
@@ -226,7 +229,7 @@ def holds(formula: Formula | str, prefix: Iterable[Letter], cycle: Iterable[Lett
     loop = len(word)
     rest = letters(cycle, "cycle")
     if not rest:
-        raise ValueError(
+        raise ParameterError(
             "the cycle of a lasso word must have at least one letter; "
             "for a finite behaviour, repeat its last letter: cycle=[last]"
         )

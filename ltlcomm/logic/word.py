@@ -24,7 +24,7 @@ from typing import Any
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
-from ltlcomm.errors import WordSyntaxError
+from ltlcomm.errors import ParameterError, ParameterTypeError, WordSyntaxError
 from ltlcomm.logic.parser import _unquote, is_bare_atom, load_grammar, syntax_error
 from ltlcomm.logic.semantics import letters
 
@@ -170,7 +170,7 @@ def parse_word(text: str, atoms: Iterable[str] | None = None) -> Word:
     The word may mention only the atoms a.
     """
     if not isinstance(text, str):
-        raise TypeError(f"parse_word expects the word as a str, got {type(text).__name__}")
+        raise ParameterTypeError(f"parse_word expects the word as a str, got {type(text).__name__}")
     builder, locator = _word_parser()
     try:
         parsed: list[_Letter] = builder.parse(text)  # type: ignore[assignment]
@@ -232,7 +232,7 @@ def format_word(prefix: Iterable[Iterable[str]], cycle: Iterable[Iterable[str]])
     head = [letter(x) for x in letters(prefix, "prefix")]
     tail = [letter(x) for x in letters(cycle, "cycle")]
     if not tail:
-        raise ValueError("the cycle of a lasso word must have at least one letter")
+        raise ParameterError("the cycle of a lasso word must have at least one letter")
     return "".join(h + "; " for h in head) + "cycle{" + "; ".join(tail) + "}"
 
 

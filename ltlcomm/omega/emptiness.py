@@ -23,6 +23,7 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Iterable
 
+from ltlcomm.errors import ParameterError
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton, Lasso, Letter
 from ltlcomm.omega.guard import letter_mask, mask_letter
 from ltlcomm.omega.scc import tarjan
@@ -71,7 +72,7 @@ def _check_word(
     pre = [letter_mask(x, atoms) for x in prefix]
     cyc = [letter_mask(x, atoms) for x in cycle]
     if not cyc:
-        raise ValueError("the cycle of a lasso word must be non-empty")
+        raise ParameterError("the cycle of a lasso word must be non-empty")
     return pre, cyc
 
 
