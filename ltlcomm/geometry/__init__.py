@@ -19,10 +19,10 @@ True
 
 from ltlcomm.geometry.constructors import box, simplex, unit_ball_inf
 from ltlcomm.geometry.hpolytope import HPolytope
-from ltlcomm.geometry.lazy import DisturbanceSums, ReachSet, uncertain_set
 from ltlcomm.geometry.lazyset import LazySet
 from ltlcomm.geometry.lp import LPResult, solve_lp
 from ltlcomm.geometry.plotting import plot_set, polygon_2d
+from ltlcomm.geometry.reachset import DisturbanceSums, ReachSet, uncertain_set
 from ltlcomm.geometry.vpolytope import VPolytope
 from ltlcomm.geometry.workspace import Workspace
 from ltlcomm.geometry.zonotope import Zonotope

@@ -66,7 +66,7 @@ def polygon_2d(S: LazySet, dims: tuple[int, int] = (0, 1)) -> np.ndarray:
     A ReachSet is projected part by part (the zonotope part in closed form), so large
     sets in high dimension stay cheap to draw.
     """
-    from ltlcomm.geometry.lazy import ReachSet
+    from ltlcomm.geometry.reachset import ReachSet
 
     n = S.dim
     i, j = (int(dims[0]), int(dims[1]))
