@@ -44,6 +44,7 @@ _EXPORTS: dict[str, str] = {
     "NonFiniteError": "ltlcomm.errors",
     "EmptySetError": "ltlcomm.errors",
     "UnboundedSetError": "ltlcomm.errors",
+    "SolverError": "ltlcomm.errors",
     "LinearSystemError": "ltlcomm.errors",
     "StabilityError": "ltlcomm.errors",
     "CertificationError": "ltlcomm.errors",

@@ -34,6 +34,7 @@ __all__ = [
     "ParameterTypeError",
     "ProblemError",
     "SimulationError",
+    "SolverError",
     "StabilityError",
     "TransitionSystemError",
     "UnboundedSetError",
@@ -134,6 +135,11 @@ class EmptySetError(GeometryError):
 
 class UnboundedSetError(GeometryError):
     """An unbounded set where a bounded one is required."""
+
+
+class SolverError(LtlcommError, RuntimeError):
+    """An LP solver or a polyhedral conversion ended in a state it should not reach on its
+    input (numerical trouble); the message gives the solver and its status."""
 
 
 # --- dynamics, reachability, abstraction -----------------------------------------------

@@ -16,6 +16,7 @@ import cdd
 import cdd.gmp
 import numpy as np
 
+from ltlcomm.errors import SolverError
 from ltlcomm.geometry._numbers import fraction_array
 
 __all__ = [
@@ -235,4 +236,4 @@ def solve_lp(
             if check.status == "infeasible":
                 return check
         return CddLPResult("unbounded", None, None)
-    raise RuntimeError(f"cdd.gmp LP ended with status {status!r}")  # pragma: no cover
+    raise SolverError(f"cdd.gmp LP ended with status {status!r}")  # pragma: no cover

@@ -25,7 +25,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from ltlcomm.errors import DimensionError, EmptySetError, UnboundedSetError
+from ltlcomm.errors import DimensionError, EmptySetError, SolverError, UnboundedSetError
 from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.lp import solve_lp
 
@@ -326,7 +326,7 @@ class LazySet(ABC):
         if res.status == "infeasible":
             return True
         if res.status != "optimal":  # pragma: no cover - tau <= 1 keeps the LP bounded
-            raise RuntimeError(f"disjointness LP ended with status {res.status}")
+            raise SolverError(f"disjointness LP ended with status {res.status}")
         tau = res.value
         assert tau is not None
         if mode:

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 from scipy.optimize import linprog
 
+from ltlcomm.errors import SolverError
 from ltlcomm.geometry import _cdd
 from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array
 
@@ -123,7 +124,7 @@ def _solve_float(c, A, b, E, f, lo, hi, maximize: bool, presolve: bool = True) -
         return LPResult("infeasible", None, None)
     if res.status == 3:
         return LPResult("unbounded", None, None)
-    raise RuntimeError(f"HiGHS stopped with status {res.status}: {res.message}")
+    raise SolverError(f"HiGHS stopped with status {res.status}: {res.message}")
 
 
 def _solve_exact(c, A, b, E, f, lower, upper, lo, hi, n, maximize: bool) -> LPResult:
