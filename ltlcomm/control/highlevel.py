@@ -38,12 +38,16 @@ import itertools
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any, TypeVar
+from typing import TYPE_CHECKING, Protocol, TypeVar, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ltlcomm.errors import SimulationError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.reach import Trajectory
+    from ltlcomm.synthesis import NoPlan
 
 __all__ = ["Schedule", "Segment", "schedule", "segment_from_edge"]
 
@@ -108,25 +112,57 @@ def _pairs(seq: Sequence[_T]) -> Iterator[tuple[_T, _T]]:
     return itertools.pairwise(seq)
 
 
-def _from_payload(payload: Any, src: str, dst: str) -> Segment:
+@runtime_checkable
+class TrajectoryLike(Protocol):
+    """What a trajectory of T gives the controller: a :class:`~ltlcomm.reach.Trajectory`."""
+
+    states: NDArray[np.float64]
+    inputs: NDArray[np.float64]
+    comm_times: Sequence[int] | NDArray[np.int64]
+
+
+class EdgeLike(Protocol):
+    """An edge of a plan: a :class:`~ltlcomm.synthesis.PlanEdge` (or anything shaped so)."""
+
+    @property
+    def src(self) -> object: ...
+    @property
+    def dst(self) -> object: ...
+    @property
+    def w1(self) -> int: ...
+    @property
+    def w2(self) -> int: ...
+    @property
+    def payload(self) -> object: ...
+
+
+class PlanLike(Protocol):
+    """A run of T with its edges: a :class:`~ltlcomm.synthesis.Plan` (or shaped so)."""
+
+    @property
+    def prefix_edges(self) -> Sequence[EdgeLike]: ...
+    @property
+    def cycle_edges(self) -> Sequence[EdgeLike]: ...
+
+
+def _from_payload(payload: object, src: str, dst: str) -> Segment:
     if isinstance(payload, Segment):
         return payload
     if isinstance(payload, Mapping):
         from ltlcomm.reach import Trajectory
 
         payload = Trajectory.from_dict(dict(payload))
-    try:
-        states, inputs, times = payload.states, payload.inputs, payload.comm_times
-    except AttributeError:
+    if not isinstance(payload, TrajectoryLike):
         raise SimulationError(
             f"the edge {src} -> {dst} carries no trajectory (payload {type(payload).__name__});"
             " simulate needs a plan over a transition system built by "
             "build_transition_system, whose edges carry Trajectory payloads"
-        ) from None
-    return Segment(src, dst, states, inputs, tuple(int(k) for k in np.asarray(times).ravel()))
+        )
+    times = tuple(int(k) for k in np.asarray(payload.comm_times).ravel())
+    return Segment(src, dst, payload.states, payload.inputs, times)
 
 
-def segment_from_edge(edge: Any) -> Segment:
+def segment_from_edge(edge: EdgeLike) -> Segment:
     """The :class:`Segment` of a :class:`~ltlcomm.synthesis.PlanEdge`.
 
     The edge's payload is a :class:`~ltlcomm.reach.Trajectory` or its ``to_dict()``.
@@ -252,7 +288,7 @@ class Schedule:
         return np.vstack([*xs, last]), np.vstack(us), tuple(times)
 
 
-def schedule(plan: Any) -> Schedule:
+def schedule(plan: PlanLike | NoPlan | Schedule | Segment | Trajectory) -> Schedule:
     """The :class:`Schedule` of a :class:`~ltlcomm.synthesis.Plan`.
 
     Parameters
@@ -271,15 +307,18 @@ def schedule(plan: Any) -> Schedule:
         return plan
     if isinstance(plan, Segment):
         return Schedule((plan,), ())
-    if hasattr(plan, "comm_times") and hasattr(plan, "source"):
-        return Schedule((_from_payload(plan, str(plan.source), str(plan.target)),), ())
-    if not hasattr(plan, "cycle_edges"):
-        reason = getattr(plan, "reason", None)
-        raise SimulationError(
-            "cannot simulate: there is no plan"
-            + (f" ({reason})" if reason else f" (got {type(plan).__name__})")
+    prefix_edges = getattr(plan, "prefix_edges", None)
+    cycle_edges = getattr(plan, "cycle_edges", None)
+    if prefix_edges is not None and cycle_edges is not None:
+        return Schedule(
+            tuple(segment_from_edge(e) for e in prefix_edges),
+            tuple(segment_from_edge(e) for e in cycle_edges),
         )
-    return Schedule(
-        tuple(segment_from_edge(e) for e in plan.prefix_edges),
-        tuple(segment_from_edge(e) for e in plan.cycle_edges),
+    if isinstance(plan, TrajectoryLike) and hasattr(plan, "source"):
+        src, dst = str(plan.source), str(getattr(plan, "target", ""))
+        return Schedule((_from_payload(plan, src, dst),), ())
+    reason = getattr(plan, "reason", None)
+    raise SimulationError(
+        "cannot simulate: there is no plan"
+        + (f" ({reason})" if reason else f" (got {type(plan).__name__})")
     )

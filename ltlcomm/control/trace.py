@@ -24,12 +24,23 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Union
 
 import numpy as np
 from numpy.typing import NDArray
 
 from ltlcomm.errors import ParameterError, ParameterTypeError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from numpy.typing import ArrayLike
+
+    from ltlcomm.geometry import HPolytope, Workspace
+
+#: A polytope as the labelling reads it: an H-polytope, or its pair ``(A, b)``.
+Polytope = Union["HPolytope", "tuple[ArrayLike, ArrayLike]"]
+#: Regions of interest: a workspace (its ``regions``), a mapping ``name -> polytope``, or a
+#: :class:`RegionTable` built from either.
+Regions = Union["Workspace", "Mapping[str, Polytope]", "RegionTable"]
 
 __all__ = ["RegionTable", "collapse", "label_states", "region_table", "trace"]
 
@@ -48,7 +59,7 @@ class RegionTable:
         :class:`~ltlcomm.geometry.Workspace` (its ``regions``) is accepted too.
     """
 
-    def __init__(self, regions: Any):
+    def __init__(self, regions: Workspace | Mapping[str, Polytope]):
         mapping = getattr(regions, "regions", regions)
         if not isinstance(mapping, Mapping):
             raise ParameterTypeError(
@@ -99,16 +110,14 @@ class RegionTable:
         return idx
 
 
-def _halfspaces(poly: Any, *, where: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    if hasattr(poly, "A") and hasattr(poly, "b"):
-        A, b = poly.A, poly.b
-    else:
-        try:
-            A, b = poly
-        except (TypeError, ValueError):
+def _halfspaces(poly: Polytope, *, where: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    A, b = getattr(poly, "A", None), getattr(poly, "b", None)
+    if A is None or b is None:
+        if not (isinstance(poly, tuple | list) and len(poly) == 2):
             raise ParameterTypeError(
                 f"{where}: expected an HPolytope or a pair (A, b), got {type(poly).__name__}"
-            ) from None
+            )
+        A, b = poly
     A = np.atleast_2d(np.asarray(A, dtype=float))
     b = np.asarray(b, dtype=float).reshape(-1)
     if A.shape[0] != b.shape[0]:
@@ -116,12 +125,12 @@ def _halfspaces(poly: Any, *, where: str) -> tuple[NDArray[np.float64], NDArray[
     return A, b
 
 
-def region_table(regions: Any) -> RegionTable:
+def region_table(regions: Regions) -> RegionTable:
     """Return ``regions`` as a :class:`RegionTable` (unchanged if it already is one)."""
     return regions if isinstance(regions, RegionTable) else RegionTable(regions)
 
 
-def label_states(states: NDArray[np.float64], regions: Any) -> list[str | None]:
+def label_states(states: NDArray[np.float64], regions: Regions) -> list[str | None]:
     """The label ``h_X(x_k)`` of each state: a region name, or None for ``pi_0``.
 
     Examples
@@ -154,7 +163,9 @@ def collapse(labels: Iterable[str | None]) -> tuple[str, ...]:
     return tuple(out)
 
 
-def trace(states: NDArray[np.float64] | Sequence[Sequence[float]], regions: Any) -> tuple[str, ...]:
+def trace(
+    states: NDArray[np.float64] | Sequence[Sequence[float]], regions: Regions
+) -> tuple[str, ...]:
     """The trace (Definition 2) of the finite state trajectory ``states`` (rows).
 
     Parameters

@@ -21,9 +21,12 @@ from __future__ import annotations
 from collections.abc import Collection, Hashable, Iterable, Iterator
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import networkx as nx
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.graphs.product import Product
 
 __all__ = ["Lasso", "accepting_lassos", "simple_lassos"]
 
@@ -105,6 +108,6 @@ def simple_lassos(
                 acc_count.pop()
 
 
-def accepting_lassos(P: Any, *, limit: int | None = None) -> Iterator[Lasso]:
+def accepting_lassos(P: Product, *, limit: int | None = None) -> Iterator[Lasso]:
     """The simple accepting lassos of a :class:`~ltlcomm.graphs.product.Product`."""
     return simple_lassos(P.graph, sorted(P.initial, key=repr), P.accepting, limit=limit)

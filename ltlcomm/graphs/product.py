@@ -36,12 +36,15 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Hashable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import networkx as nx
 
 from ltlcomm.errors import NotSupportedError
 from ltlcomm.graphs.transition_system import TransitionSystem
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.omega import BuchiAutomaton
 
 __all__ = ["Product", "product"]
 
@@ -61,7 +64,7 @@ class Product:
     """The reachable accepting product states."""
     ts: TransitionSystem
     """The transition system T."""
-    automaton: Any
+    automaton: BuchiAutomaton
     """The Büchi automaton B."""
 
     def trace(self, states: tuple[ProductState, ...]) -> tuple[frozenset[str], ...]:
@@ -69,7 +72,7 @@ class Product:
         return tuple(self.ts.label(s) for s, _ in states)
 
 
-def product(ts: TransitionSystem, automaton: Any) -> Product:
+def product(ts: TransitionSystem, automaton: BuchiAutomaton) -> Product:
     """Return the reachable part of ``ts x automaton`` (the standard construction).
 
     Parameters
