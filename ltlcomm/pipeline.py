@@ -382,7 +382,11 @@ def run(
     seconds: dict[str, float] = {}
     t0 = time.perf_counter()
     ts, build = build_transition_system(
-        prob, progress=progress, checkpoint_dir=checkpoint_dir, seed=seed, jobs=jobs
+        prob.abstraction_spec(),
+        progress=progress,
+        checkpoint_dir=checkpoint_dir,
+        seed=seed,
+        jobs=jobs,
     )
     seconds["build"] = time.perf_counter() - t0
 

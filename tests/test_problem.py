@@ -205,13 +205,13 @@ ERRORS = [
     (("gain", "Q"), 1, 'gain.Q: not used with method = "matrix"'),
     (("gain",), {"method": "held_dlqr", "Q": 1, "R": 1}, "gain.hold: missing"),
     (("rrt", "Nmax"), 10, "rrt.Nmax: unknown key; expected one of L_max, N_max"),
-    (("rrt", "L_max"), 0, "rrt.L_max: expected an integer >= 1"),
-    (("rrt", "sampling"), "gauss", 'rrt.sampling: expected one of "uniform", "near"'),
-    (("rrt", "goal_bias"), 1.0, "rrt.goal_bias: expected a number in [0, 1)"),
+    (("rrt", "L_max"), 0, "rrt.L_max: must be an integer >= 1"),
+    (("rrt", "sampling"), "gauss", "rrt.sampling: must be 'uniform' or 'near'"),
+    (("rrt", "goal_bias"), 1.0, "rrt.goal_bias: must be in [0, 1)"),
     (("rrt", "stop_when_found"), 1, "rrt.stop_when_found: expected true or false"),
-    (("rrt", "sets"), "vertex", 'rrt.sets: expected one of "lazy", "explicit"'),
+    (("rrt", "sets"), "vertex", "rrt.sets: must be 'lazy' or 'explicit'"),
     (("rrt", "sample_radius"), [1.0, 2.0, 3.0], "rrt.sample_radius: expected one radius per"),
-    (("rrt", "sample_radius"), [1.0, -2.0], "rrt.sample_radius[1]: expected a positive"),
+    (("rrt", "sample_radius"), [1.0, -2.0], "rrt.sample_radius[1]: must be a number > 0"),
     (("executor",), {"jobs": 0}, "executor.jobs: expected an integer >= 1"),
     (("specification",), {"formula": "F d"}, "specification.formula: proposition(s) d name no"),
     (("specification",), {"formula": "F (a"}, "specification.formula: "),
@@ -270,8 +270,16 @@ def test_rrt_keys_are_the_fields_of_rrtparams():
     from ltlcomm.reach import RRTParams
 
     fields = {f.name for f in dataclasses.fields(RRTParams)}
-    assert set(problem_module._RRT_KEYS) == fields
     assert set(problem_schema()["properties"]["rrt"]["properties"]) == fields | {"seed"}
+    # every field is a key of [rrt]: its default value is accepted and reaches RRTParams
+    defaults = RRTParams()
+    for name in fields:
+        value = getattr(defaults, name)
+        d = small()
+        d["rrt"][name] = list(value) if isinstance(value, tuple) else value
+        assert getattr(check(d).rrt, name) == value
+    # and a key that is no field is refused
+    assert str(error_of(_set(small(), ("rrt", "L_maxx"), 3))).startswith("rrt.L_maxx: unknown")
 
 
 def test_every_example_file_validates():
@@ -306,6 +314,11 @@ def test_schema_agrees_on_structural_errors(path, value, message):
             "expected a rate",
             "system.dt: missing",
             "hold: missing",
+            "rrt.L_max: must be",
+            "rrt.sampling: must be",
+            "rrt.goal_bias: must be",
+            "rrt.sets: must be",
+            "rrt.sample_radius[1]: must be",
         )
     )
     if structural and "duplicate" not in message:

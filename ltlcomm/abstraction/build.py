@@ -17,6 +17,7 @@ without a valid checkpoint.
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -34,11 +35,12 @@ from numpy.typing import NDArray
 from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint
 from ltlcomm.abstraction.executors import make_executor
 from ltlcomm.abstraction.progress import BuildProgress
-from ltlcomm.errors import CheckpointError, LtlcommError
+from ltlcomm.abstraction.spec import AbstractionSpec, SupportsAbstractionSpec, as_abstraction_spec
+from ltlcomm.errors import CheckpointError, LtlcommError, ProblemError
 
 if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.geometry import HPolytope
     from ltlcomm.graphs import TransitionSystem
-    from ltlcomm.problem import Problem
 
 __all__ = [
     "BuildReport",
@@ -47,6 +49,7 @@ __all__ = [
     "build_transition_system",
     "make_jobs",
     "pair_seed",
+    "problem_fingerprint",
     "solve_pair",
 ]
 
@@ -201,6 +204,10 @@ class BuildReport:
         The fingerprint of the problem (what the checkpoints are checked against).
     warnings : tuple of str
         Checkpoints that were ignored, and why.
+    transitions : {"all", "on-demand"}
+        The build's mode: every pair, or only the pairs a plan could use.
+    pairs_total : int or None
+        The number of ordered pairs of the problem (None: ``len(pairs)``, a full build).
     """
 
     pairs: tuple[PairResult, ...]
@@ -208,6 +215,13 @@ class BuildReport:
     seed: int
     fingerprint: str
     warnings: tuple[str, ...] = ()
+    transitions: str = "all"
+    pairs_total: int | None = None
+
+    @property
+    def pairs_computed(self) -> int:
+        """Pairs whose result this build has (computed now or read from checkpoints)."""
+        return len(self.pairs)
 
     @property
     def found(self) -> tuple[PairResult, ...]:
@@ -263,8 +277,10 @@ class BuildReport:
 
         lines = [fmt(head), *(fmt(r) for r in rows)]
         reused = len(self.pairs) - self.computed
+        total = len(self.pairs) if self.pairs_total is None else self.pairs_total
+        of = "" if total == len(self.pairs) else f" ({total} pairs in all, {self.transitions})"
         lines.append(
-            f"{len(self.found)} of {len(self.pairs)} pairs found, {reused} from "
+            f"{len(self.found)} of {len(self.pairs)} pairs found{of}, {reused} from "
             f"checkpoints, {self.nodes} nodes, {self.seconds:.1f} s"
         )
         return "\n".join(lines)
@@ -275,6 +291,9 @@ class BuildReport:
             "seconds": self.seconds,
             "seed": self.seed,
             "fingerprint": self.fingerprint,
+            "transitions": self.transitions,
+            "pairs_computed": self.pairs_computed,
+            "pairs_total": len(self.pairs) if self.pairs_total is None else self.pairs_total,
             "warnings": list(self.warnings),
             "pairs": [
                 {k: v for k, v in p.to_dict().items() if k != "trajectory"}
@@ -287,19 +306,23 @@ class BuildReport:
 # --- the jobs --------------------------------------------------------------------------
 
 
-def _hs(P: Any) -> Halfspaces:
-    A = np.array(P.A, dtype=float)
-    b = np.array(P.b, dtype=float)
-    return A, b
+def _hs(P: HPolytope) -> Halfspaces:
+    return np.array(P.A, dtype=float), np.array(P.b, dtype=float)
 
 
-def make_jobs(problem: Problem, seed: int | None = None) -> list[PairJob]:
-    """The jobs of all ordered pairs of ``problem``'s regions, in region order."""
-    s = problem.seed if seed is None else int(seed)
-    sys = problem.system
-    ws = problem.workspace
-    regions = tuple((name, _hs(ws.regions[name])) for name in problem.region_names)
-    obstacles = tuple(_hs(o) for o in problem.lifted_obstacles)
+def make_jobs(
+    spec: AbstractionSpec | SupportsAbstractionSpec, seed: int | None = None
+) -> list[PairJob]:
+    """The jobs of all ordered pairs of the regions, in region order.
+
+    ``spec`` is an :class:`AbstractionSpec` or anything with ``abstraction_spec()`` (a
+    :class:`~ltlcomm.problem.Problem`); ``seed`` overrides its seed.
+    """
+    spec = as_abstraction_spec(spec)
+    s = spec.seed if seed is None else int(seed)
+    sys = spec.system
+    regions = tuple((name, _hs(spec.workspace.regions[name])) for name in spec.regions)
+    initial = {name: _hs(spec.initial_set(name)) for name in spec.regions}
     common: dict[str, Any] = {
         "A": np.array(sys.A, dtype=float),
         "B": np.array(sys.B, dtype=float),
@@ -307,27 +330,22 @@ def make_jobs(problem: Problem, seed: int | None = None) -> list[PairJob]:
         "W": _hs(sys.W),
         "X": _hs(sys.X),
         "U": None if sys.U is None else _hs(sys.U),
-        "obstacles": obstacles,
+        "obstacles": tuple(_hs(o) for o in spec.obstacles),
         "regions": regions,
-        "K": np.array(problem.K, dtype=float),
-        "rrt": dict(problem.rrt_options),
+        "K": np.array(spec.K, dtype=float),
+        "rrt": spec.rrt.to_dict(),
     }
-    jobs = []
-    for src in problem.region_names:
-        for dst in problem.region_names:
-            if src == dst:
-                continue
-            jobs.append(
-                PairJob(
-                    source=src,
-                    target=dst,
-                    seed=pair_seed(s, src, dst),
-                    initial_set=_hs(problem.initial_set(src)),
-                    target_set=_hs(problem.initial_set(dst)),
-                    **common,
-                )
-            )
-    return jobs
+    return [
+        PairJob(
+            source=src,
+            target=dst,
+            seed=pair_seed(s, src, dst),
+            initial_set=initial[src],
+            target_set=initial[dst],
+            **common,
+        )
+        for src, dst in spec.pairs
+    ]
 
 
 def _jsonable(value: Any) -> Any:
@@ -405,16 +423,26 @@ def solve_pair(job: PairJob) -> PairResult:
     )
 
 
-# --- the build -------------------------------------------------------------------------
+# --- fingerprints and checkpoints ------------------------------------------------------
 
 
-def problem_fingerprint(problem: Problem, seed: int, solver: Solver) -> str:
-    """The fingerprint that checkpoints of this build must carry."""
+def problem_fingerprint(
+    spec: AbstractionSpec | SupportsAbstractionSpec, seed: int, solver: Solver
+) -> str:
+    """The fingerprint that checkpoints of this build must carry: a hash of the spec's
+    ``identity`` (for a problem file, its content that determines T), the seed, the
+    solver and the ltlcomm version."""
     from ltlcomm import __version__
 
+    spec = as_abstraction_spec(spec)
+    if not spec.identity:
+        raise ProblemError(
+            "AbstractionSpec.identity is empty: checkpoints need data that identifies the "
+            "problem (Problem.abstraction_spec() fills it in)"
+        )
     return fingerprint(
         {
-            "problem": problem.fingerprint_data(),
+            "problem": dict(spec.identity),
             "seed": int(seed),
             "solver": f"{solver.__module__}.{solver.__qualname__}",
             "ltlcomm": __version__,
@@ -439,8 +467,175 @@ def _check_result(result: PairResult, job: PairJob) -> None:
             raise CheckpointError("its weights do not match its trajectory")
 
 
+# --- the build's steps -----------------------------------------------------------------
+
+
+class PairRunner:
+    """Computes pairs on demand and keeps their results: each pair from its checkpoint
+    when there is a valid one, else on the executor (opened at the first pair that needs
+    it, closed by :meth:`close`), saving the checkpoint as soon as the pair finishes.
+
+    Used by :func:`build_transition_system` for a full build (all pairs at once) and by the
+    on-demand build (a few pairs per round).
+    """
+
+    def __init__(
+        self,
+        spec: AbstractionSpec,
+        *,
+        seed: int,
+        solver: Solver,
+        executor: Executor | None = None,
+        jobs: int | None = None,
+        checkpoint_dir: str | Path | None = None,
+        progress: Callable[[BuildProgress], None] | None = None,
+    ) -> None:
+        self.spec = spec
+        self.seed = seed
+        self.solver = solver
+        self.jobs = {(j.source, j.target): j for j in make_jobs(spec, seed)}
+        self.fingerprint = problem_fingerprint(spec, seed, solver)
+        self.store = (
+            CheckpointStore(checkpoint_dir, self.fingerprint)
+            if checkpoint_dir is not None
+            else None
+        )
+        self.results: dict[tuple[str, str], PairResult] = {}
+        self.warnings: list[str] = []
+        self._progress = progress
+        self._nodes = 0
+        self._executor = executor
+        self._n_jobs = jobs
+        self._stack = contextlib.ExitStack()
+        self._start = time.perf_counter()
+
+    # progress events
+    def _event(self, result: PairResult | None, message: str | None) -> None:
+        if self._progress is None:
+            return
+        self._progress(
+            BuildProgress(
+                pairs_done=len(self.results),
+                pairs_total=len(self.jobs),
+                nodes=self._nodes,
+                pair=None if result is None else (result.source, result.target),
+                found=None if result is None else result.found,
+                from_checkpoint=False if result is None else result.from_checkpoint,
+                message=message,
+            )
+        )
+
+    def _finish(self, result: PairResult) -> None:
+        self.results[(result.source, result.target)] = result
+        self._nodes += result.nodes
+        self._event(result, None)
+
+    def _from_checkpoint(self, job: PairJob) -> bool:
+        """Take the pair from its checkpoint if valid; report an unusable one."""
+        if self.store is None:
+            return False
+        data, warning = self.store.load(job.source, job.target)
+        if data is not None:
+            try:
+                cached = PairResult.from_dict(data, from_checkpoint=True)
+                _check_result(cached, job)
+            except CheckpointError as exc:
+                warning = (
+                    f"checkpoint {self.store.path(job.source, job.target)} is not "
+                    f"usable ({exc}); ignoring it, recomputing the pair"
+                )
+            else:
+                self._finish(cached)
+                return True
+        if warning is not None:
+            self.warnings.append(warning)
+            self._event(None, warning)
+        return False
+
+    def _collect(self, future: Future[PairResult], job: PairJob) -> None:
+        result = future.result()
+        if (result.source, result.target) != (job.source, job.target):
+            raise LtlcommError(  # a solver bug, not a user error
+                f"the solver returned the pair ({result.source}, {result.target}) for "
+                f"({job.source}, {job.target})"
+            )
+        if self.store is not None:
+            self.store.save(job.source, job.target, result.to_dict())
+        self._finish(result)
+
+    def _pool(self) -> Executor:
+        if self._executor is None:
+            n = self.spec.jobs if self._n_jobs is None else self._n_jobs
+            self._executor = self._stack.enter_context(make_executor(n, self.spec.scheduler))
+        return self._executor
+
+    def _submit_all(self, todo: Sequence[PairJob]) -> None:
+        ex = self._pool()
+        pending: dict[Future[PairResult], PairJob] = {}
+        try:
+            for job in todo:
+                pending[ex.submit(self.solver, job)] = job
+                # A serial executor has finished already: save its checkpoint now.
+                for f in [f for f in pending if f.done()]:
+                    self._collect(f, pending.pop(f))
+            while pending:
+                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                for f in done:
+                    self._collect(f, pending.pop(f))
+        finally:
+            for f in pending:
+                f.cancel()
+
+    def compute(self, pairs: Sequence[tuple[str, str]]) -> None:
+        """Make sure every pair in ``pairs`` has a result (in the order given)."""
+        todo = []
+        for pair in pairs:
+            if pair in self.results:
+                continue
+            job = self.jobs[pair]
+            if not self._from_checkpoint(job):
+                todo.append(job)
+        if todo:
+            self._submit_all(todo)
+
+    def close(self) -> None:
+        """Shut down the executor if this runner made it."""
+        self._stack.close()
+
+    def transition_system(self) -> TransitionSystem:
+        """T over all regions, with an edge for every found pair computed so far."""
+        from ltlcomm.graphs import TransitionSystem
+
+        names = self.spec.regions
+        return TransitionSystem(
+            states=list(names),
+            initial=self.spec.initial_region,
+            labels={name: frozenset({name}) for name in names},
+            edges=[
+                (r.source, r.target, r.communications, r.steps, r.trajectory)
+                for r in self.ordered()
+                if r.found
+            ],
+        )
+
+    def ordered(self) -> tuple[PairResult, ...]:
+        """The results so far, in the order of the pairs."""
+        return tuple(self.results[p] for p in self.jobs if p in self.results)
+
+    def report(self, transitions: str = "all") -> BuildReport:
+        return BuildReport(
+            pairs=self.ordered(),
+            seconds=time.perf_counter() - self._start,
+            seed=self.seed,
+            fingerprint=self.fingerprint,
+            warnings=tuple(self.warnings),
+            transitions=transitions,
+            pairs_total=len(self.jobs),
+        )
+
+
 def build_transition_system(
-    problem: Problem,
+    spec: AbstractionSpec | SupportsAbstractionSpec,
     *,
     executor: Executor | None = None,
     progress: Callable[[BuildProgress], None] | None = None,
@@ -453,12 +648,13 @@ def build_transition_system(
 
     Parameters
     ----------
-    problem : Problem
-        The validated problem file.
+    spec : AbstractionSpec
+        What to build (or an object with ``abstraction_spec()``, such as a
+        :class:`~ltlcomm.problem.Problem`).
     executor : concurrent.futures.Executor, optional
         Where the pairs run (a process pool, a Dask ``Client.get_executor()``, ...); it is
-        not shut down. By default one is made from the problem's ``[executor]`` section (or
-        `jobs`): a local process pool with ``os.cpu_count()`` workers, or the Dask
+        not shut down. By default one is made from the spec's ``jobs`` and ``scheduler``
+        (or `jobs`): a local process pool with ``os.cpu_count()`` workers, or the Dask
         scheduler it names.
     progress : callable, optional
         Called with a :class:`BuildProgress` after every finished pair and for every
@@ -466,9 +662,9 @@ def build_transition_system(
     checkpoint_dir : path, optional
         Write one checkpoint file per finished pair there, and reuse valid ones.
     seed : int, optional
-        Overrides the problem's ``rrt.seed``.
+        Overrides the spec's seed.
     jobs : int, optional
-        Overrides the problem's ``executor.jobs`` (when no `executor` is given).
+        Overrides the spec's ``jobs`` (when no `executor` is given).
     solver : callable, optional
         ``PairJob -> PairResult``; defaults to :func:`solve_pair` (Algorithm 1). Must be
         picklable (a module-level function) for process pools. Part of the fingerprint.
@@ -486,123 +682,17 @@ def build_transition_system(
     LtlcommError
         A pair's job failed (the error is re-raised here).
     """
-    from ltlcomm.graphs import TransitionSystem
-
-    start = time.perf_counter()
-    solve = solve_pair if solver is None else solver
-    s = problem.seed if seed is None else int(seed)
-    all_jobs = make_jobs(problem, s)
-    total = len(all_jobs)
-    fp = problem_fingerprint(problem, s, solve)
-    store = CheckpointStore(checkpoint_dir, fp) if checkpoint_dir is not None else None
-    results: dict[tuple[str, str], PairResult] = {}
-    warnings: list[str] = []
-    nodes = 0
-
-    def report(result: PairResult | None, message: str | None) -> None:
-        if progress is not None:
-            progress(
-                BuildProgress(
-                    pairs_done=len(results),
-                    pairs_total=total,
-                    nodes=nodes,
-                    pair=None if result is None else (result.source, result.target),
-                    found=None if result is None else result.found,
-                    from_checkpoint=False if result is None else result.from_checkpoint,
-                    message=message,
-                )
-            )
-
-    def finish(result: PairResult) -> None:
-        nonlocal nodes
-        results[(result.source, result.target)] = result
-        nodes += result.nodes
-        report(result, None)
-
-    todo: list[PairJob] = []
-    for job in all_jobs:
-        if store is not None:
-            data, warning = store.load(job.source, job.target)
-            if data is not None:
-                try:
-                    cached = PairResult.from_dict(data, from_checkpoint=True)
-                    _check_result(cached, job)
-                except CheckpointError as exc:
-                    warning = (
-                        f"checkpoint {store.path(job.source, job.target)} is not "
-                        f"usable ({exc}); ignoring it, recomputing the pair"
-                    )
-                else:
-                    finish(cached)
-                    continue
-            if warning is not None:
-                warnings.append(warning)
-                report(None, warning)
-        todo.append(job)
-
-    def collect(future: Future[PairResult], job: PairJob) -> None:
-        result = future.result()
-        if (result.source, result.target) != (job.source, job.target):
-            raise LtlcommError(  # a solver bug, not a user error
-                f"the solver returned the pair ({result.source}, {result.target}) for "
-                f"({job.source}, {job.target})"
-            )
-        if store is not None:
-            store.save(job.source, job.target, result.to_dict())
-        finish(result)
-
-    if todo:
-        ctx = (
-            make_executor(problem.jobs if jobs is None else jobs, problem.scheduler)
-            if executor is None
-            else _borrowed(executor)
-        )
-        with ctx as ex:
-            pending: dict[Future[PairResult], PairJob] = {}
-            try:
-                for job in todo:
-                    pending[ex.submit(solve, job)] = job
-                    # A serial executor has finished already: save its checkpoint now.
-                    for f in [f for f in pending if f.done()]:
-                        collect(f, pending.pop(f))
-                while pending:
-                    done, _ = wait(pending, return_when=FIRST_COMPLETED)
-                    for f in done:
-                        collect(f, pending.pop(f))
-            finally:
-                for f in pending:
-                    f.cancel()
-
-    ordered = tuple(results[(j.source, j.target)] for j in all_jobs)
-    names = problem.region_names
-    ts = TransitionSystem(
-        states=list(names),
-        initial=problem.initial_region,
-        labels={name: frozenset({name}) for name in names},
-        edges=[
-            (r.source, r.target, r.communications, r.steps, r.trajectory)
-            for r in ordered
-            if r.found
-        ],
+    runner = PairRunner(
+        as_abstraction_spec(spec),
+        seed=as_abstraction_spec(spec).seed if seed is None else int(seed),
+        solver=solve_pair if solver is None else solver,
+        executor=executor,
+        jobs=jobs,
+        checkpoint_dir=checkpoint_dir,
+        progress=progress,
     )
-    report_ = BuildReport(
-        pairs=ordered,
-        seconds=time.perf_counter() - start,
-        seed=s,
-        fingerprint=fp,
-        warnings=tuple(warnings),
-    )
-    return ts, report_
-
-
-class _borrowed:
-    """Context manager that hands out an executor without shutting it down."""
-
-    def __init__(self, executor: Executor) -> None:
-        self._executor = executor
-
-    def __enter__(self) -> Executor:
-        return self._executor
-
-    def __exit__(self, *exc: object) -> None:
-        return None
+    try:
+        runner.compute(list(runner.jobs))
+    finally:
+        runner.close()
+    return runner.transition_system(), runner.report("all")

@@ -29,6 +29,8 @@ __all__ = ["HPolytope"]
 # support functions use the cached vertices when the dimension is at most this
 _VERTEX_DIM = 6
 _VERTEX_MAX = 4096
+# remove_redundancy goes through the vertices (Qhull) up to this dimension
+_CHEAP_VERTEX_DIM = 3
 
 
 class HPolytope(LazySet):
@@ -533,18 +535,86 @@ class HPolytope(LazySet):
         assert res.x is not None
         return res.x[:n], float(res.x[n])
 
-    def remove_redundancy(self) -> HPolytope:
-        """The canonical form: redundant rows removed, implicit equalities found (cdd),
-        each row scaled so its largest absolute coefficient is 1, rows sorted."""
+    def remove_redundancy(self, *, canonical: bool = True) -> HPolytope:
+        """The set without redundant inequalities.
+
+        Parameters
+        ----------
+        canonical : bool
+            True: the canonical form: redundant rows removed, implicit equalities found,
+            each row scaled so its largest absolute coefficient is 1, rows sorted. False:
+            only the redundant inequality rows are dropped; the others stay as given, in
+            their order (and the equalities untouched).
+
+        Row ``i`` is redundant when the maximum of ``a_i x`` over the other (kept) rows is
+        at most ``b_i``: one linear program per row (exact in exact mode). In float mode,
+        a bounded polytope of dimension at most 3 is instead reduced through its vertices
+        (the facets of their convex hull); cdd's canonicalization handles equalities and
+        sets without interior.
+
+        Examples
+        --------
+        >>> P = HPolytope([[1, 0], [0, 1], [-1, 0], [0, -1], [1, 1]], [1, 1, 0, 0, 5])
+        >>> P.remove_redundancy(canonical=False).b.tolist()
+        [1.0, 1.0, 0.0, 0.0]
+        """
+        if not canonical:
+            keep = self._irredundant_rows()
+            if keep is None or keep.all():
+                return self
+            return HPolytope(
+                self._A[keep], self._b[keep], Aeq=self._Aeq, beq=self._beq, exact=self.exact
+            )
         vertices = None
-        if not self.exact and self.is_bounded() and not self.is_empty():
-            vertices = self.vertices()
+        if not self.exact and self._Aeq.shape[0] == 0:
+            if self.dim <= _CHEAP_VERTEX_DIM:
+                if self.is_bounded() and not self.is_empty():
+                    vertices = self.vertices()
+            elif self._has_interior():
+                keep = self._irredundant_rows()
+                assert keep is not None
+                A, b = _normalize_rows(self._A[keep], self._b[keep])
+                return HPolytope(A, b, exact=False)
         A, b, Aeq, beq = _convert.canonicalize_h(
             self._A, self._b, self._Aeq, self._beq, exact=self.exact, vertices=vertices
         )
         A, b = _normalize_rows(A, b)
         Aeq, beq = _normalize_rows(Aeq, beq)
         return HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
+
+    def _has_interior(self) -> bool:
+        """Whether the set contains a ball (relative to its equalities) of radius > 1e-9."""
+        try:
+            return self.chebyshev_center()[1] > 1e-9
+        except (EmptySetError, UnboundedSetError):
+            return False
+
+    def _irredundant_rows(self) -> np.ndarray | None:
+        """A mask of the inequality rows to keep (one LP per row, dropping each redundant
+        row before the next LP); None when the set is empty."""
+        A, b = self._A, self._b
+        keep = np.ones(A.shape[0], dtype=bool)
+        Aeq = self._Aeq if self._Aeq.shape[0] else None
+        beq = self._beq if self._Aeq.shape[0] else None
+        for i in range(A.shape[0]):
+            others = keep.copy()
+            others[i] = False
+            if not others.any():
+                continue
+            res = solve_lp(A[i], A[others], b[others], Aeq, beq, maximize=True, exact=self.exact)
+            if res.status == "infeasible":
+                return None
+            if res.status != "optimal":
+                continue
+            assert res.value is not None
+            if self.exact:
+                redundant = res.value <= b[i]
+            else:
+                bi = float(b[i])
+                redundant = float(res.value) <= bi + 1e-9 * max(1.0, abs(bi))
+            if redundant:
+                keep[i] = False
+        return keep
 
     def project(self, dims: Any) -> HPolytope:
         """The projection ``{x[dims] : x in P}`` (through the generators).
