@@ -65,7 +65,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
 
     try:
         ts, report = build_transition_system(
-            problem,
+            problem.abstraction_spec(),
             progress=progress,
             checkpoint_dir=args.checkpoint,
             seed=args.seed,

@@ -347,3 +347,80 @@ def test_exact_equality_has_no_tolerance():
     assert not P.equals(box([0, 0], ["333333333/1000000000", 1], exact=True))
     # float mode with its tolerance calls these equal
     assert box([0, 0], [1 / 3, 1]).equals(box([0, 0], [0.3333333333, 1]), tol=1e-9)
+
+
+# --- redundancy removal by linear programs ---------------------------------------------
+
+
+def test_remove_redundancy_by_hand():
+    # the unit square with two redundant rows: x + y <= 5 (far away) and a copy of x <= 1
+    A = [[1, 0], [0, 1], [-1, 0], [0, -1], [1, 1], [1, 0]]
+    b = [1, 1, 0, 0, 5, 1]
+    P = HPolytope(A, b)
+    Q = P.remove_redundancy(canonical=False)
+    # one of the two copies of x <= 1 stays, x + y <= 5 goes; the order is kept
+    assert Q.A.tolist() == [[0, 1], [-1, 0], [0, -1], [1, 0]]
+    assert Q.b.tolist() == [1, 0, 0, 1]
+    assert Q.equals(P)
+    # nothing to drop: the same object back
+    assert Q.remove_redundancy(canonical=False) is Q
+    # exact mode: Fractions in, Fractions out, decided without tolerance; x + y <= 2 only
+    # touches the square at its corner (1, 1): redundant, exactly
+    E = HPolytope([[1, 0], [0, 1], [-1, 0], [0, -1], [1, 1]], [1, 1, 0, 0, 2], exact=True)
+    R = E.remove_redundancy(canonical=False)
+    assert R.exact and R.A.shape == (4, 2) and isinstance(R.b[0], Fraction)
+    F = HPolytope(
+        [[1, 0], [0, 1], [-1, 0], [0, -1], [1, 1]], ["1", "1", "0", "0", "1999/1000"], exact=True
+    )
+    assert F.remove_redundancy(canonical=False).A.shape == (5, 2)  # cuts the corner
+    # canonical form of a 5-D cube with a redundant diagonal row (the LP path, dim > 3)
+    C = HPolytope(np.vstack([np.eye(5), -np.eye(5), np.ones((1, 5))]), [1] * 10 + [6])
+    K = C.remove_redundancy()
+    assert K.A.shape == (10, 5) and K.equals(box([-1] * 5, [1] * 5))
+
+
+def test_remove_redundancy_of_a_15d_simplex_cut_by_a_box():
+    # a simplex {x >= 0, sum x <= 3} cut by the box [0, 1]^15: 2^15 - ... vertices, so no
+    # vertex enumeration; the LP path keeps the 31 rows that are facets and drops none
+    n = 15
+    S = simplex(n, 3)
+    P = S.intersection(box([0] * n, [1] * n))
+    Q = P.remove_redundancy(canonical=False)
+    assert Q.A.shape == (31, n)  # x_i >= 0 appears twice (simplex and box): one goes
+    # with sum x <= 20 instead, the simplex row is redundant too
+    P2 = simplex(n, 20).intersection(box([0] * n, [1] * n))
+    assert P2.remove_redundancy(canonical=False).A.shape == (2 * n, n)
+    K = P2.remove_redundancy()
+    assert K.A.shape == (2 * n, n) and np.allclose(np.abs(K.A).max(axis=1), 1)
+
+
+def _facets(P):
+    """The facets of a full-dimensional bounded polytope from its vertices (Qhull)."""
+    hull = ConvexHull(P.vertices())
+    return {tuple(np.round(e / np.abs(e[:-1]).max(), 6)) for e in hull.equations}
+
+
+@settings(max_examples=40)
+@given(seeds, st.integers(1, 4), st.booleans())
+def test_lp_redundancy_removal_agrees_with_vertex_enumeration(seed, n, exact):
+    rng = np.random.default_rng(seed)
+    P = random_hpolytope(rng, n, nfacets=2 * n + 3)
+    # duplicate a row and add a row far outside, both redundant
+    A = np.vstack([P.A.astype(float), P.A[:1].astype(float), np.ones((1, n))])
+    b = np.concatenate([P.b.astype(float), P.b[:1].astype(float), [1e3]])
+    R = HPolytope(A, b, exact=exact)
+    Q = R.remove_redundancy(canonical=False)
+    # the same set
+    assert Q.equals(R) and R.equals(Q)
+    # no redundant row left: dropping any one row makes the set larger
+    for i in range(Q.A.shape[0]):
+        keep = np.arange(Q.A.shape[0]) != i
+        assert not HPolytope(Q.A[keep], Q.b[keep], exact=exact).subset_of(Q)
+    # as many rows as the hull of the vertices has facets (n >= 2; an interval has 2)
+    if n >= 2:
+        assert Q.A.shape[0] == len(_facets(HPolytope(A, b)))
+    else:
+        assert Q.A.shape[0] == 2
+    # the kept rows are rows of the input, in their order (a subsequence)
+    rows = iter(np.column_stack([A, b]).tolist())
+    assert all(r in rows for r in np.column_stack([Q.A, Q.b]).astype(float).tolist())
