@@ -20,9 +20,8 @@ from pathlib import Path
 import numpy as np
 
 from ltlcomm.abstraction import build_transition_system
-from ltlcomm.pipeline import cycle_options
 from ltlcomm.problem import Problem
-from ltlcomm.synthesis import synthesize
+from ltlcomm.synthesis import Plan, cycle_options, synthesize
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -49,7 +48,7 @@ def main(first: int = 0, last: int = 9) -> list[dict]:
         opts = cycle_options(ts, problem.formula, plan)
         r12 = best_rate(opts, ("p1", "p2"))
         r123 = best_rate(opts, ("p1", "p2", "p3"))
-        found = hasattr(plan, "cycle")
+        found = isinstance(plan, Plan)
         order = r12 is not None and r123 is not None and r12.rate < 0.1 < r123.rate
         row = {
             "seed": seed,

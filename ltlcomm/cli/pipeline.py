@@ -82,6 +82,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def _run_summary(result: object) -> str:
     from ltlcomm.pipeline import RunResult
+    from ltlcomm.synthesis import Plan
 
     assert isinstance(result, RunResult)
     plan = result.plan
@@ -90,9 +91,10 @@ def _run_summary(result: object) -> str:
         f"{result.ts.graph.number_of_edges()} transitions, built in "
         f"{result.seconds['build']:.1f} s"
     ]
-    if result.has_plan:
+    if isinstance(plan, Plan):
         lines.append(
-            f"plan: prefix {' '.join(plan.prefix) or '(empty)'}, cycle {' '.join(plan.cycle)}, "
+            f"plan: prefix {' '.join(map(str, plan.prefix)) or '(empty)'}, "
+            f"cycle {' '.join(map(str, plan.cycle))}, "
             f"rate {plan.rate} = {float(plan.rate):.4f} (rho_bar {result.problem.rho_bar})"
         )
         lines.append(
@@ -100,7 +102,7 @@ def _run_summary(result: object) -> str:
             f"formula, {result.violations} violations"
         )
     else:
-        lines.append(f"no plan: {getattr(plan, 'reason', plan)}")
+        lines.append(f"no plan: {plan.reason}")
     if result.out_dir is not None:
         lines.append(f"wrote {len(result.files)} files to {result.out_dir}/ (report.md, *.png)")
     return "\n".join(lines)
@@ -135,8 +137,11 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from ltlcomm.graphs import TransitionSystem
-    from ltlcomm.pipeline import schedule_of_walk, simulate_stage, simulation_dict
+    from ltlcomm.outputs import simulation_dict
+    from ltlcomm.pipeline import schedule_of_walk, simulate_stage
+    from ltlcomm.control import Schedule
     from ltlcomm.problem import Problem
+    from ltlcomm.synthesis import NoPlan, Plan
 
     problem = Problem.from_toml(args.problem)
     out = Path(args.out)
@@ -147,14 +152,15 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
         if not saved.get("found"):
             print(f"no plan: {saved.get('reason')}")
             return EXIT_NO
-        plan: object = schedule_of_walk(ts, saved["prefix"], saved["cycle"])
+        plan: Plan | Schedule | NoPlan = schedule_of_walk(ts, saved["prefix"], saved["cycle"])
     else:
         from ltlcomm.synthesis import synthesize
 
         plan = synthesize(ts, problem.formula, rho_bar=problem.rho_bar, objective=problem.objective)
-        if not hasattr(plan, "cycle_edges"):
-            print(f"no plan: {getattr(plan, 'reason', plan)}")
+        if isinstance(plan, NoPlan):
+            print(f"no plan: {plan.reason}")
             return EXIT_NO
+    assert not isinstance(plan, NoPlan)
     sims, timing = simulate_stage(
         problem,
         plan,

@@ -1,8 +1,10 @@
-"""Matplotlib helpers for runs, rates and trees (the paper's Fig. 3-5).
+"""Matplotlib helpers for runs, rates and trees, and the paper's Fig. 3-5 of a run.
 
-Each function takes ``ax=None`` (a new figure) and returns the Axes, like the rest of
-:mod:`ltlcomm.plot`. They draw data that the control and reach layers compute; nothing here
-computes anything the tests rely on.
+Each ``plot_*`` function takes ``ax=None`` (a new figure) and returns the Axes, like the
+rest of :mod:`ltlcomm.plot`. :func:`draw_paper_figures` draws the paper's figures from a
+:class:`FigureData` (computed by :func:`ltlcomm.pipeline.figure_data`) into files. They draw
+data that the control and reach layers compute; nothing here computes anything the tests
+rely on.
 
 Examples
 --------
@@ -16,12 +18,26 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from typing import Any
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
+if TYPE_CHECKING:  # pragma: no cover
+    from matplotlib.figure import Figure
+
+    from ltlcomm.control.highlevel import Segment
+    from ltlcomm.control.simulation import SimulationResult
+    from ltlcomm.dynamics import LinearSystem
+    from ltlcomm.geometry import Workspace
+    from ltlcomm.reach import RRTTree, Trajectory
+
 __all__ = [
+    "FIGURE_FORMATS",
+    "FigureData",
+    "draw_paper_figures",
     "plot_inputs",
     "plot_nominal",
     "plot_rate",
@@ -149,3 +165,123 @@ def plot_rate(
     ax.set_ylim(0, min(1.05, top))
     ax.legend(fontsize="small")
     return ax
+
+
+# --- the paper's figures of one run --------------------------------------------------------
+
+#: File formats :func:`draw_paper_figures` writes.
+FIGURE_FORMATS = ("png", "pdf", "svg")
+FigureFormat = Literal["png", "pdf", "svg"]
+
+
+@dataclass(frozen=True, eq=False)
+class FigureData:
+    """What the paper's Fig. 3-5 of one run draw (see :func:`ltlcomm.pipeline.figure_data`)."""
+
+    workspace: Workspace
+    """The map: bounds, obstacles, regions."""
+    system: LinearSystem
+    """The plant (to draw the tree's edges as trajectories)."""
+    rho_bar: float | None
+    """The rate bound."""
+    pair: tuple[str, str] | None = None
+    """The transition of Fig. 3(b)-(c) (None: T has no edge)."""
+    segment: Segment | None = None
+    """Its nominal trajectory as the controller executes it."""
+    trajectory: Trajectory | None = None
+    """Its trajectory with the uncertain sets."""
+    tree: RRTTree | None = None
+    """The RRT tree of Algorithm 1 that found it."""
+    transition_runs: tuple[SimulationResult, ...] = ()
+    """Closed-loop runs of the transition from random initial states (Fig. 3(c))."""
+    run: SimulationResult | None = None
+    """The closed-loop run of the plan (Fig. 4); None without a plan."""
+    cycle_curves: Mapping[str, NDArray[np.float64]] = field(default_factory=dict)
+    """``m / k_m`` per satisfying cycle of T (Fig. 5), by label."""
+    chosen_curve: str | None = None
+    """The label of the plan's cycle among `cycle_curves`."""
+
+
+def draw_paper_figures(
+    data: FigureData,
+    out: str | Path,
+    *,
+    fmt: FigureFormat = "png",
+    dpi: int = 110,
+) -> dict[str, Path]:
+    """Draw the paper's figures of a run into the directory ``out``; return ``{name: path}``.
+
+    ``fig3b_tree`` (the tree of Algorithm 1 and the nominal trajectory of the pair R1 -> R3,
+    communication instants as red circles), ``fig3c_runs`` (closed-loop runs of that
+    transition from random initial states, with the uncertain sets at the communication
+    instants), ``fig4a_run`` (the closed-loop run of the plan over the map), ``fig4b_rate``
+    (its inputs and communication instants, and m / k_m against rho_bar), ``fig5_cycles``
+    (m / k_m for the satisfying cycles of T, the chosen one and the others). Figures whose
+    data is missing are left out.
+    """
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    import matplotlib.pyplot as plt
+
+    out = Path(out)
+    ws = data.workspace
+    dims = (0, 1)
+    figs: dict[str, Path] = {}
+
+    def save(fig: Figure, name: str) -> None:
+        path = out / f"{name}.{fmt}"
+        fig.savefig(path, dpi=dpi, bbox_inches="tight")
+        plt.close(fig)
+        figs[name] = path
+
+    pair, seg = data.pair, data.segment
+    if pair is not None and seg is not None:
+        fig, ax = plt.subplots(figsize=(6, 6))
+        ws.plot(ax=ax, dims=dims)
+        if data.tree is not None:
+            plot_tree(data.tree, data.system, ax=ax, dims=dims)
+        plot_nominal(seg, ax=ax, dims=dims)
+        ax.set_title(
+            f"Fig. 3(b): {pair[0]} -> {pair[1]}, M = {seg.communications}, k_M = {seg.steps}"
+        )
+        save(fig, "fig3b_tree")
+
+        fig, ax = plt.subplots(figsize=(6, 6))
+        ws.plot(ax=ax, dims=dims)
+        if data.trajectory is not None:
+            plot_uncertain_sets(data.trajectory, ax=ax, dims=dims, steps=seg.comm_times)
+        for sim in data.transition_runs:
+            plot_run(sim, ax=ax, dims=dims, comm=False, linewidth=0.5, alpha=0.5)
+        bad = sum(len(s.violations) for s in data.transition_runs)
+        ax.set_title(
+            f"Fig. 3(c): {len(data.transition_runs)} runs {pair[0]} -> {pair[1]}, {bad} violations"
+        )
+        save(fig, "fig3c_runs")
+
+    if data.run is not None:
+        sim = data.run
+        fig, ax = plt.subplots(figsize=(6, 6))
+        ws.plot(ax=ax, dims=dims)
+        plot_run(sim, ax=ax, dims=dims)
+        ax.set_title(f"Fig. 4(a): closed loop, trace {' '.join(sim.trace[:8])} ...")
+        save(fig, "fig4a_run")
+
+        fig, (ax1, ax2) = plt.subplots(2, 1, figsize=(8, 6))
+        plot_inputs(sim, ax=ax1)
+        plot_rate(
+            {"this run": sim.rate_sequence()},
+            rho_bar=data.rho_bar,
+            limit=sim.plan_rate,
+            ax=ax2,
+        )
+        ax1.set_title("Fig. 4(b): inputs (held between communications) and m / k_m")
+        fig.tight_layout()
+        save(fig, "fig4b_rate")
+
+    if data.cycle_curves:
+        fig, ax = plt.subplots(figsize=(8, 4))
+        plot_rate(data.cycle_curves, rho_bar=data.rho_bar, ax=ax)
+        ax.set_title("Fig. 5: m / k_m for the suffix cycles of T that satisfy the formula")
+        save(fig, "fig5_cycles")
+    return figs

@@ -13,20 +13,30 @@ Fraction(1, 10)
 'no-accepting-run'
 """
 
+from ltlcomm.synthesis.cycles import (
+    CYCLE_ENUMERATION_LIMIT,
+    CycleOption,
+    cycle_options,
+    simple_cycles,
+)
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
 from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix, least_repetitions
 from ltlcomm.synthesis.synthesize import as_rate_bound, synthesize
 from ltlcomm.synthesis.time import least_time_lasso
 
 __all__ = [
+    "CYCLE_ENUMERATION_LIMIT",
     "ComponentSuffix",
+    "CycleOption",
     "NoPlan",
     "Plan",
     "PlanEdge",
     "as_rate_bound",
     "component_suffix",
+    "cycle_options",
     "format_rate",
     "least_repetitions",
     "least_time_lasso",
+    "simple_cycles",
     "synthesize",
 ]
