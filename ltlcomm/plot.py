@@ -159,7 +159,9 @@ def plot_trajectory(
     matplotlib.axes.Axes
     """
     if every < 1:
-        raise ValueError(f"every must be >= 1, got {every}")
+        from ltlcomm.errors import ParameterError
+
+        raise ParameterError(f"plot_trajectory: every must be >= 1, got {every}")
     ax = _axes(ax)
     _workspace(ax, workspace, dims)
     i, j = dims

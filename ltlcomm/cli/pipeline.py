@@ -136,10 +136,10 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
+    from ltlcomm.control import Schedule
     from ltlcomm.graphs import TransitionSystem
     from ltlcomm.outputs import simulation_dict
     from ltlcomm.pipeline import schedule_of_walk, simulate_stage
-    from ltlcomm.control import Schedule
     from ltlcomm.problem import Problem
     from ltlcomm.synthesis import NoPlan, Plan
 

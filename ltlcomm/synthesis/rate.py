@@ -38,6 +38,7 @@ from typing import Any
 
 import networkx as nx
 
+from ltlcomm.errors import ParameterError
 from ltlcomm.graphs import scc_cycle_ratios, walk_ratio
 
 __all__ = ["MAX_SUFFIX_STATES", "ComponentSuffix", "component_suffix", "least_repetitions"]
@@ -82,7 +83,10 @@ def least_repetitions(a_z: int, b_z: int, a_d: int, b_d: int, rho_bar: Fraction)
     """
     slack = rho_bar * b_z - a_z  # > 0
     if slack <= 0:
-        raise ValueError("the best cycle's rate must be below rho_bar")
+        raise ParameterError(
+            f"least_repetitions: the best cycle's rate {a_z}/{b_z} must be below rho_bar = "
+            f"{rho_bar}, otherwise no number of repetitions gets under it"
+        )
     excess = a_d - rho_bar * b_d
     if excess < 0:
         return 0

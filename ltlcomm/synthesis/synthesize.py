@@ -41,7 +41,7 @@ from typing import Any, Literal
 
 import networkx as nx
 
-from ltlcomm.errors import NotSupportedError
+from ltlcomm.errors import NotSupportedError, ParameterError, ParameterTypeError
 from ltlcomm.graphs import Product, TransitionSystem, accepting_components, product
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
 from ltlcomm.synthesis.rate import MAX_SUFFIX_STATES, ComponentSuffix, component_suffix
@@ -59,30 +59,32 @@ def as_rate_bound(rho_bar: Any) -> Fraction | None:
 
     Raises
     ------
-    ValueError
-        If it is not a positive finite number.
+    ParameterError
+        If it is not a positive finite number (a ValueError).
     """
     if rho_bar is None:
         return None
     if isinstance(rho_bar, bool):
-        raise ValueError(f"rho_bar must be a positive number, got {rho_bar!r}")
+        raise ParameterError(f"rho_bar must be a positive number, got {rho_bar!r}")
     try:
         if isinstance(rho_bar, Fraction | int):
             value = Fraction(rho_bar)
         elif isinstance(rho_bar, float | Real):
             if not math.isfinite(float(rho_bar)):
-                raise ValueError
+                raise ParameterError("not finite")
             value = Fraction(repr(float(rho_bar)))
         elif isinstance(rho_bar, str):
             value = Fraction(rho_bar.strip())
         else:
-            raise ValueError
+            raise ParameterError("not a number")
     except (ValueError, ZeroDivisionError):
-        raise ValueError(
+        raise ParameterError(
             f"rho_bar must be a positive number (like 0.1 or '1/10'), got {rho_bar!r}"
         ) from None
     if value <= 0:
-        raise ValueError(f"rho_bar must be positive, got {rho_bar!r}: a rate below it is needed")
+        raise ParameterError(
+            f"rho_bar must be positive, got {rho_bar!r}: a rate below it is needed"
+        )
     return value
 
 
@@ -99,7 +101,7 @@ def _automaton(spec: Any, ts: TransitionSystem, backend: str) -> tuple[Any, str 
 
     f = spec if isinstance(spec, Formula) else parse(spec) if isinstance(spec, str) else None
     if f is None:
-        raise TypeError(
+        raise ParameterTypeError(
             "synthesize needs a formula (str or Formula) or a BuchiAutomaton, got "
             f"{type(spec).__name__}"
         )
@@ -260,21 +262,24 @@ def synthesize(
 
     Raises
     ------
-    ValueError
-        A bad `rho_bar` or `objective`, or ``objective="time"`` without `rho_bar`.
-    TypeError
+    ParameterError
+        A bad `rho_bar` or `objective`, or ``objective="time"`` without `rho_bar` (a
+        ValueError).
+    ParameterTypeError
         `ts` is not a TransitionSystem or the specification is neither formula nor automaton.
     NotSupportedError
         The best infimum is not attained and `rho_bar` is so close to it that the suffix
         would exceed :data:`~ltlcomm.synthesis.rate.MAX_SUFFIX_STATES` states.
     """
     if not isinstance(ts, TransitionSystem):
-        raise TypeError(f"ts must be a TransitionSystem, got {type(ts).__name__}")
+        raise ParameterTypeError(f"ts must be a TransitionSystem, got {type(ts).__name__}")
     if objective not in ("rate", "time"):
-        raise ValueError(f"objective must be 'rate' or 'time', got {objective!r}")
+        raise ParameterError(f"objective must be 'rate' or 'time', got {objective!r}")
     rho = as_rate_bound(rho_bar)
     if objective == "time" and rho is None:
-        raise ValueError("objective='time' minimises time subject to rate < rho_bar: give rho_bar")
+        raise ParameterError(
+            "objective='time' minimises time subject to rate < rho_bar: give rho_bar"
+        )
     aut, formula = _automaton(formula_or_automaton, ts, backend)
     P = product(ts, aut)
     comps = accepting_components(P.graph, P.accepting)
