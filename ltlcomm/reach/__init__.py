@@ -10,6 +10,7 @@ alone.
 from ltlcomm.reach.certificate import CertificationReport, Check, certify
 from ltlcomm.reach.params import RRTParams
 from ltlcomm.reach.rrt import (
+    RRTProgress,
     RRTStats,
     RRTTree,
     TransitionResult,
@@ -24,6 +25,7 @@ __all__ = [
     "CertificationReport",
     "Check",
     "RRTParams",
+    "RRTProgress",
     "RRTStats",
     "RRTTree",
     "Trajectory",

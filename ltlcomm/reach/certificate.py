@@ -25,14 +25,19 @@ the answer is a proof about the stored floating-point trajectory.
 from __future__ import annotations
 
 import itertools
-from dataclasses import dataclass
-from typing import Any
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, overload
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from ltlcomm.dynamics.system import LinearSystem
-from ltlcomm.errors import CertificationError
+from ltlcomm.errors import CertificationError, ParameterTypeError
 from ltlcomm.reach.trajectory import Trajectory
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.geometry import HPolytope, LazySet, ReachSet, Workspace
 
 __all__ = ["CertificationReport", "Check", "certify"]
 
@@ -81,7 +86,12 @@ class CertificationReport:
             raise CertificationError(self.summary())
 
 
-def _lift(P: Any, n: int, exact: bool) -> Any:
+#: Matrices of floats, or of Fractions (``dtype=object``) in exact mode.
+Matrix = NDArray[np.float64] | NDArray[np.object_]
+
+
+def _lift(P: HPolytope, n: int, exact: bool) -> HPolytope:
+    """``P`` (an H-polytope over the first ``p <= n`` coordinates) as an ``n``-D polytope."""
     from ltlcomm.geometry import HPolytope
 
     A = np.asarray(P.A, dtype=object if exact else float)
@@ -91,21 +101,282 @@ def _lift(P: Any, n: int, exact: bool) -> Any:
     return HPolytope(np.hstack([A, pad]), P.b, exact=exact)
 
 
-def _frac(a: Any) -> np.ndarray:
+def _frac(a: ArrayLike) -> NDArray[np.object_]:
     from ltlcomm.geometry._numbers import fraction_array
 
     return fraction_array(np.asarray(a))
 
 
+@dataclass
+class _Certifier:
+    """The checks of :func:`certify`, one method per condition, in the order run."""
+
+    traj: Trajectory
+    system: LinearSystem
+    workspace: Workspace
+    K: NDArray[np.float64]
+    initial_set: LazySet
+    exact: bool
+    target_set: HPolytope | None
+    tol: float
+    checks: list[Check] = field(default_factory=list)
+
+    def report(self) -> CertificationReport:
+        return CertificationReport(
+            self.traj.source, self.traj.target, self.exact, tuple(self.checks)
+        )
+
+    def subset(self, S: LazySet, H: HPolytope) -> bool:
+        if self.exact:
+            return bool(S.subset_of(H, exact=True))
+        return bool(S.subset_of(H, tol=self.tol))
+
+    def disjoint(self, S: LazySet, H: HPolytope, *, interior: bool) -> bool:
+        if self.exact:
+            return bool(S.disjoint_from(H, interior=interior, exact=True))
+        return bool(S.disjoint_from(H, interior=interior, tol=self.tol))
+
+    # --- the data ------------------------------------------------------------------
+    def check_data(self) -> bool:
+        """Shapes, and inputs held constant between communications."""
+        X, U_, K_ = self.traj.states, self.traj.inputs, self.K
+        n, m = self.system.n, self.system.m
+        ok = X.shape == (self.traj.k_M + 1, n) and U_.shape == (self.traj.k_M, m)
+        ok = ok and K_.shape == (m, n)
+        detail = f"states {X.shape}, inputs {U_.shape}, K {K_.shape} for n={n}, m={m}"
+        self.checks.append(Check("shapes", ok, detail))
+        if not ok:
+            return False
+        held_bad = [
+            k
+            for a, b in itertools.pairwise(self.traj.comm_times)
+            for k in range(a + 1, b)
+            if not np.array_equal(U_[k], U_[a])
+        ]
+        self.checks.append(
+            Check(
+                "inputs held between communications",
+                not held_bad,
+                "constant on every [k_m, k_{m+1})"
+                if not held_bad
+                else f"input changes without a communication at step {held_bad[0]}",
+                held_bad[0] if held_bad else None,
+            )
+        )
+        return True
+
+    def arrays(self) -> tuple[Matrix, Matrix, Matrix, Matrix, Matrix, Matrix]:
+        """``A, B, K``, the states, the inputs and the defects ``x_(k+1) - A x_k - B u_k``
+        (Fractions in exact mode)."""
+        sys_ = self.system
+        arrays: list[Matrix] = [sys_.A, sys_.B, self.K, self.traj.states, self.traj.inputs]
+        if self.exact:
+            arrays = [_frac(a) for a in arrays]
+        A, B, Kx, Xs, Us = arrays
+        return A, B, Kx, Xs, Us, Xs[1:] - Xs[:-1] @ A.T - Us @ B.T
+
+    def check_dynamics(self, defects: Matrix) -> bool:
+        X = self.traj.states
+        scale = max(1.0, float(np.max(np.abs(X))))
+        if self.exact:
+            worst = max(abs(float(v)) for v in defects.ravel()) if defects.size else 0.0
+        else:
+            worst = float(np.max(np.abs(defects))) if defects.size else 0.0
+        ok = worst <= 1e-9 * scale
+        detail = f"largest defect |x_(k+1) - A x_k - B u_k| = {worst:.3g}"
+        self.checks.append(Check("nominal dynamics", ok, detail))
+        return ok
+
+    # --- GenAllTraj (23), from scratch ------------------------------------------------
+    def gen_all_sets(
+        self, A: Matrix, B: Matrix, Kx: Matrix, Xs: Matrix, defects: Matrix
+    ) -> list[ReachSet]:
+        """``X_0..X_(k_M)``: ``X_(a+l) = x_(a+l) + Phi_l (X_a - x_a) + D_l + drift``."""
+        from ltlcomm.geometry import DisturbanceSums, HPolytope, ReachSet
+
+        n, m, exact = self.system.n, self.system.m, self.exact
+        X0p = self.initial_set
+        X0p_ = _lift(X0p, n, exact) if isinstance(X0p, HPolytope) else X0p
+        W = self.system.W
+        if W is None:
+            W = HPolytope(np.vstack([np.eye(n), -np.eye(n)]), np.zeros(2 * n), exact=exact)
+        elif exact:
+            W = _lift(W, n, True)
+        D = DisturbanceSums(A, W, exact=exact)
+        zero = _frac(np.zeros(n)) if exact else np.zeros(n)
+        sets: list[ReachSet] = [ReachSet.from_set(X0p_, exact=exact)]
+        for a, b in itertools.pairwise(self.traj.comm_times):
+            power = _frac(np.eye(n)) if exact else np.eye(n, dtype=float)
+            gamma = _frac(np.zeros((n, m))) if exact else np.zeros((n, m))
+            drift = zero.copy()  # accumulated defect: sum_j A^{l-1-j} d_{a+j}
+            base = sets[a]
+            for l in range(1, b - a + 1):
+                gamma = gamma + power @ B
+                power = A @ power
+                drift = A @ drift + defects[a + l - 1]
+                Phi_l = power + gamma @ Kx
+                S = base.affine_map(Phi_l, Xs[a + l] - Phi_l @ Xs[a] + drift)
+                sets.append(S.minkowski_sum(D[l]))
+        return sets
+
+    # --- the conditions ---------------------------------------------------------------
+    def first(self, sets: Sequence[LazySet], pred: Callable[[LazySet], bool]) -> int | None:
+        """The first ``k`` whose set fails ``pred`` (None: all pass)."""
+        return next((k for k, S in enumerate(sets) if not pred(S)), None)
+
+    def first_outside(self, sets: Sequence[LazySet], H: HPolytope) -> int | None:
+        return self.first(sets, lambda S: self.subset(S, H))
+
+    def first_meeting(self, sets: Sequence[LazySet], H: HPolytope, interior: bool) -> int | None:
+        return self.first(sets, lambda S: self.disjoint(S, H, interior=interior))
+
+    def check_source(self, X0: ReachSet, R_i: HPolytope) -> None:
+        ok = self.subset(X0, R_i)
+        src = self.traj.source
+        detail = f"initial set inside {src}" if ok else f"initial set leaves {src}"
+        self.checks.append(Check("X_0 inside the source region", ok, detail, 0))
+
+    def check_free_space(self, sets: list[ReachSet], others: list[tuple[str, HPolytope]]) -> None:
+        """(C.2): inside the bounds (and X, and one free cell), away from every other
+        region and from the obstacles' interiors."""
+        n, exact, ws, N = self.system.n, self.exact, self.workspace, len(sets)
+        contain = [("bounds", _lift(ws.bounds, n, exact))]
+        if self.system.X is not None:
+            contain.append(("the state constraint X", _lift(self.system.X, n, exact)))
+        for label, C in contain:
+            k = self.first_outside(sets, C)
+            detail = f"all {N} sets inside {label}" if k is None else f"X_{k} leaves {label}"
+            self.checks.append(Check(f"(C.2) inside {label}", k is None, detail, k))
+        cells = [_lift(C, n, exact) for C in getattr(ws, "free_cells", ()) or ()]
+        if cells:
+            k = self.first(sets, lambda S: any(self.subset(S, C) for C in cells))
+            detail = (
+                f"each of the {N} sets lies in a free cell"
+                if k is None
+                else f"X_{k} lies in no single free cell"
+            )
+            self.checks.append(Check("(C.2) inside one free cell", k is None, detail, k))
+        for name, R in others:
+            k = self.first_meeting(sets, R, False)
+            detail = "no set meets it" if k is None else f"X_{k} meets region {name}"
+            self.checks.append(Check(f"(C.2) avoids region {name}", k is None, detail, k))
+        for idx, O in enumerate(_lift(O, n, exact) for O in ws.obstacles):
+            k = self.first_meeting(sets, O, True)
+            detail = (
+                "no set meets its interior"
+                if k is None
+                else f"X_{k} meets the interior of obstacle {idx}"
+            )
+            self.checks.append(Check(f"(C.2) avoids obstacle {idx}", k is None, detail, k))
+
+    def check_inputs(self, sets: list[ReachSet], Kx: Matrix, Xs: Matrix, Us: Matrix) -> None:
+        """Every input ``u_hat + K (x - x_hat)``, ``x`` in ``X_(k_m)``, inside ``U``."""
+        U = self.system.U
+        if U is None:
+            return
+        Uset = _lift(U, self.system.m, True) if self.exact else U
+        bad = None
+        for k0 in self.traj.comm_times[:-1]:
+            if not self.subset(sets[k0].affine_map(Kx, Us[k0] - Kx @ Xs[k0]), Uset):
+                bad = k0
+                break
+        detail = (
+            "every feedback input inside U"
+            if bad is None
+            else f"the input at k = {bad} may leave U"
+        )
+        self.checks.append(Check("inputs inside U", bad is None, detail, bad))
+
+    def check_target(self, last: ReachSet, R_j: HPolytope) -> None:
+        """(C.1): ``X_(k_M)`` inside the target region (and the target set)."""
+        k_M, dst = self.traj.k_M, self.traj.target
+        ok = self.subset(last, R_j)
+        detail = f"X_{k_M} inside {dst}" if ok else f"X_{k_M} leaves {dst}"
+        self.checks.append(Check("(C.1) X_(k_M) inside the target region", ok, detail, k_M))
+        if self.target_set is not None:
+            ok = self.subset(last, _lift(self.target_set, self.system.n, self.exact))
+            detail = "inside" if ok else f"X_{k_M} leaves the target set"
+            self.checks.append(Check("(C.1) X_(k_M) inside the target set", ok, detail, k_M))
+
+    def check_if_reachable(self, sets: list[ReachSet], R_i: HPolytope, R_j: HPolytope) -> None:
+        """(C.3) through IfReachable (24): no set meets ``R_i`` after one met ``R_j``."""
+        src, dst = self.traj.source, self.traj.target
+        met = None
+        back = None
+        for k, S in enumerate(sets):
+            if met is None and not self.disjoint(S, R_j, interior=False):
+                met = k
+            if met is not None and not self.disjoint(S, R_i, interior=False):
+                back = k
+                break
+        detail = (
+            f"sets meet {dst} from k = {met} on and never {src} again"
+            if back is None
+            else f"X_{back} meets {src} after X_{met} met {dst}"
+        )
+        name = "(C.3) no return to the source after meeting the target (24)"
+        self.checks.append(Check(name, back is None, detail, back))
+
+    def run(self) -> CertificationReport:
+        if not self.check_data():
+            return self.report()
+        regions, src, dst = self.workspace.regions, self.traj.source, self.traj.target
+        if src not in regions or dst not in regions:
+            detail = f"{src!r} or {dst!r} is not a workspace region"
+            self.checks.append(Check("regions", False, detail))
+            return self.report()
+        A, B, Kx, Xs, Us, defects = self.arrays()
+        if not self.check_dynamics(defects):
+            return self.report()
+        n, exact = self.system.n, self.exact
+        R_i, R_j = _lift(regions[src], n, exact), _lift(regions[dst], n, exact)
+        others = [(nm, _lift(P, n, exact)) for nm, P in regions.items() if nm not in (src, dst)]
+        sets = self.gen_all_sets(A, B, Kx, Xs, defects)
+        self.check_source(sets[0], R_i)
+        self.check_free_space(sets, others)
+        self.check_inputs(sets, Kx, Xs, Us)
+        self.check_target(sets[-1], R_j)
+        self.check_if_reachable(sets, R_i, R_j)
+        return self.report()
+
+
+@overload
+def certify(
+    traj: Trajectory,
+    system: LinearSystem | None,
+    workspace: Workspace,
+    K: ArrayLike | None = None,
+    initial_set: LazySet | None = None,
+    *,
+    exact: bool = False,
+    target_set: HPolytope | None = None,
+    tol: float = 1e-9,
+) -> CertificationReport: ...
+
+
+@overload
+def certify(
+    traj: Trajectory,
+    *,
+    workspace: Workspace,
+    system: LinearSystem | None = None,
+    K: ArrayLike | None = None,
+    initial_set: LazySet | None = None,
+    exact: bool = False,
+    target_set: HPolytope | None = None,
+    tol: float = 1e-9,
+) -> CertificationReport: ...
+
+
 def certify(
     traj: Trajectory,
     system: LinearSystem | None = None,
-    workspace: Any = None,
-    K: Any = None,
-    initial_set: Any = None,
+    workspace: Workspace | None = None,
+    K: ArrayLike | None = None,
+    initial_set: LazySet | None = None,
     *,
     exact: bool = False,
-    target_set: Any = None,
+    target_set: HPolytope | None = None,
     tol: float = 1e-9,
 ) -> CertificationReport:
     """Re-check (C.1)-(C.3) for ``traj`` from its data alone.
@@ -117,10 +388,11 @@ def certify(
     system, K, initial_set
         The plant, the gain and ``X_0``; default to those the trajectory carries.
     workspace : Workspace
-        The bounds, obstacles and regions (required).
+        The bounds, obstacles and regions (required; by keyword or as the third
+        argument).
     exact : bool
         Compute in exact rational arithmetic (slow; a proof).
-    target_set : polytope, optional
+    target_set : LazySet, optional
         A set the last uncertain set must also lie in (see
         :func:`~ltlcomm.reach.find_transition`).
     tol : float
@@ -130,6 +402,11 @@ def certify(
     -------
     CertificationReport
         One :class:`Check` per condition; ``report.ok`` and ``report.raise_if_failed()``.
+
+    Raises
+    ------
+    ParameterTypeError
+        No workspace given.
 
     Examples
     --------
@@ -149,228 +426,17 @@ def certify(
     >>> certify(t, workspace=ws, exact=True).ok
     True
     """
-    from ltlcomm.geometry import DisturbanceSums, HPolytope, ReachSet
-
-    sys_ = traj.system if system is None else system
-    K_ = traj.K if K is None else np.asarray(K, dtype=float)
-    X0p = traj.initial_set if initial_set is None else initial_set
     if workspace is None:
-        raise CertificationError("certify needs the workspace (bounds, obstacles, regions)")
-    n, m = sys_.n, sys_.m
-    checks: list[Check] = []
-    src, dst = traj.source, traj.target
-
-    def done() -> CertificationReport:
-        return CertificationReport(src, dst, exact, tuple(checks))
-
-    # --- the data ------------------------------------------------------------------
-    X, U_ = traj.states, traj.inputs
-    times = traj.comm_times
-    shape_ok = X.shape == (traj.k_M + 1, n) and U_.shape == (traj.k_M, m) and K_.shape == (m, n)
-    checks.append(
-        Check(
-            "shapes",
-            shape_ok,
-            f"states {X.shape}, inputs {U_.shape}, K {K_.shape} for n={n}, m={m}",
+        raise ParameterTypeError(
+            "certify needs the workspace (bounds, obstacles, regions): pass workspace=..."
         )
-    )
-    if not shape_ok:
-        return done()
-    held_bad = [
-        k
-        for a, b in itertools.pairwise(times)
-        for k in range(a + 1, b)
-        if not np.array_equal(U_[k], U_[a])
-    ]
-    checks.append(
-        Check(
-            "inputs held between communications",
-            not held_bad,
-            "constant on every [k_m, k_{m+1})"
-            if not held_bad
-            else f"input changes without a communication at step {held_bad[0]}",
-            held_bad[0] if held_bad else None,
-        )
-    )
-    regions = workspace.regions
-    if src not in regions or dst not in regions:
-        checks.append(Check("regions", False, f"{src!r} or {dst!r} is not a workspace region"))
-        return done()
-
-    if exact:
-        A = _frac(sys_.A)
-        B = _frac(sys_.B)
-        Kx = _frac(K_)
-        Xs = _frac(X)
-        Us = _frac(U_)
-        defects = Xs[1:] - Xs[:-1] @ A.T - Us @ B.T
-        scale = max(1.0, float(np.max(np.abs(X))))
-        worst = max(abs(float(v)) for v in defects.ravel()) if defects.size else 0.0
-    else:
-        A, B, Kx, Xs, Us = sys_.A, sys_.B, K_, X, U_
-        defects = Xs[1:] - Xs[:-1] @ A.T - Us @ B.T
-        scale = max(1.0, float(np.max(np.abs(X))))
-        worst = float(np.max(np.abs(defects))) if defects.size else 0.0
-    dyn_ok = worst <= 1e-9 * scale
-    checks.append(
-        Check("nominal dynamics", dyn_ok, f"largest defect |x_(k+1) - A x_k - B u_k| = {worst:.3g}")
-    )
-    if not dyn_ok:
-        return done()
-
-    # --- the sets of (23), from scratch ----------------------------------------------
-    R_i = _lift(regions[src], n, exact)
-    R_j = _lift(regions[dst], n, exact)
-    others = [(name, _lift(P, n, exact)) for name, P in regions.items() if name not in (src, dst)]
-    obstacles = [_lift(O, n, exact) for O in workspace.obstacles]
-    contain = [("bounds", _lift(workspace.bounds, n, exact))]
-    if sys_.X is not None:
-        contain.append(("the state constraint X", _lift(sys_.X, n, exact)))
-    T_j = None if target_set is None else _lift(target_set, n, exact)
-    X0p_ = _lift(X0p, n, exact) if isinstance(X0p, HPolytope) else X0p
-    X0 = ReachSet.from_set(X0p_, exact=exact)
-    W = sys_.W
-    if W is None:
-        W = HPolytope(np.vstack([np.eye(n), -np.eye(n)]), np.zeros(2 * n), exact=exact)
-    elif exact:
-        W = _lift(W, n, True)
-    D = DisturbanceSums(A, W, exact=exact)
-    zero = np.zeros(n, dtype=object) if exact else np.zeros(n)
-    if exact:
-        zero = _frac(zero)
-    sets = [X0]
-    for a, b in itertools.pairwise(times):
-        Phi = np.eye(n, dtype=float)
-        Phi = _frac(Phi) if exact else Phi
-        power = Phi.copy()
-        gamma = _frac(np.zeros((n, m))) if exact else np.zeros((n, m))
-        drift = zero.copy()  # accumulated defect: sum_j A^{l-1-j} d_{a+j}
-        base = sets[a]
-        for l in range(1, b - a + 1):
-            gamma = gamma + power @ B
-            power = A @ power
-            drift = A @ drift + defects[a + l - 1]
-            Phi_l = power + gamma @ Kx
-            # X_{a+l} = x_{a+l} + Phi_l (X_a - x_a) + D_l + drift
-            S = base.affine_map(Phi_l, Xs[a + l] - Phi_l @ Xs[a] + drift).minkowski_sum(D[l])
-            sets.append(S)
-
-    def first_failure(pred: Any) -> int | None:
-        for k, S in enumerate(sets):
-            if not pred(S):
-                return k
-        return None
-
-    kw: dict[str, Any] = {"exact": exact} if exact else {"tol": tol}
-
-    ok0 = X0.subset_of(R_i, **kw)
-    checks.append(
-        Check(
-            "X_0 inside the source region",
-            bool(ok0),
-            f"initial set inside {src}" if ok0 else f"initial set leaves {src}",
-            0,
-        )
-    )
-    for label, C in contain:
-        k = first_failure(lambda S, C=C: S.subset_of(C, **kw))
-        checks.append(
-            Check(
-                f"(C.2) inside {label}",
-                k is None,
-                f"all {len(sets)} sets inside {label}" if k is None else f"X_{k} leaves {label}",
-                k,
-            )
-        )
-    cells = [_lift(C, n, exact) for C in getattr(workspace, "free_cells", ()) or ()]
-    if cells:
-        k = first_failure(lambda S: any(S.subset_of(C, **kw) for C in cells))
-        checks.append(
-            Check(
-                "(C.2) inside one free cell",
-                k is None,
-                f"each of the {len(sets)} sets lies in a free cell"
-                if k is None
-                else f"X_{k} lies in no single free cell",
-                k,
-            )
-        )
-    for name, R in others:
-        k = first_failure(lambda S, R=R: S.disjoint_from(R, interior=False, **kw))
-        checks.append(
-            Check(
-                f"(C.2) avoids region {name}",
-                k is None,
-                "no set meets it" if k is None else f"X_{k} meets region {name}",
-                k,
-            )
-        )
-    for idx, O in enumerate(obstacles):
-        k = first_failure(lambda S, O=O: S.disjoint_from(O, interior=True, **kw))
-        checks.append(
-            Check(
-                f"(C.2) avoids obstacle {idx}",
-                k is None,
-                "no set meets its interior"
-                if k is None
-                else f"X_{k} meets the interior of obstacle {idx}",
-                k,
-            )
-        )
-    if sys_.U is not None:
-        Uset = sys_.U if not exact else _lift(sys_.U, m, True)
-        bad = None
-        for k0 in times[:-1]:
-            # inputs u_hat + K (x - x_hat), x in X_{k0}
-            Sk = sets[k0].affine_map(Kx, Us[k0] - Kx @ Xs[k0])
-            if not Sk.subset_of(Uset, **kw):
-                bad = k0
-                break
-        checks.append(
-            Check(
-                "inputs inside U",
-                bad is None,
-                "every feedback input inside U"
-                if bad is None
-                else f"the input at k = {bad} may leave U",
-                bad,
-            )
-        )
-    okM = sets[-1].subset_of(R_j, **kw)
-    checks.append(
-        Check(
-            "(C.1) X_(k_M) inside the target region",
-            bool(okM),
-            f"X_{traj.k_M} inside {dst}" if okM else f"X_{traj.k_M} leaves {dst}",
-            traj.k_M,
-        )
-    )
-    if T_j is not None:
-        okT = sets[-1].subset_of(T_j, **kw)
-        checks.append(
-            Check(
-                "(C.1) X_(k_M) inside the target set",
-                bool(okT),
-                "inside" if okT else f"X_{traj.k_M} leaves the target set",
-                traj.k_M,
-            )
-        )
-    met = None
-    back = None
-    for k, S in enumerate(sets):
-        if met is None and not S.disjoint_from(R_j, interior=False, **kw):
-            met = k
-        if met is not None and not S.disjoint_from(R_i, interior=False, **kw):
-            back = k
-            break
-    checks.append(
-        Check(
-            "(C.3) no return to the source after meeting the target (24)",
-            back is None,
-            f"sets meet {dst} from k = {met} on and never {src} again"
-            if back is None
-            else f"X_{back} meets {src} after X_{met} met {dst}",
-            back,
-        )
-    )
-    return done()
+    return _Certifier(
+        traj,
+        traj.system if system is None else system,
+        workspace,
+        traj.K if K is None else np.asarray(K, dtype=float),
+        traj.initial_set if initial_set is None else initial_set,
+        exact,
+        target_set,
+        tol,
+    ).run()

@@ -9,7 +9,7 @@ Examples
 >>> RRTParams(L_max=0)
 Traceback (most recent call last):
 ...
-ValueError: RRTParams.L_max must be an integer >= 1, got 0
+ltlcomm.errors.ParameterError: RRTParams.L_max must be an integer >= 1, got 0
 """
 
 from __future__ import annotations
@@ -17,9 +17,12 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 from typing import Any, Literal
 
+from ltlcomm.errors import ParameterError
+
 __all__ = ["RRTParams"]
 
 Sampling = Literal["uniform", "near"]
+GoalSampling = Literal["box", "direct"]
 
 
 @dataclass(frozen=True)
@@ -55,6 +58,13 @@ class RRTParams:
     goal_bias : float
         Probability that a sample is drawn in the target region instead (0 = the paper's
         algorithm; a common RRT heuristic that speeds up finding the target).
+    goal_sampling : {"box", "direct"}
+        How the goal-biased samples are drawn in the target set. ``"box"`` (default): by
+        rejection from the target's bounding box, which works in low dimension but not
+        in high (a simplex fills ~5e-6 of its bounding box at ``n = 10``, so the draws
+        fail as ``"no free sample"``). ``"direct"``: uniformly in the target set itself,
+        with Dirichlet(1, ..., 1) weights over a simplex's vertices, uniformly in a box,
+        or by a hit-and-run walk in any other polytope (:mod:`ltlcomm.reach.sampling`).
     max_sample_tries : int
         Rejection-sampling attempts per sample before the iteration is counted as
         ``"no free sample"``.
@@ -78,8 +88,8 @@ class RRTParams:
 
     Raises
     ------
-    ValueError
-        A parameter outside its range, naming it.
+    ParameterError
+        A parameter outside its range, naming it (a ``ValueError``).
     """
 
     L_max: int = 20
@@ -88,6 +98,7 @@ class RRTParams:
     sampling: Sampling = "uniform"
     sample_radius: float | tuple[float, ...] = 2.0
     goal_bias: float = 0.0
+    goal_sampling: GoalSampling = "box"
     max_sample_tries: int = 1000
     stop_when_found: bool = False
     sets: Literal["lazy", "explicit"] = "lazy"
@@ -97,29 +108,33 @@ class RRTParams:
         for name in ("L_max", "N_max", "max_sample_tries"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or value < 1:
-                raise ValueError(f"RRTParams.{name} must be an integer >= 1, got {value!r}")
+                raise ParameterError(f"RRTParams.{name} must be an integer >= 1, got {value!r}")
         if not isinstance(self.epsilon, int | float) or not self.epsilon > 0:
-            raise ValueError(f"RRTParams.epsilon must be a number > 0, got {self.epsilon!r}")
+            raise ParameterError(f"RRTParams.epsilon must be a number > 0, got {self.epsilon!r}")
         r = self.sample_radius
         if isinstance(r, list | tuple):
             if not r or not all(isinstance(v, int | float) and v > 0 for v in r):
-                raise ValueError(
+                raise ParameterError(
                     "RRTParams.sample_radius must be a number > 0 or a non-empty tuple of "
                     f"numbers > 0, got {r!r}"
                 )
             object.__setattr__(self, "sample_radius", tuple(float(v) for v in r))
         elif not isinstance(r, int | float) or isinstance(r, bool) or not r > 0:
-            raise ValueError(f"RRTParams.sample_radius must be a number > 0, got {r!r}")
+            raise ParameterError(f"RRTParams.sample_radius must be a number > 0, got {r!r}")
         if not isinstance(self.goal_bias, int | float) or not 0 <= self.goal_bias < 1:
-            raise ValueError(f"RRTParams.goal_bias must be in [0, 1), got {self.goal_bias!r}")
+            raise ParameterError(f"RRTParams.goal_bias must be in [0, 1), got {self.goal_bias!r}")
         if self.sampling not in ("uniform", "near"):
-            raise ValueError(
+            raise ParameterError(
                 f"RRTParams.sampling must be 'uniform' or 'near', got {self.sampling!r}"
             )
+        if self.goal_sampling not in ("box", "direct"):
+            raise ParameterError(
+                f"RRTParams.goal_sampling must be 'box' or 'direct', got {self.goal_sampling!r}"
+            )
         if self.sets not in ("lazy", "explicit"):
-            raise ValueError(f"RRTParams.sets must be 'lazy' or 'explicit', got {self.sets!r}")
+            raise ParameterError(f"RRTParams.sets must be 'lazy' or 'explicit', got {self.sets!r}")
         if not isinstance(self.lp_tol, int | float) or not 0 <= self.lp_tol < 1:
-            raise ValueError(f"RRTParams.lp_tol must be in [0, 1), got {self.lp_tol!r}")
+            raise ParameterError(f"RRTParams.lp_tol must be in [0, 1), got {self.lp_tol!r}")
 
     def to_dict(self) -> dict[str, Any]:
         """The parameters as a JSON-ready dict (``RRTParams(**d)`` reads it back)."""

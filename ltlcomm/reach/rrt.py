@@ -42,13 +42,12 @@ by index, so the same seed gives the same tree and the same answer.
 
 from __future__ import annotations
 
-import itertools
 import time
 from collections import Counter
-from collections.abc import Mapping
-from dataclasses import dataclass, field
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -56,13 +55,29 @@ from numpy.typing import ArrayLike, NDArray
 from ltlcomm.dynamics.system import LinearSystem, as_matrix
 from ltlcomm.errors import DimensionError, GeometryError
 from ltlcomm.reach import uset as _uset
+from ltlcomm.reach.certificate import CertificationReport, certify
+from ltlcomm.reach.feasibility import FeasibilityChecker, drop_implied
 from ltlcomm.reach.params import RRTParams
+from ltlcomm.reach.sampling import Sampler
 from ltlcomm.reach.trajectory import Trajectory
 from ltlcomm.reach.uset import Halfspaces, UncertainSet, as_halfspaces
 
-__all__ = ["RRTStats", "RRTTree", "TransitionResult", "find_transition", "if_close", "steer"]
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.geometry import HPolytope, LazySet, Workspace
+
+__all__ = [
+    "ProgressCallback",
+    "RRTProgress",
+    "RRTStats",
+    "RRTTree",
+    "TransitionResult",
+    "find_transition",
+    "if_close",
+    "steer",
+]
 
 FloatArray = NDArray[np.float64]
+ProgressCallback = Callable[["RRTProgress"], None]
 
 
 @dataclass(frozen=True)
@@ -148,7 +163,7 @@ class TransitionResult:
     tree: RRTTree
     params: RRTParams
     reason: str = ""
-    certificate: Any = None  # the CertificationReport of the trajectory (recheck=True)
+    certificate: CertificationReport | None = None  # of the trajectory (recheck=True)
 
     def to_dict(self) -> dict[str, Any]:
         """A JSON-ready summary (the trajectory as :meth:`Trajectory.to_dict`)."""
@@ -209,242 +224,540 @@ def if_close(dist: ArrayLike, epsilon: float) -> int:
     return best
 
 
+@dataclass(frozen=True)
+class RRTProgress:
+    """Where a growing tree is, passed to ``find_transition(..., progress=f)``.
+
+    ``iteration`` of ``N_max`` iterations are done; the tree has ``nodes`` nodes, of
+    which ``candidates`` have their state and set inside the target set.
+    """
+
+    source: str
+    target: str
+    iteration: int
+    N_max: int
+    nodes: int
+    candidates: int
+
+
 # --- the problem, prepared once per call ------------------------------------------------
 
 
-def _workspace_parts(workspace: Any) -> tuple[Any, list[Any], Mapping[str, Any]]:
-    bounds = getattr(workspace, "bounds", None)
-    if bounds is None:
-        raise GeometryError("the workspace has no bounds (a polytope of the state space)")
-    obstacles = list(getattr(workspace, "obstacles", ()) or ())
-    regions = getattr(workspace, "regions", None) or {}
-    return bounds, obstacles, regions
-
-
-@dataclass
-class _Checker:
-    """IfFeasible and the region tests, with the fixed directions' supports cached."""
-
-    n: int
-    tol: float
-    contain: list[Halfspaces]  # sets must lie inside each of these (bounds, X)
-    avoid: list[Halfspaces]  # closed-disjoint from these (other regions)
-    obstacles: list[Halfspaces]  # interior-disjoint from these
-    cells: list[Halfspaces] = field(default_factory=list)  # inside one of these, if any
-    lps: int = 0
-    dirs: FloatArray = field(init=False)
-    slices: dict[str, slice] = field(init=False)
-
-    def __post_init__(self) -> None:
-        blocks: list[FloatArray] = []
-        self.slices = {}
-        pos = 0
-
-        def add(key: str, D: FloatArray) -> None:
-            nonlocal pos
-            blocks.append(D)
-            self.slices[key] = slice(pos, pos + D.shape[0])
-            pos += D.shape[0]
-
-        for i, H in enumerate(self.contain):
-            add(f"c{i}", H.A)
-        for i, H in enumerate(self.avoid):
-            add(f"r{i}", -H.A)
-        for i, H in enumerate(self.obstacles):
-            add(f"o{i}", -H.A)
-        for i, H in enumerate(self.cells):
-            add(f"f{i}", H.A)
-        self.dirs = np.vstack(blocks) if blocks else np.zeros((0, self.n))
-
-    # A set S with precomputed supports h (over self.dirs) meets H ...
-    def _separated(
-        self, S: UncertainSet, H: Halfspaces, h_neg: FloatArray, x_hat: FloatArray, closed: bool
-    ) -> bool | None:
-        """True: certainly separated; False: certainly meeting; None: undecided."""
-        # min_S a_i x = -h(-a_i); separated if it exceeds b_i (closed) or reaches it
-        # (interior only).
-        low = -h_neg
-        if closed:
-            if np.any(low > H.b + self.tol):
-                return True
-            if np.all(H.A @ x_hat <= H.b):
-                return False
-        else:
-            if np.any(low >= H.b - self.tol):
-                return True
-            if np.all(H.A @ x_hat < H.b - self.tol):
-                return False
-        if H.p == 2 and H.vertices is not None and not S.parts:
-            return _separated_planar(S, H, self.tol, closed)
-        if H.vertices is not None and H.center is not None:
-            d = np.zeros(self.n)
-            d[: H.p] = x_hat[: H.p] - H.center
-            nrm = float(np.linalg.norm(d))
-            if nrm > 0:
-                d /= nrm
-                h_H = float(np.max(H.vertices @ d[: H.p]))
-                lo = -S.support(-d)
-                if (closed and lo > h_H + self.tol) or (not closed and lo >= h_H - self.tol):
-                    return True
-        return None
-
-    def meets(
-        self, S: UncertainSet, H: Halfspaces, h_neg: FloatArray, x_hat: FloatArray, *, closed: bool
-    ) -> bool:
-        sep = self._separated(S, H, h_neg, x_hat, closed)
-        if sep is not None:
-            return not sep
-        self.lps += 1
-        depth = S.depth_into(H)
-        return depth >= -self.tol if closed else depth > self.tol
-
-    def feasible(self, sets: list[UncertainSet], x_hats: FloatArray, H: FloatArray) -> str | None:
-        """None if every set is inside ``X_ij``; otherwise the rejection reason.
-
-        ``H[l]`` are the supports of ``sets[l]`` over ``self.dirs``.
-        """
-        for i, C in enumerate(self.contain):
-            if np.any(H[:, self.slices[f"c{i}"]] > C.b + self.tol):
-                return "outside the bounds" if i == 0 else "outside the state constraint"
-        if self.cells:
-            inside = np.zeros(H.shape[0], dtype=bool)
-            for i, C in enumerate(self.cells):
-                inside |= np.all(H[:, self.slices[f"f{i}"]] <= C.b + self.tol, axis=1)
-            if not np.all(inside):
-                return "outside the free cells"
-        for l, S in enumerate(sets):
-            for i, R in enumerate(self.avoid):
-                if self.meets(S, R, H[l, self.slices[f"r{i}"]], x_hats[l], closed=True):
-                    return f"meets region {R.name}"
-            for i, O in enumerate(self.obstacles):
-                if self.meets(S, O, H[l, self.slices[f"o{i}"]], x_hats[l], closed=False):
-                    return f"meets obstacle {O.name}"
-        return None
-
-
-def _separated_planar(S: UncertainSet, H: Halfspaces, tol: float, closed: bool) -> bool:
-    """Exact test for a zonotope ``S`` and a cylinder over a polygon ``H`` (2 leading axes).
-
-    ``S`` meets ``H`` iff the projection of ``S`` on the two axes meets the polygon, and
-    two convex polygons are disjoint iff an edge normal of one of them separates them.
-    The polygon's normals were tried already; a zonotope's edge normals are the normals
-    of its generators.
-    """
-    assert H.vertices is not None
-    Gp = S.G[:2, :]
-    N = np.stack([-Gp[1], Gp[0]], axis=1)
-    nrm = np.linalg.norm(N, axis=1)
-    N = N[nrm > 1e-12] / nrm[nrm > 1e-12, None]
-    if N.shape[0] == 0:
-        return False
-    mid = N @ S.c[:2]
-    rad = np.abs(N @ Gp).sum(axis=1)
-    proj = H.vertices @ N.T  # (nv, k)
-    lo_h, hi_h = proj.min(axis=0), proj.max(axis=0)
-    if closed:
-        sep = (mid + rad < lo_h - tol) | (mid - rad > hi_h + tol)
-    else:
-        sep = (mid + rad <= lo_h + tol) | (mid - rad >= hi_h - tol)
-    return bool(np.any(sep))
-
-
-def _drop_implied(H: Halfspaces, bounds: Halfspaces, n: int) -> Halfspaces:
-    from scipy.optimize import linprog
-
-    keep = []
-    for a, b in zip(H.A, H.b, strict=True):
-        res = linprog(-a, A_ub=bounds.A, b_ub=bounds.b, bounds=[(None, None)] * n, method="highs")
-        keep.append(not (res.status == 0 and -res.fun <= b + 1e-12))
-    if all(keep) or not any(keep):
-        return H
-    idx = np.flatnonzero(keep)
-    base = _Rows(H.A[idx], H.b[idx])
-    return as_halfspaces(base, n, name=H.name)
-
-
 @dataclass(frozen=True, eq=False)
-class _Rows:
-    A: FloatArray
-    b: FloatArray
+class _Pair:
+    """One ordered pair ``(R_i, R_j)`` with everything the steps need, as arrays."""
 
-    @property
-    def dim(self) -> int:
-        return int(self.A.shape[1])
+    system: LinearSystem
+    K: FloatArray
+    source: str
+    target: str
+    R_i: Halfspaces
+    R_j: Halfspaces
+    T_j: Halfspaces  # the set FindTraj (18) aims at: R_j or the given target set
+    checker: FeasibilityChecker
+    U: Halfspaces | None
+    initial_set: LazySet
+    X0: UncertainSet
+    x_root: FloatArray
 
 
-def _initial_center(initial_set: Any, X0: UncertainSet) -> FloatArray:
+def _region(workspace: Workspace, role: str, name: str) -> LazySet:
+    regions = workspace.regions
+    if name not in regions:
+        known = ", ".join(sorted(regions)) or "none"
+        raise GeometryError(f"{role} region {name!r} is not in the workspace (regions: {known})")
+    return regions[name]
+
+
+def _initial_center(initial_set: LazySet, X0: UncertainSet) -> FloatArray:
     if not X0.parts:  # a box: its centre is a Chebyshev centre
         return X0.c.copy()
-    if hasattr(initial_set, "chebyshev_center"):
-        c, _ = initial_set.chebyshev_center()
+    chebyshev = getattr(initial_set, "chebyshev_center", None)
+    if chebyshev is not None:
+        c, _ = chebyshev()
         return np.asarray(c, dtype=float)
     return X0.c.copy()
 
 
-def _lp_box(H: Halfspaces, n: int) -> tuple[FloatArray | None, FloatArray | None]:
-    """The bounding box of ``{A x <= b}`` by 2 n linear programs (None if unbounded)."""
-    from scipy.optimize import linprog
-
-    lo = np.empty(n)
-    hi = np.empty(n)
-    for i in range(n):
-        for sign, arr in ((1.0, hi), (-1.0, lo)):
-            c = np.zeros(n)
-            c[i] = -sign
-            res = linprog(c, A_ub=H.A, b_ub=H.b, bounds=[(None, None)] * n, method="highs")
-            if res.status != 0:
-                return None, None
-            arr[i] = sign * -res.fun
-    return lo, hi
-
-
-def _sampler(
-    rng: np.random.Generator,
-    bounds: Halfspaces,
-    n: int,
-    free: Any,
-    params: RRTParams,
-    target: Halfspaces,
-) -> tuple[Any, FloatArray, FloatArray]:
-    lo, hi = _lp_box(bounds, n)
-    if lo is None or hi is None:
-        raise GeometryError(
-            "the workspace bounds must be a bounded polytope of the state space; add "
-            "bounds for every state coordinate"
+def _initial_set(
+    initial_set: LazySet, n: int, source: str, explicit: bool
+) -> tuple[UncertainSet, FloatArray]:
+    """``X_0`` as an uncertain set and the root's nominal state (its centre)."""
+    if getattr(initial_set, "dim", n) != n:
+        raise DimensionError(
+            f"the initial set has dimension {initial_set.dim} but the state has {n}; the "
+            f"region {source!r} constrains only some coordinates: pass initial_set, e.g. "
+            "the region times a velocity box"
         )
-    # goal-biased samples come from the bounding box of (target and bounds)
-    both = Halfspaces(np.vstack([bounds.A, target.A]), np.concatenate([bounds.b, target.b]))
-    t_lo, t_hi = _lp_box(both, n)
-    if t_lo is None or t_hi is None:
-        t_lo, t_hi = lo, hi
+    try:
+        X0 = UncertainSet.from_polytope(initial_set)
+    except Exception as exc:
+        raise GeometryError(f"the initial set must be a bounded polytope: {exc}") from None
+    x_root = _initial_center(initial_set, X0)
+    return (_uset.explicit(X0) if explicit else X0), x_root
 
-    def draw(box_lo: FloatArray, box_hi: FloatArray, accept: Any) -> FloatArray | None:
-        for _ in range(params.max_sample_tries):
-            x = rng.uniform(box_lo, box_hi)
-            if accept(x):
-                return x
+
+def _prepare(
+    system: LinearSystem,
+    workspace: Workspace,
+    source: str,
+    target: str,
+    K: ArrayLike,
+    params: RRTParams,
+    initial_set: LazySet | None,
+    target_set: HPolytope | None,
+) -> _Pair:
+    """Check the input and lift every set to the state dimension (``X_ij`` of (15))."""
+    n, m = system.n, system.m
+    K_ = as_matrix(K, "K", rows=m, cols=n, context=f"(K is m x n = {m}x{n}, u = K x)")
+    src_set = _region(workspace, "source", source)
+    dst_set = _region(workspace, "target", target)
+    if source == target:
+        raise GeometryError(f"source and target are the same region {source!r}; pick two regions")
+    R_i = as_halfspaces(src_set, n, name=source)
+    R_j = as_halfspaces(dst_set, n, name=target)
+    # FindTraj (18) asks for the last set inside T: the target region, or a smaller set
+    # (e.g. the target's own initial set, so that transitions chain soundly)
+    T_j = R_j if target_set is None else as_halfspaces(target_set, n, name=f"{target} (target set)")
+    others = [
+        as_halfspaces(P, n, name=str(name))
+        for name, P in workspace.regions.items()
+        if name not in (source, target)
+    ]
+    obstacles = [as_halfspaces(P, n, name=str(k)) for k, P in enumerate(workspace.obstacles)]
+    contain = [as_halfspaces(workspace.bounds, n, name="bounds")]
+    if system.X is not None:
+        contain.append(as_halfspaces(system.X, n, name="X"))
+    U = None if system.U is None else as_halfspaces(system.U, m, name="U")
+    cells = [
+        as_halfspaces(C, n, name=f"cell {k}")
+        for k, C in enumerate(getattr(workspace, "free_cells", ()) or ())
+    ]
+    checker = FeasibilityChecker(
+        n=n,
+        tol=params.lp_tol,
+        contain=contain,
+        avoid=[drop_implied(R, contain[0], n) for R in others],
+        obstacles=[drop_implied(O, contain[0], n) for O in obstacles],
+        cells=cells,
+    )
+    X0_set = src_set if initial_set is None else initial_set
+    X0, x_root = _initial_set(X0_set, n, source, params.sets == "explicit")
+    return _Pair(system, K_, source, target, R_i, R_j, T_j, checker, U, X0_set, X0, x_root)
+
+
+@dataclass(frozen=True, eq=False)
+class _Maps:
+    """The held closed-loop maps of (10) and (14) and their supports over the fixed
+    directions, for ``l = 0..L_max`` (axis 0)."""
+
+    Apow: FloatArray  # A^l
+    Gam: FloatArray  # Gamma_l
+    Gpinv: FloatArray  # pinv(Gamma_l), row l - 1
+    Phi: FloatArray  # A^l + Gamma_l K
+    D: list[UncertainSet]  # sum_{l' < l} A^l' W
+    hD: FloatArray  # supports of D_l over the checker's directions
+    DPhi: FloatArray  # rows (Phi_l^T d)^T for every checker direction d
+    TPhi: FloatArray  # the same for the target set's facets
+    hDt: FloatArray  # supports of D_l over the target set's facets
+
+
+def _maps(pair: _Pair, params: RRTParams) -> _Maps:
+    A, B, W = pair.system.A, pair.system.B, pair.system.W
+    Lmax = params.L_max
+    Apow, Gam, Phi = _uset.closed_loop_maps(A, B, pair.K, Lmax)
+    Gpinv = np.stack([np.linalg.pinv(Gam[l]) for l in range(1, Lmax + 1)])  # (Lmax, m, n)
+    if params.sets == "explicit":
+        D = _uset.explicit_disturbance_sums(A, W, Lmax)
+    else:
+        D = _uset.disturbance_sums(A, W, Lmax)
+    dirs = pair.checker.dirs
+    tgtA = pair.T_j.A
+    return _Maps(
+        Apow=Apow,
+        Gam=Gam,
+        Gpinv=Gpinv,
+        Phi=Phi,
+        D=D,
+        hD=np.stack([Dl.support_many(dirs) for Dl in D]),
+        DPhi=np.einsum("kj,lji->lki", dirs, Phi),
+        TPhi=np.einsum("kj,lji->lki", tgtA, Phi),
+        hDt=np.stack([Dl.support_many(tgtA) for Dl in D]),
+    )
+
+
+# --- the tree ----------------------------------------------------------------------------
+
+
+class _Tree:
+    """The tree's nodes in arrays preallocated for ``N_max + 1`` nodes (root = node 0).
+
+    Node ``i`` has the nominal state ``states[i]``, the deviation set ``devs[i]`` (its
+    uncertain set minus its state), the edge from ``parents[i]`` holding ``inputs[i]``
+    for ``holds[i]`` steps, its time ``times[i]`` and communication count ``comms[i]``.
+    """
+
+    def __init__(self, capacity: int, x_root: FloatArray, dev_root: UncertainSet, m: int):
+        n = x_root.size
+        self.states = np.empty((capacity, n))
+        self.parents = np.full(capacity, -1, dtype=np.int64)
+        self.inputs = np.zeros((capacity, m))
+        self.holds = np.zeros(capacity, dtype=np.int64)
+        self.times = np.zeros(capacity, dtype=np.int64)
+        self.comms = np.zeros(capacity, dtype=np.int64)
+        self.goal = np.zeros(capacity, dtype=bool)
+        self.states[0] = x_root
+        self.devs: list[UncertainSet] = [dev_root]
+        self.size = 1
+
+    def find_nearest(self, x: FloatArray) -> int:
+        """FindNearest (9): the node whose state is closest to ``x`` (ties: earliest)."""
+        d2 = np.einsum("ij,ij->i", self.states[: self.size] - x, self.states[: self.size] - x)
+        return int(np.argmin(d2))
+
+    def add(self, parent: int, x: FloatArray, u: FloatArray, L: int, dev: UncertainSet) -> int:
+        """A new node at ``x``, reached from ``parent`` by holding ``u`` for ``L`` steps."""
+        i = self.size
+        self.states[i] = x
+        self.parents[i] = parent
+        self.inputs[i] = u
+        self.holds[i] = L
+        self.times[i] = self.times[parent] + L
+        self.comms[i] = self.comms[parent] + 1
+        self.devs.append(dev)
+        self.size += 1
+        return i
+
+    def path(self, i: int) -> list[int]:
+        """Node indices from the root to node ``i``."""
+        out = [int(i)]
+        while self.parents[out[-1]] >= 0:
+            out.append(int(self.parents[out[-1]]))
+        return out[::-1]
+
+    def snapshot(self) -> RRTTree:
+        k = self.size
+        return RRTTree(
+            self.states[:k].copy(),
+            self.parents[:k].copy(),
+            self.inputs[:k].copy(),
+            self.holds[:k].copy(),
+            self.times[:k].copy(),
+            self.comms[:k].copy(),
+            self.goal[:k].copy(),
+        )
+
+
+# --- the steps of Algorithm 1 ------------------------------------------------------------
+
+
+class _Search:
+    """Algorithm 1 for one pair: each method is one named step of the paper."""
+
+    def __init__(
+        self,
+        pair: _Pair,
+        params: RRTParams,
+        rng: np.random.Generator,
+        workspace: Workspace,
+        target_set: HPolytope | None,
+        *,
+        recheck: bool,
+        progress: ProgressCallback | None,
+        t_start: float,
+    ) -> None:
+        self.pair, self.params, self.rng = pair, params, rng
+        self.workspace, self.target_set = workspace, target_set
+        self.recheck, self.progress, self.t_start = recheck, progress, t_start
+        self.maps = _maps(pair, params)
+        self.tree = _Tree(
+            params.N_max + 1, pair.x_root, pair.X0.translate(-pair.x_root), pair.system.m
+        )
+        self.rejections: Counter[str] = Counter()
+        self.candidates = 0
+        self.unreachable = 0
+        self.iterations = 0
+        self.certificates: dict[int, CertificationReport] = {}
+        self.sampler: Sampler | None = None
+        self.radii = np.ones(pair.system.n)
+
+    def result(self, traj: Trajectory | None, reason: str = "") -> TransitionResult:
+        stats = RRTStats(
+            iterations=self.iterations,
+            nodes=self.tree.size,
+            rejections=dict(self.rejections),
+            candidates=self.candidates,
+            unreachable=self.unreachable,
+            lps=self.pair.checker.lps,
+            seconds=time.perf_counter() - self.t_start,
+        )
+        cert = None if traj is None else self.certificates.get(id(traj))
+        return TransitionResult(
+            self.pair.source,
+            self.pair.target,
+            traj is not None,
+            traj,
+            stats,
+            self.tree.snapshot(),
+            self.params,
+            reason,
+            cert,
+        )
+
+    def initial_set_infeasible(self) -> str | None:
+        """Why ``X_0`` itself is not inside ``X_ij`` and ``R_i`` (it starts every path)."""
+        pair, checker = self.pair, self.pair.checker
+        dirs = checker.dirs
+        h0 = pair.X0.support_many(dirs)[None, :] if dirs.shape[0] else np.zeros((1, 0))
+        why = checker.feasible([pair.X0], pair.x_root[None, :], h0)
+        if why is None and not pair.X0.subset_of(pair.R_i, tol=self.params.lp_tol):
+            why = f"the initial set is not inside region {pair.source}"
+        return why
+
+    def point_free(self, x: FloatArray) -> bool:
+        """Whether a sample lies in ``X_ij`` (bounds, free cells, no other region, no
+        obstacle's interior)."""
+        ch = self.pair.checker
+        for C in ch.contain:
+            if not C.contains(x, tol=0.0):
+                return False
+        for R in ch.avoid:
+            if R.contains(x, tol=0.0):
+                return False
+        if ch.cells and not any(C.contains(x, tol=0.0) for C in ch.cells):
+            return False
+        return all(not np.all(O.A @ x < O.b) for O in ch.obstacles)
+
+    def start_sampling(self) -> None:
+        n = self.pair.system.n
+        r = self.params.sample_radius
+        if isinstance(r, tuple) and len(r) != n:
+            raise DimensionError(
+                f"RRTParams.sample_radius has {len(r)} entries but the state has {n} "
+                "coordinates; give one radius or one per coordinate"
+            )
+        self.radii = np.broadcast_to(np.asarray(r, dtype=float), (n,))
+        self.sampler = Sampler(
+            self.rng, self.pair.checker.contain[0], n, self.point_free, self.params, self.pair.T_j
+        )
+
+    def sample(self) -> FloatArray | None:
+        """Sample, then (``sampling="near"``) pull the sample to within ``sample_radius``
+        of its nearest node."""
+        assert self.sampler is not None
+        x_samp = self.sampler()
+        if x_samp is None or self.params.sampling != "near":
+            return x_samp
+        near = self.tree.find_nearest(x_samp)
+        x_near = self.tree.states[near]
+        # pull the sample into the ellipsoid of semi-axes sample_radius around it
+        gap = float(np.linalg.norm((x_samp - x_near) / self.radii))
+        if gap > 1.0:
+            x_samp = x_near + (x_samp - x_near) / gap
+        return x_samp
+
+    def steer(self, x_near: FloatArray, x_samp: FloatArray) -> tuple[FloatArray, int]:
+        """Steer (10) for every hold at once, then IfClose (12) in increasing ``L``."""
+        mp = self.maps
+        ends, us = steer(mp.Apow, mp.Gam, mp.Gpinv, x_near, x_samp)
+        L_opt = if_close(np.linalg.norm(ends - x_samp, axis=1), self.params.epsilon)
+        return us[L_opt - 1], L_opt
+
+    def gen_traj(self, x_near: FloatArray, u: FloatArray, L: int) -> FloatArray:
+        """GenTraj: the nominal states ``x_0..x_L`` of the hold."""
+        return _uset.rollout(self.pair.system.A, self.pair.system.B, x_near, u, L)
+
+    def input_feasible(self, E: UncertainSet, u: FloatArray) -> bool:
+        """Every input ``u_hat + K (x - x_hat)``, ``x`` in the parent's set, inside U."""
+        U = self.pair.U
+        if U is None:
+            return True
+        KE = E.affine_map(self.pair.K)
+        return bool(np.all(u @ U.A.T + KE.support_many(U.A) <= U.b + self.params.lp_tol))
+
+    def uncertain_sets(
+        self, E: UncertainSet, xs: FloatArray, L: int
+    ) -> tuple[list[UncertainSet], list[UncertainSet], FloatArray]:
+        """UncertainSets (14): the deviation sets, the sets ``X_1..X_L`` and their
+        supports over the checker's directions."""
+        mp, n = self.maps, self.pair.system.n
+        Y = mp.DPhi[1 : L + 1].reshape(-1, n)
+        H = (
+            (xs[1:] @ self.pair.checker.dirs.T)
+            + E.support_many(Y).reshape(L, -1)
+            + mp.hD[1 : L + 1]
+        )
+        if self.params.sets == "explicit":
+            devs = [_uset.explicit_sum(E.affine_map(mp.Phi[l]), mp.D[l]) for l in range(1, L + 1)]
+        else:
+            devs = [_uset.propagate(E, mp.Phi[l], mp.D[l]) for l in range(1, L + 1)]
+        return devs, [dv.translate(xs[l + 1]) for l, dv in enumerate(devs)], H
+
+    def in_target(self, E: UncertainSet, x: FloatArray, L: int) -> bool:
+        """The test of FindTraj (18) for a new node: its state and set inside ``T_j``."""
+        T_j, mp = self.pair.T_j, self.maps
+        ht = x @ T_j.A.T + E.support_many(mp.TPhi[L]) + mp.hDt[L]
+        return T_j.contains(x, tol=0.0) and bool(np.all(ht <= T_j.b))
+
+    def iterate(self) -> int | None:
+        """One iteration of lines 4-22; the new node, or None (the reason is counted)."""
+        x_samp = self.sample()
+        if x_samp is None:
+            self.rejections["no free sample"] += 1
+            return None
+        tree = self.tree
+        p = tree.find_nearest(x_samp)
+        x_near = tree.states[p]
+        u, L = self.steer(x_near, x_samp)
+        xs = self.gen_traj(x_near, u, L)
+        E = tree.devs[p]
+        if not self.input_feasible(E, u):
+            self.rejections["input constraint"] += 1
+            return None
+        devs, sets, H = self.uncertain_sets(E, xs, L)
+        why = self.pair.checker.feasible(sets, xs[1:], H)  # IfFeasible (15)
+        if why is not None:
+            self.rejections[why] += 1
+            return None
+        i = tree.add(p, xs[-1], u, L, devs[-1])
+        if self.in_target(E, xs[-1], L):
+            tree.goal[i] = True
+            self.candidates += 1
+        return i
+
+    def gen_all_traj(self, node: int) -> Trajectory:
+        """UpdateTimes (19) and GenAllTraj (20)-(23) along the root path to ``node``."""
+        tree, A, B = self.tree, self.pair.system.A, self.pair.system.B
+        comm_times = [0]
+        seg_inputs = []
+        xs = [tree.states[0][None, :]]
+        for b_ in tree.path(node)[1:]:
+            L = int(tree.holds[b_])
+            comm_times.append(comm_times[-1] + L)
+            seg = _uset.rollout(A, B, xs[-1][-1], tree.inputs[b_], L)
+            xs.append(seg[1:])
+            seg_inputs.append(np.repeat(tree.inputs[b_][None, :], L, axis=0))
+        return Trajectory(
+            source=self.pair.source,
+            target=self.pair.target,
+            states=np.vstack(xs),
+            inputs=np.vstack(seg_inputs),
+            comm_times=tuple(comm_times),
+            K=self.pair.K,
+            initial_set=self.pair.initial_set,
+            system=self.pair.system,
+        )
+
+    def if_reachable(self, traj: Trajectory) -> bool:
+        """IfReachable (24): once a set meets ``R_j``, no later set meets ``R_i``."""
+        checker, R_i, R_j = self.pair.checker, self.pair.R_i, self.pair.R_j
+        met = False
+        for k, S in enumerate(traj.uncertain_sets()):
+            x = traj.states[k]
+            if not met:
+                met = checker.meets(S, R_j, S.support_many(-R_j.A), x, closed=True)
+            if met and checker.meets(S, R_i, S.support_many(-R_i.A), x, closed=True):
+                return False
+        return True
+
+    def accept(self, traj: Trajectory) -> bool:
+        """IfReachable (24), then the independent re-check."""
+        if not self.if_reachable(traj):
+            return False
+        if self.recheck:
+            report = certify(traj, workspace=self.workspace, target_set=self.target_set)
+            self.certificates[id(traj)] = report
+            if not report.ok:
+                self.rejections["failed the re-check"] += 1
+                return False
+        return True
+
+    def find_traj(self) -> list[int]:
+        """FindTraj (17)-(18): the nodes inside the target, least ``M / k_M`` first (ties:
+        fewer steps, then the earlier node)."""
+        tr = self.tree
+        cands = [int(i) for i in np.flatnonzero(tr.goal[: tr.size])]
+        cands.sort(
+            key=lambda i: (Fraction(int(tr.comms[i]), int(tr.times[i])), int(tr.times[i]), i)
+        )
+        return cands
+
+    def grow(self) -> Trajectory | None:
+        """Lines 4-22 (``N_max`` iterations); with ``stop_when_found`` each new candidate
+        is tried at once and the first accepted trajectory ends the loop."""
+        for N in range(1, self.params.N_max + 1):
+            self.iterations = N
+            i = self.iterate()
+            if self.progress is not None:
+                self.progress(self._progress())
+            if i is not None and self.tree.goal[i] and self.params.stop_when_found:
+                traj = self.gen_all_traj(i)
+                if self.accept(traj):
+                    return traj
+                self.unreachable += 1
         return None
 
-    def sample() -> FloatArray | None:
-        if params.goal_bias > 0 and rng.random() < params.goal_bias:
-            return draw(t_lo, t_hi, lambda x: free(x) and target.contains(x, tol=0.0))
-        return draw(lo, hi, free)
+    def _progress(self) -> RRTProgress:
+        p = self.pair
+        return RRTProgress(
+            p.source, p.target, self.iterations, self.params.N_max, self.tree.size, self.candidates
+        )
 
-    return sample, lo, hi
+    def pick(self) -> Trajectory | None:
+        """After the loop: the candidates in FindTraj order through UpdateTimes,
+        GenAllTraj and IfReachable; the first that passes."""
+        if self.params.stop_when_found:
+            return None  # every candidate was already tried as it appeared
+        tried = 0
+        for i in self.find_traj():
+            traj = self.gen_all_traj(i)
+            if self.accept(traj):
+                self.unreachable += tried
+                return traj
+            tried += 1
+        self.unreachable += tried
+        return None
+
+    def why_not(self) -> str:
+        src, dst = self.pair.source, self.pair.target
+        if self.candidates == 0:
+            top = ", ".join(f"{k} ({v})" for k, v in self.rejections.most_common(3)) or "none"
+            return (
+                f"no node of the tree ({self.tree.size} nodes after {self.iterations} "
+                f"iterations) has its state and uncertain set inside {dst}; most frequent "
+                f"rejections: {top}. Try a larger N_max, sampling='near', a smaller L_max or "
+                "a smaller disturbance set"
+            )
+        return (
+            f"all {self.candidates} nodes inside {dst} have root paths whose uncertain sets "
+            f"meet {src} after meeting {dst} (IfReachable (24) fails) or fail the "
+            "independent re-check"
+        )
+
+    def run(self) -> TransitionResult:
+        why = self.initial_set_infeasible()
+        if why is not None:
+            return self.result(None, f"the initial set is infeasible: {why}")
+        self.start_sampling()
+        traj = self.grow()
+        if traj is None:
+            traj = self.pick()
+        return self.result(traj) if traj is not None else self.result(None, self.why_not())
 
 
 def find_transition(
     system: LinearSystem,
-    workspace: Any,
+    workspace: Workspace,
     source: str,
     target: str,
     K: ArrayLike,
     params: RRTParams | None = None,
     seed: int | np.random.Generator | None = 0,
-    initial_set: Any = None,
-    target_set: Any = None,
+    initial_set: LazySet | None = None,
+    target_set: HPolytope | None = None,
     *,
     recheck: bool = True,
+    progress: ProgressCallback | None = None,
 ) -> TransitionResult:
     """Run Algorithm 1 for the ordered pair ``(source, target)``.
 
@@ -465,10 +778,19 @@ def find_transition(
         The algorithm's parameters (defaults: the paper's ``L_max = 20``, ``N_max = 500``).
     seed : int or numpy.random.Generator
         The only source of randomness.
-    initial_set : polytope, optional
-        ``X_0``, the set of initial states the transition must handle. Defaults to the
-        source region, which must then be a bounded polytope of the state space; for a
-        position region of a larger state pass, e.g., the region times a velocity box.
+    initial_set : LazySet, optional
+        ``X_0``, the set of initial states the transition must handle (a bounded
+        polytope, e.g. an :class:`~ltlcomm.geometry.HPolytope`). Defaults to the source
+        region, which must then be a bounded polytope of the state space; for a position
+        region of a larger state pass, e.g., the region times a velocity box.
+    target_set : LazySet, optional
+        A set inside the target region that the last uncertain set must lie in
+        (FindTraj (18)); defaults to the target region.
+    recheck : bool
+        Re-check every accepted trajectory with :func:`~ltlcomm.reach.certify`.
+    progress : callable, optional
+        Called with an :class:`RRTProgress` after every iteration of the loop (the
+        nodes and iterations so far); it has no effect on the result.
 
     Returns
     -------
@@ -487,285 +809,15 @@ def find_transition(
     t_start = time.perf_counter()
     params = RRTParams() if params is None else params
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
-    A, B = system.A, system.B
-    n, m = system.n, system.m
-    K_ = as_matrix(K, "K", rows=m, cols=n, context=f"(K is m x n = {m}x{n}, u = K x)")
-    bounds_p, obstacles_p, regions = _workspace_parts(workspace)
-    for role, name in (("source", source), ("target", target)):
-        if name not in regions:
-            known = ", ".join(sorted(regions)) or "none"
-            raise GeometryError(
-                f"{role} region {name!r} is not in the workspace (regions: {known})"
-            )
-    if source == target:
-        raise GeometryError(f"source and target are the same region {source!r}; pick two regions")
-    R_i = as_halfspaces(regions[source], n, name=source)
-    R_j = as_halfspaces(regions[target], n, name=target)
-    # FindTraj (18) asks for the last set inside T: the target region, or a smaller set
-    # (e.g. the target's own initial set, so that transitions chain soundly)
-    T_j = R_j if target_set is None else as_halfspaces(target_set, n, name=f"{target} (target set)")
-    others = [
-        as_halfspaces(P, n, name=str(name))
-        for name, P in regions.items()
-        if name not in (source, target)
-    ]
-    obstacles = [as_halfspaces(P, n, name=str(k)) for k, P in enumerate(obstacles_p)]
-    contain = [as_halfspaces(bounds_p, n, name="bounds")]
-    if system.X is not None:
-        contain.append(as_halfspaces(system.X, n, name="X"))
-    U = None if system.U is None else as_halfspaces(system.U, m, name="U")
-    # Every set is checked inside the bounds first, so rows of a region or obstacle that
-    # the bounds imply can go: the intersection with the set is the same (for interiors
-    # the test only gets more conservative). A position box that spans the whole velocity
-    # range becomes a cylinder over its position base, which has an exact planar test.
-    others = [_drop_implied(R, contain[0], n) for R in others]
-    obstacles = [_drop_implied(O, contain[0], n) for O in obstacles]
-    cells = [
-        as_halfspaces(C, n, name=f"cell {k}")
-        for k, C in enumerate(getattr(workspace, "free_cells", ()) or ())
-    ]
-    checker = _Checker(
-        n=n, tol=params.lp_tol, contain=contain, avoid=others, obstacles=obstacles, cells=cells
+    pair = _prepare(system, workspace, source, target, K, params, initial_set, target_set)
+    search = _Search(
+        pair,
+        params,
+        rng,
+        workspace,
+        target_set,
+        recheck=recheck,
+        progress=progress,
+        t_start=t_start,
     )
-
-    if initial_set is None:
-        initial_set = regions[source]
-    if getattr(initial_set, "dim", n) != n:
-        raise DimensionError(
-            f"the initial set has dimension {initial_set.dim} but the state has {n}; the "
-            f"region {source!r} constrains only some coordinates: pass initial_set, e.g. "
-            "the region times a velocity box"
-        )
-    try:
-        X0 = UncertainSet.from_polytope(initial_set)
-    except Exception as exc:
-        raise GeometryError(f"the initial set must be a bounded polytope: {exc}") from None
-    x_root = _initial_center(initial_set, X0)
-
-    Lmax = params.L_max
-    Apow, Gam, Phi = _uset.closed_loop_maps(A, B, K_, Lmax)
-    Gpinv = np.stack([np.linalg.pinv(Gam[l]) for l in range(1, Lmax + 1)])  # (Lmax, m, n)
-    explicit = params.sets == "explicit"
-    if explicit:
-        D = _uset.explicit_disturbance_sums(A, system.W, Lmax)
-        X0 = _uset.explicit(X0)
-    else:
-        D = _uset.disturbance_sums(A, system.W, Lmax)
-    dirs = checker.dirs
-    # hD[l] = supports of D_l; DPhi[l] = rows (Phi_l^T d)^T for every fixed direction d
-    hD = np.stack([Dl.support_many(dirs) for Dl in D])
-    DPhi = np.einsum("kj,lji->lki", dirs, Phi)
-    tgtA, tgtb = T_j.A, T_j.b
-    TPhi = np.einsum("kj,lji->lki", tgtA, Phi)
-    hDt = np.stack([Dl.support_many(tgtA) for Dl in D])
-
-    # tree storage
-    cap = params.N_max + 1
-    states = np.empty((cap, n))
-    parents = np.full(cap, -1, dtype=np.int64)
-    inputs = np.zeros((cap, m))
-    holds = np.zeros(cap, dtype=np.int64)
-    times = np.zeros(cap, dtype=np.int64)
-    comms = np.zeros(cap, dtype=np.int64)
-    goal = np.zeros(cap, dtype=bool)
-    devs: list[UncertainSet] = []
-    states[0] = x_root
-    devs.append(X0.translate(-x_root))
-    size = 1
-    rejections: Counter[str] = Counter()
-    candidates = 0
-    unreachable = 0
-
-    def tree() -> RRTTree:
-        return RRTTree(
-            states[:size].copy(),
-            parents[:size].copy(),
-            inputs[:size].copy(),
-            holds[:size].copy(),
-            times[:size].copy(),
-            comms[:size].copy(),
-            goal[:size].copy(),
-        )
-
-    def result(
-        found: bool, traj: Trajectory | None, reason: str, iters: int, certificate: Any = None
-    ) -> TransitionResult:
-        stats = RRTStats(
-            iterations=iters,
-            nodes=size,
-            rejections=dict(rejections),
-            candidates=candidates,
-            unreachable=unreachable,
-            lps=checker.lps,
-            seconds=time.perf_counter() - t_start,
-        )
-        return TransitionResult(
-            source, target, found, traj, stats, tree(), params, reason, certificate
-        )
-
-    # X_0 itself must be feasible (it is the first set of every path)
-    h0 = X0.support_many(dirs)[None, :] if dirs.shape[0] else np.zeros((1, 0))
-    why = checker.feasible([X0], x_root[None, :], h0)
-    if why is None and not X0.subset_of(R_i, tol=params.lp_tol):
-        why = f"the initial set is not inside region {source}"
-    if why is not None:
-        return result(False, None, f"the initial set is infeasible: {why}", 0)
-
-    def free(x: FloatArray) -> bool:
-        for C in contain:
-            if not C.contains(x, tol=0.0):
-                return False
-        for R in others:
-            if R.contains(x, tol=0.0):
-                return False
-        if cells and not any(C.contains(x, tol=0.0) for C in cells):
-            return False
-        return all(not np.all(O.A @ x < O.b) for O in obstacles)
-
-    radii = np.broadcast_to(np.asarray(params.sample_radius, dtype=float), (n,))
-    if np.ndim(params.sample_radius) and len(params.sample_radius) != n:  # type: ignore[arg-type]
-        raise DimensionError(
-            f"RRTParams.sample_radius has {len(params.sample_radius)} entries but the "  # type: ignore[arg-type]
-            f"state has {n} coordinates; give one radius or one per coordinate"
-        )
-    sample, _, _ = _sampler(rng, contain[0], n, free, params, T_j)
-
-    def path_trajectory(node: int) -> Trajectory:
-        nodes = tree().path(node)
-        comm_times = [0]
-        seg_inputs = []
-        xs = [states[0][None, :]]
-        for _a, b_ in itertools.pairwise(nodes):
-            L = int(holds[b_])
-            comm_times.append(comm_times[-1] + L)
-            seg = _uset.rollout(A, B, xs[-1][-1], inputs[b_], L)
-            xs.append(seg[1:])
-            seg_inputs.append(np.repeat(inputs[b_][None, :], L, axis=0))
-        return Trajectory(
-            source=source,
-            target=target,
-            states=np.vstack(xs),
-            inputs=np.vstack(seg_inputs),
-            comm_times=tuple(comm_times),
-            K=K_,
-            initial_set=initial_set,
-            system=system,
-        )
-
-    certificates: dict[int, Any] = {}
-
-    def accept(traj: Trajectory) -> bool:
-        """IfReachable (24), then the independent re-check."""
-        if not if_reachable(traj):
-            return False
-        if recheck:
-            from ltlcomm.reach.certificate import certify
-
-            report = certify(traj, workspace=workspace, target_set=target_set)
-            certificates[id(traj)] = report
-            if not report.ok:
-                rejections["failed the re-check"] += 1
-                return False
-        return True
-
-    def if_reachable(traj: Trajectory) -> bool:
-        sets = traj.uncertain_sets()
-        met = False
-        for k, S in enumerate(sets):
-            x = traj.states[k]
-            if not met:
-                met = checker.meets(S, R_j, S.support_many(-R_j.A), x, closed=True)
-            if met and checker.meets(S, R_i, S.support_many(-R_i.A), x, closed=True):
-                return False
-        return True
-
-    iters = 0
-    for N in range(1, params.N_max + 1):
-        iters = N
-        x_samp = sample()
-        if x_samp is None:
-            rejections["no free sample"] += 1
-            continue
-        if params.sampling == "near":
-            d2 = np.einsum("ij,ij->i", states[:size] - x_samp, states[:size] - x_samp)
-            near = int(np.argmin(d2))
-            # pull the sample into the ellipsoid of semi-axes sample_radius around it
-            gap = float(np.linalg.norm((x_samp - states[near]) / radii))
-            if gap > 1.0:
-                x_samp = states[near] + (x_samp - states[near]) / gap
-        d2 = np.einsum("ij,ij->i", states[:size] - x_samp, states[:size] - x_samp)
-        p = int(np.argmin(d2))  # FindNearest (9); ties: the earliest node
-        x_near = states[p]
-        # Steer (10) for every L at once, then IfClose (12) in increasing L
-        ends, us = steer(Apow, Gam, Gpinv, x_near, x_samp)
-        L_opt = if_close(np.linalg.norm(ends - x_samp, axis=1), params.epsilon)
-        u = us[L_opt - 1]
-        # GenTraj and UncertainSets (14)
-        xs = _uset.rollout(A, B, x_near, u, L_opt)
-        E = devs[p]
-        if U is not None:
-            # every input u_hat + K (x - x_hat), x in the parent's set, must lie in U
-            KE = E.affine_map(K_)
-            if not np.all(u @ U.A.T + KE.support_many(U.A) <= U.b + params.lp_tol):
-                rejections["input constraint"] += 1
-                continue
-        Y = DPhi[1 : L_opt + 1].reshape(-1, n)
-        H = (xs[1:] @ dirs.T) + E.support_many(Y).reshape(L_opt, -1) + hD[1 : L_opt + 1]
-        if explicit:
-            child_devs = [
-                _uset.explicit_sum(E.affine_map(Phi[l]), D[l]) for l in range(1, L_opt + 1)
-            ]
-        else:
-            child_devs = [_uset.propagate(E, Phi[l], D[l]) for l in range(1, L_opt + 1)]
-        child_sets = [dv.translate(xs[l + 1]) for l, dv in enumerate(child_devs)]
-        why = checker.feasible(child_sets, xs[1:], H)
-        if why is not None:
-            rejections[why] += 1
-            continue
-        # a new node and its edge
-        i = size
-        states[i] = xs[-1]
-        parents[i] = p
-        inputs[i] = u
-        holds[i] = L_opt
-        times[i] = times[p] + L_opt
-        comms[i] = comms[p] + 1
-        devs.append(child_devs[-1])
-        size += 1
-        ht = xs[-1] @ tgtA.T + E.support_many(TPhi[L_opt]) + hDt[L_opt]
-        if T_j.contains(xs[-1], tol=0.0) and np.all(ht <= tgtb):
-            goal[i] = True
-            candidates += 1
-            if params.stop_when_found:
-                traj = path_trajectory(i)
-                if accept(traj):
-                    return result(True, traj, "", iters, certificates.get(id(traj)))
-                unreachable += 1
-
-    # FindTraj (17)-(18): least M / k_M first; then UpdateTimes, GenAllTraj, IfReachable
-    cands = [int(i) for i in np.flatnonzero(goal[:size])]
-    cands.sort(key=lambda i: (Fraction(int(comms[i]), int(times[i])), int(times[i]), i))
-    tried_unreachable = 0
-    for i in cands:
-        if params.stop_when_found:
-            break  # every candidate was already tried as it appeared
-        traj = path_trajectory(i)
-        if accept(traj):
-            unreachable += tried_unreachable
-            return result(True, traj, "", iters, certificates.get(id(traj)))
-        tried_unreachable += 1
-    unreachable += tried_unreachable
-    if candidates == 0:
-        top = ", ".join(f"{k} ({v})" for k, v in rejections.most_common(3)) or "none"
-        reason = (
-            f"no node of the tree ({size} nodes after {iters} iterations) has its state and "
-            f"uncertain set inside {target}; most frequent rejections: {top}. Try a larger "
-            "N_max, sampling='near', a smaller L_max or a smaller disturbance set"
-        )
-    else:
-        reason = (
-            f"all {candidates} nodes inside {target} have root paths whose uncertain sets "
-            f"meet {source} after meeting {target} (IfReachable (24) fails) or fail the "
-            "independent re-check"
-        )
-    return result(False, None, reason, iters)
+    return search.run()

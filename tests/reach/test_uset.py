@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from scipy.spatial import ConvexHull
 
 from ltlcomm.geometry import ReachSet, VPolytope, box
-from ltlcomm.reach.rrt import _separated_planar
+from ltlcomm.reach.feasibility import _separated_planar
 from ltlcomm.reach.uset import (
     UncertainSet,
     as_halfspaces,
