@@ -39,21 +39,54 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any, Protocol, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ltlcomm.control.disturbances import DisturbanceModel, disturbance_model
-from ltlcomm.control.highlevel import Schedule, schedule
+from ltlcomm.control.highlevel import PlanLike, Schedule, Segment, schedule
 from ltlcomm.control.lowlevel import LowLevelController
-from ltlcomm.control.trace import MEMBERSHIP_TOL, RegionTable, _halfspaces, collapse
+from ltlcomm.control.trace import (
+    MEMBERSHIP_TOL,
+    Polytope,
+    Regions,
+    RegionTable,
+    _halfspaces,
+    collapse,
+    region_table,
+)
 from ltlcomm.errors import SimulationError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.logic import Formula
+    from ltlcomm.reach import Trajectory
+    from ltlcomm.synthesis import NoPlan
 
 __all__ = ["SimulationResult", "Violation", "simulate", "simulate_runs"]
 
 #: How far inside an obstacle a state must be to count as a collision (its interior).
 OBSTACLE_TOL = 1e-9
+
+FloatArray = NDArray[np.float64]
+
+
+class Plant(Protocol):
+    """What the simulation needs of the plant: a :class:`~ltlcomm.dynamics.LinearSystem`
+    (or anything with ``A``, ``B`` and the disturbance polytope ``W``)."""
+
+    @property
+    def A(self) -> ArrayLike: ...
+    @property
+    def B(self) -> ArrayLike: ...
+    @property
+    def W(self) -> Polytope | None: ...
+
+
+#: What can be simulated: a plan of T, a schedule, or one edge.
+Simulable = Union[PlanLike, "NoPlan", Schedule, Segment, "Trajectory"]
+#: A disturbance: a model's name, a callable ``f(k, x, rng) -> w`` or a model.
+Disturbance = str | Callable[[int, FloatArray, np.random.Generator], FloatArray] | DisturbanceModel
 
 
 @dataclass(frozen=True)
@@ -184,15 +217,15 @@ class SimulationResult:
         }
 
 
-def _free_space(regions: Any) -> tuple[Any, tuple[Any, ...]]:
+def _free_space(regions: Regions | None) -> tuple[Polytope | None, tuple[Polytope, ...]]:
     """(bounds, obstacles) of a Workspace, or (None, ()) for a plain mapping of regions."""
-    if isinstance(regions, Mapping) or regions is None:
+    if isinstance(regions, Mapping | RegionTable) or regions is None:
         return None, ()
-    return getattr(regions, "bounds", None), tuple(getattr(regions, "obstacles", ()))
+    return regions.bounds, tuple(regions.obstacles)
 
 
 def _check_free_space(
-    X: NDArray[np.float64], bounds: Any, obstacles: tuple[Any, ...]
+    X: FloatArray, bounds: Polytope | None, obstacles: tuple[Polytope, ...]
 ) -> list[Violation]:
     out: list[Violation] = []
     if bounds is not None:
@@ -255,66 +288,27 @@ def _lasso(
     return head[:-1], first[:-1]
 
 
-def _as_schedule(plan: Any) -> Schedule:
-    return plan if isinstance(plan, Schedule) else schedule(plan)
-
-
-def simulate_runs(
-    plan: Any,
-    system: Any,
-    K: ArrayLike,
-    x0: ArrayLike,
-    *,
-    runs: int | None = None,
-    periods: int = 3,
-    disturbance: str | Callable[..., Any] | DisturbanceModel = "uniform",
-    seed: int | np.random.Generator | None = 0,
-    regions: Any = None,
-    formula: Any = None,
-    initial_sets: Mapping[str, Any] | None = None,
-) -> tuple[SimulationResult, ...]:
-    """Simulate a batch of independent runs of a plan (vectorized; see :func:`simulate`).
-
-    Parameters
-    ----------
-    x0
-        One initial state ``(n,)`` for all ``runs``, or one per run ``(runs, n)``.
-    runs
-        Number of runs (default: 1, or the number of rows of ``x0``).
-
-    Returns
-    -------
-    tuple of SimulationResult
-        One per run; the runs draw their disturbances from one seeded generator.
-    """
-    sch = _as_schedule(plan)
-    A = np.atleast_2d(np.asarray(system.A, dtype=float))
-    B = np.atleast_2d(np.asarray(system.B, dtype=float))
-    n = A.shape[0]
+def _initial_states(x0: ArrayLike, n: int, runs: int | None) -> FloatArray:
+    """``x0`` as ``(runs, n)``: one row repeated, or one row per run."""
     X0 = np.atleast_2d(np.asarray(x0, dtype=float))
     if X0.shape[1] != n:
         raise SimulationError(f"x0 must have {n} coordinates, got {X0.shape[1]}")
     if runs is None:
         runs = X0.shape[0]
     if X0.shape[0] == 1:
-        X0 = np.repeat(X0, runs, axis=0)
-    elif X0.shape[0] != runs:
+        return np.repeat(X0, runs, axis=0)
+    if X0.shape[0] != runs:
         raise SimulationError(f"x0 has {X0.shape[0]} rows but runs = {runs}")
-    if periods < 0:
-        raise SimulationError(f"periods must be >= 0, got {periods}")
-    if not sch.cycle:
-        periods = 0
-    ctl = LowLevelController(sch, K, periods=periods)
-    if B.shape != (n, ctl.m):
-        raise SimulationError(
-            f"the system's B is {B.shape[0]}x{B.shape[1]} but the plan's trajectories have "
-            f"{n} states and {ctl.m} inputs"
-        )
-    model = disturbance_model(disturbance, system.W)
-    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    return X0
 
-    table = None if regions is None else RegionTable(regions)
-    start_region = ctl.segments[0][1].source
+
+def _check_start(
+    X0: FloatArray,
+    start_region: str,
+    table: RegionTable | None,
+    initial_sets: Mapping[str, Polytope] | None,
+) -> None:
+    """Every run starts in the initial region and in its certified initial set."""
     if table is not None:
         lab0 = table.labels(X0)
         for bad in np.flatnonzero(lab0 != table.index(start_region)):
@@ -329,6 +323,27 @@ def simulate_runs(
                 f"{start_region} that the plan's first trajectory was certified for"
             )
 
+
+@dataclass(frozen=True, eq=False)
+class _Runs:
+    """The arrays of a batch of closed-loop runs (run index first)."""
+
+    X: FloatArray  # (runs, K + 1, n) states
+    U: FloatArray  # (runs, K, m) inputs
+    W: FloatArray  # (runs, K, n) disturbances
+    Xhat: FloatArray  # (K + 1, n) the nominal states (46) used
+
+
+def _closed_loop(
+    ctl: LowLevelController,
+    A: FloatArray,
+    B: FloatArray,
+    X0: FloatArray,
+    model: DisturbanceModel,
+    rng: np.random.Generator,
+) -> _Runs:
+    """Algorithm 2 on ``x+ = A x + B u + w`` for every run at once."""
+    runs, n = X0.shape
     T = ctl.total_steps
     X = np.empty((runs, T + 1, n))
     U = np.empty((runs, T, ctl.m))
@@ -345,28 +360,89 @@ def simulate_runs(
         Wd[:, k] = w
         X[:, k + 1] = x
     Xhat[T] = ctl.segments[-1][1].states[-1] if ctl.segments else X0[0]
+    return _Runs(X, U, Wd, Xhat)
+
+
+def _measured_rate(comm: tuple[int, ...], sch: Schedule, periods: int) -> Fraction | None:
+    """Communications over the whole suffix periods divided by their time steps."""
+    if periods < 1:
+        return None
+    lo, hi = sch.prefix_steps, sch.prefix_steps + periods * sch.cycle_steps
+    return Fraction(sum(1 for k in comm if lo <= k < hi), hi - lo)
+
+
+@dataclass(frozen=True, eq=False)
+class _RunChecker:
+    """The per-run checks of Theorem 1's promises (see the module docstring)."""
+
+    table: RegionTable | None
+    bounds: Polytope | None
+    obstacles: tuple[Polytope, ...]
+    starts: tuple[int, ...]
+    edges: tuple[tuple[str, str], ...]
+    seg_steps: tuple[int, ...]
+    junctions: list[tuple[int, str, tuple[FloatArray, FloatArray]]]
+    prefix_steps: int
+    cycle_steps: int
+    periods: int
+    formula: Formula | None
+
+    def junction_violations(self, Xr: FloatArray) -> list[Violation]:
+        """Each edge starts inside the initial set its trajectory was certified for."""
+        out = []
+        for s, src, (Ai, bi) in self.junctions:
+            excess = float((Ai @ Xr[s] - bi).max())
+            if excess > MEMBERSHIP_TOL:
+                detail = f"edge from {src} starts outside its initial set by {excess:.3g}"
+                out.append(Violation(s, "initial-set", detail))
+        return out
+
+    def check(
+        self, Xr: FloatArray
+    ) -> tuple[
+        list[str | None],
+        list[Violation],
+        tuple[str, ...],
+        tuple[tuple[str, ...], tuple[str, ...]] | None,
+        bool | None,
+    ]:
+        """``(labels, violations, trace, lasso, satisfied)`` of one run."""
+        if self.table is None:
+            return [], [], (), None, None
+        lab_idx = self.table.labels(Xr)
+        labels = [None if i < 0 else self.table.names[i] for i in lab_idx]
+        violations = _check_free_space(Xr, self.bounds, self.obstacles)
+        violations += _check_edges(lab_idx, self.table, self.starts, self.edges, self.seg_steps)
+        violations += self.junction_violations(Xr)
+        violations.sort(key=lambda v: (v.k, v.kind))
+        lasso = _lasso(labels, self.prefix_steps, self.cycle_steps, self.periods)
+        satisfied: bool | None = None
+        if self.formula is not None:
+            from ltlcomm.logic import holds
+
+            satisfied = lasso is not None and holds(
+                self.formula,
+                [frozenset({a}) for a in lasso[0]],
+                [frozenset({a}) for a in lasso[1]],
+            )
+        return labels, violations, collapse(labels), lasso, satisfied
+
+
+def _run_checker(
+    ctl: LowLevelController,
+    sch: Schedule,
+    periods: int,
+    regions: Regions | None,
+    table: RegionTable | None,
+    formula: Formula | str | None,
+    initial_sets: Mapping[str, Polytope] | None,
+) -> _RunChecker:
+    from ltlcomm.logic import parse
 
     edges = tuple((s.source, s.target) for _, s in ctl.segments)
-    seg_steps = tuple(s.steps for _, s in ctl.segments)
-    comm = tuple(ctl.comm_times)
-    K_pref, K_suf, M_suf = sch.prefix_steps, sch.cycle_steps, sch.cycle_communications
-    if periods >= 1:
-        lo, hi = K_pref, K_pref + periods * K_suf
-        count = sum(1 for k in comm if lo <= k < hi)
-        measured: Fraction | None = Fraction(count, hi - lo)
-    else:
-        measured = None
-    plan_word = (
-        tuple(s.source for s in sch.prefix),
-        tuple(s.source for s in sch.cycle),
-    )
-    f = None
-    if formula is not None:
-        from ltlcomm.logic import parse
-
-        f = parse(formula) if isinstance(formula, str) else formula
+    f = parse(formula) if isinstance(formula, str) else formula
     bounds, obstacles = _free_space(regions)
-    junction_sets = (
+    junctions = (
         []
         if initial_sets is None
         else [
@@ -375,64 +451,98 @@ def simulate_runs(
             if src in initial_sets
         ]
     )
+    return _RunChecker(
+        table=table,
+        bounds=bounds,
+        obstacles=obstacles,
+        starts=ctl.segment_starts,
+        edges=edges,
+        seg_steps=tuple(s.steps for _, s in ctl.segments),
+        junctions=junctions,
+        prefix_steps=sch.prefix_steps,
+        cycle_steps=sch.cycle_steps,
+        periods=periods,
+        formula=f,
+    )
 
+
+def simulate_runs(
+    plan: Simulable,
+    system: Plant,
+    K: ArrayLike,
+    x0: ArrayLike,
+    *,
+    runs: int | None = None,
+    periods: int = 3,
+    disturbance: Disturbance = "uniform",
+    seed: int | np.random.Generator | None = 0,
+    regions: Regions | None = None,
+    formula: Formula | str | None = None,
+    initial_sets: Mapping[str, Polytope] | None = None,
+) -> tuple[SimulationResult, ...]:
+    """Simulate a batch of independent runs of a plan (vectorized; see :func:`simulate`).
+
+    Parameters
+    ----------
+    x0
+        One initial state ``(n,)`` for all ``runs``, or one per run ``(runs, n)``.
+    runs
+        Number of runs (default: 1, or the number of rows of ``x0``).
+
+    Returns
+    -------
+    tuple of SimulationResult
+        One per run; the runs draw their disturbances from one seeded generator.
+    """
+    sch = schedule(plan)
+    A = np.atleast_2d(np.asarray(system.A, dtype=float))
+    B = np.atleast_2d(np.asarray(system.B, dtype=float))
+    n = A.shape[0]
+    X0 = _initial_states(x0, n, runs)
+    if periods < 0:
+        raise SimulationError(f"periods must be >= 0, got {periods}")
+    if not sch.cycle:
+        periods = 0
+    ctl = LowLevelController(sch, K, periods=periods)
+    if B.shape != (n, ctl.m):
+        raise SimulationError(
+            f"the system's B is {B.shape[0]}x{B.shape[1]} but the plan's trajectories have "
+            f"{n} states and {ctl.m} inputs"
+        )
+    model = disturbance_model(disturbance, system.W)
+    rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
+    table = None if regions is None else region_table(regions)
+    _check_start(X0, ctl.segments[0][1].source, table, initial_sets)
+    sim = _closed_loop(ctl, A, B, X0, model, rng)
+    comm = tuple(ctl.comm_times)
+    checker = _run_checker(ctl, sch, periods, regions, table, formula, initial_sets)
+    plan_word = (tuple(s.source for s in sch.prefix), tuple(s.source for s in sch.cycle))
     results = []
-    for r in range(runs):
-        Xr = X[r]
-        violations: list[Violation] = []
-        if table is not None:
-            lab_idx = table.labels(Xr)
-            labels = [None if i < 0 else table.names[i] for i in lab_idx]
-            violations += _check_free_space(Xr, bounds, obstacles)
-            violations += _check_edges(lab_idx, table, ctl.segment_starts, edges, seg_steps)
-            for s, src, (Ai, bi) in junction_sets:
-                excess = float((Ai @ Xr[s] - bi).max())
-                if excess > MEMBERSHIP_TOL:
-                    violations.append(
-                        Violation(
-                            s,
-                            "initial-set",
-                            f"edge from {src} starts outside its initial set by {excess:.3g}",
-                        )
-                    )
-            violations.sort(key=lambda v: (v.k, v.kind))
-            tr = collapse(labels)
-            lasso = _lasso(labels, K_pref, K_suf, periods)
-        else:
-            labels, tr, lasso = [], (), None
-        if f is not None and table is not None:
-            from ltlcomm.logic import holds
-
-            satisfied: bool | None = lasso is not None and holds(
-                f,
-                [frozenset({a}) for a in lasso[0]],
-                [frozenset({a}) for a in lasso[1]],
-            )
-        else:
-            satisfied = None
+    for r in range(X0.shape[0]):
+        labels, violations, tr, lasso, satisfied = checker.check(sim.X[r])
         results.append(
             SimulationResult(
-                states=Xr,
-                inputs=U[r],
-                disturbances=Wd[r],
-                nominal_states=Xhat,
+                states=sim.X[r],
+                inputs=sim.U[r],
+                disturbances=sim.W[r],
+                nominal_states=sim.Xhat,
                 comm_times=comm,
                 segment_starts=ctl.segment_starts,
-                segment_edges=edges,
-                prefix_steps=K_pref,
-                cycle_steps=K_suf,
-                cycle_communications=M_suf,
+                segment_edges=checker.edges,
+                prefix_steps=sch.prefix_steps,
+                cycle_steps=sch.cycle_steps,
+                cycle_communications=sch.cycle_communications,
                 periods=periods,
                 trace=tr,
                 lasso=lasso,
                 satisfied=satisfied,
                 follows_plan=lasso == plan_word,
-                measured_rate=measured,
+                measured_rate=_measured_rate(comm, sch, periods),
                 violations=tuple(violations),
                 compute_times=tuple(ctl.compute_times),
                 disturbance=model.name,
                 seed=None if isinstance(seed, np.random.Generator) else seed,
-                batch_runs=runs,
+                batch_runs=X0.shape[0],
                 labels=tuple(labels),
             )
         )
@@ -440,17 +550,17 @@ def simulate_runs(
 
 
 def simulate(
-    plan: Any,
-    system: Any,
+    plan: Simulable,
+    system: Plant,
     K: ArrayLike,
     x0: ArrayLike,
     *,
     periods: int = 3,
-    disturbance: str | Callable[..., Any] | DisturbanceModel = "uniform",
+    disturbance: Disturbance = "uniform",
     seed: int | np.random.Generator | None = 0,
-    regions: Any = None,
-    formula: Any = None,
-    initial_sets: Mapping[str, Any] | None = None,
+    regions: Regions | None = None,
+    formula: Formula | str | None = None,
+    initial_sets: Mapping[str, Polytope] | None = None,
 ) -> SimulationResult:
     """Run a plan in closed loop: Algorithm 2 on ``x+ = A x + B u + w``.
 
