@@ -78,47 +78,110 @@ def exclusive_letters(atoms: Sequence[str]) -> tuple[int, ...]:
 
 def _absorb(cubes: Iterable[Cube]) -> tuple[Cube, ...]:
     # Drop contradictory cubes, duplicates, and cubes implied by a more general cube.
+    # Only a cube with fewer literals can absorb another, so each cube is checked against
+    # the kept cubes of smaller size only: by a scan, or, when its own literals are few,
+    # by looking up each of their subsets (a hash probe each). A disjunction of cubes of
+    # one size (Spot's DNF labels) costs one pass.
     uniq = {(p, n) for p, n in cubes if p & n == 0}
     if (0, 0) in uniq:
         return ((0, 0),)
+    if len(uniq) <= 1:
+        return tuple(uniq)
     by_size = sorted(uniq, key=lambda c: (c[0].bit_count() + c[1].bit_count(), c))
     kept: list[Cube] = []
+    kept_set: set[Cube] = set()
+    smaller = 0  # kept[:smaller] are the kept cubes with fewer literals than the current
+    size = -1
     for p, n in by_size:
-        if not any(kp & p == kp and kn & n == kn for kp, kn in kept):
-            kept.append((p, n))
+        k = p.bit_count() + n.bit_count()
+        if k != size:
+            size, smaller = k, len(kept)
+        if smaller and _absorbed(p, n, k, kept, smaller, kept_set):
+            continue
+        kept.append((p, n))
+        kept_set.add((p, n))
     return tuple(sorted(kept))
 
 
-def _complement(cubes: tuple[Cube, ...], care: int) -> list[Cube]:
-    """Complement of a DNF by Shannon expansion on the variables in ``care``."""
-    if not cubes:
-        return [(0, 0)]
-    if any(p == 0 and n == 0 for p, n in cubes):
-        return []
-    if len(cubes) == 1:
-        p, n = cubes[0]
-        out: list[Cube] = []
-        for i in range(max(p, n).bit_length()):
-            b = 1 << i
-            if p & b:
-                out.append((0, b))
-            elif n & b:
-                out.append((b, 0))
-        return out
-    # split on the variable that occurs in most cubes
-    best, best_count = 0, -1
-    rest = care
-    while rest:
-        b = rest & -rest
-        rest ^= b
-        count = sum(1 for p, n in cubes if (p | n) & b)
-        if count > best_count:
-            best, best_count = b, count
-    pos = tuple((p & ~best, n) for p, n in cubes if not n & best)
-    neg = tuple((p, n & ~best) for p, n in cubes if not p & best)
-    res = [(p | best, n) for p, n in _complement(pos, care & ~best)]
-    res += [(p, n | best) for p, n in _complement(neg, care & ~best)]
-    return res
+def _absorbed(p: int, n: int, k: int, kept: list[Cube], smaller: int, kept_set: set[Cube]) -> bool:
+    if k < 20 and 1 << k < smaller:
+        lits = _bits(p | n)
+        for sub in range(1 << k):
+            sp = sn = 0
+            for j, b in enumerate(lits):
+                if sub >> j & 1:
+                    if p & b:
+                        sp |= b
+                    else:
+                        sn |= b
+            if (sp, sn) in kept_set and (sp, sn) != (p, n):
+                return True
+        return False
+    for i in range(smaller):
+        kp, kn = kept[i]
+        if kp & p == kp and kn & n == kn:
+            return True
+    return False
+
+
+def _bits(m: int) -> list[int]:
+    out = []
+    while m:
+        b = m & -m
+        out.append(b)
+        m ^= b
+    return out
+
+
+def _complement_iter(cubes: tuple[Cube, ...], care: int) -> Iterator[Cube]:
+    """Complement of a DNF by Shannon expansion on the variables in ``care``, cube by cube.
+
+    An explicit stack of (cubes, care, fixed literals) replaces the recursion, so the
+    depth of the expansion (one level per variable) is not bounded by Python's stack.
+    """
+    stack: list[tuple[tuple[Cube, ...], int, int, int]] = [(cubes, care, 0, 0)]
+    while stack:
+        cs, care_left, fp, fn = stack.pop()
+        if not cs:
+            yield (fp, fn)
+            continue
+        if any(p == 0 and n == 0 for p, n in cs):
+            continue
+        if len(cs) == 1:
+            p, n = cs[0]
+            for i in range(max(p, n).bit_length()):
+                b = 1 << i
+                if p & b:
+                    yield (fp, fn | b)
+                elif n & b:
+                    yield (fp | b, fn)
+            continue
+        # split on the variable that occurs in most cubes
+        best, best_count = 0, -1
+        rest = care_left
+        while rest:
+            b = rest & -rest
+            rest ^= b
+            count = sum(1 for p, n in cs if (p | n) & b)
+            if count > best_count:
+                best, best_count = b, count
+        pos = tuple((p & ~best, n) for p, n in cs if not n & best)
+        neg = tuple((p, n & ~best) for p, n in cs if not p & best)
+        # the positive branch's cubes come first, as in the recursive formulation
+        stack.append((neg, care_left & ~best, fp, fn | best))
+        stack.append((pos, care_left & ~best, fp | best, fn))
+
+
+def _complement(cubes: tuple[Cube, ...], care: int, max_cubes: int | None = None) -> list[Cube]:
+    """Complement of a DNF; more than ``max_cubes`` cubes raise :class:`AutomatonError`."""
+    out: list[Cube] = []
+    for c in _complement_iter(cubes, care):
+        out.append(c)
+        if max_cubes is not None and len(out) > max_cubes:
+            raise AutomatonError(
+                f"the complement of a guard of {len(cubes)} cubes has more than {max_cubes} cubes"
+            )
+    return out
 
 
 @dataclass(frozen=True, slots=True)
@@ -206,17 +269,29 @@ class Guard:
         >>> str(Guard.parse("!(a | b)", ("a", "b")))
         '!a & !b'
         """
+        from ltlcomm.omega import boolexpr as bx
+
         atoms = tuple(atoms)
-        index = {a: i for i, a in enumerate(atoms)}
 
-        def atom(tok: str) -> Guard:
-            if tok.startswith('"'):
-                tok = tok[1:-1]
-            if tok not in index:
-                raise AutomatonError(f"unknown atom {tok!r} in guard {text!r}; atoms: {atoms}")
-            return cls(((1 << index[tok], 0),), atoms)
+        def fail(message: str, line: int) -> AutomatonError:
+            return AutomatonError(f"{message} in {text!r}")
 
-        return parse_boolean(text, atoms, atom)
+        def primary(cur: bx.Cursor) -> bx.Expr:
+            tok = cur.next("an operand")
+            if tok.kind != "atom":  # pragma: no cover - parse_infix hands over atoms only
+                raise cur.fail(f"unexpected {tok.value!r}")
+            name = tok.value
+            if name in ("true", "1") or (name == "t" and "t" not in atoms):
+                return bx.Const(True)
+            if name in ("false", "0") or (name == "f" and "f" not in atoms):
+                return bx.Const(False)
+            return bx.Var(name[1:-1] if name.startswith('"') else name)
+
+        cur = bx.Cursor(bx.tokenize(text, bx.ATOM_PATTERN, fail), fail)
+        expr = bx.parse_infix(cur, primary=primary, what="the expression")
+        if cur.peek() is not None:
+            raise cur.fail(f"unexpected {cur.value()!r}")
+        return bx.to_guard(expr, atoms, fail=fail)
 
     # --- queries -------------------------------------------------------------------------
 
@@ -225,7 +300,8 @@ class Guard:
         """Whether every letter satisfies the guard (exact, not only syntactic)."""
         if self.cubes == ((0, 0),):
             return True
-        return not _complement(self.cubes, (1 << len(self.atoms)) - 1)
+        # one cube of the complement is enough to say no
+        return next(_complement_iter(self.cubes, (1 << len(self.atoms)) - 1), None) is None
 
     @property
     def is_false(self) -> bool:
@@ -301,9 +377,23 @@ class Guard:
         return Guard(self.cubes + other.cubes, self.atoms)
 
     def __invert__(self) -> Guard:
-        return Guard(
-            tuple(_complement(self.cubes, (1 << len(self.atoms)) - 1)), self.atoms
-        ).minimize()
+        return self.invert()
+
+    def invert(self, *, max_cubes: int | None = None) -> Guard:
+        """The complement ``~self``, minimised; with ``max_cubes``, refuse a large one.
+
+        Raises
+        ------
+        AutomatonError
+            When the complement has more than ``max_cubes`` cubes before minimisation.
+
+        Examples
+        --------
+        >>> str(Guard.parse("a & b", ("a", "b")).invert(max_cubes=4))
+        '!a | !b'
+        """
+        cubes = _complement(self.cubes, (1 << len(self.atoms)) - 1, max_cubes)
+        return Guard(tuple(cubes), self.atoms).minimize()
 
     def with_atoms(self, atoms: Sequence[str]) -> Guard:
         """Re-express the guard over another atom order (a superset of its support).
@@ -501,80 +591,3 @@ class Guard:
 
 
 _RESERVED = frozenset({"true", "false", "F", "G", "U", "R", "W", "M", "X", "V", "xor"})
-
-_TOKEN = re.compile(
-    r"\s*(?:(?P<op>&&|\|\||[&|!()~])|(?P<atom>\"[^\"]*\"|@[A-Za-z0-9_.-]+|[A-Za-z0-9_.]+))"
-)
-
-
-def parse_boolean(text: str, atoms: tuple[str, ...], atom: Callable[[str], Guard]) -> Guard:
-    """Parse a Boolean expression; ``atom(token)`` turns a non-operator token into a Guard.
-
-    Grammar: ``|``/``||`` lowest, then ``&``/``&&``, then ``!``/``~``, parentheses;
-    ``t``/``true``/``1`` and ``f``/``false``/``0`` are the constants (``t``/``f`` only when
-    not an atom name). Raises :class:`AutomatonError` with the offending position.
-    """
-    tokens: list[tuple[str, str, int]] = []
-    pos = 0
-    while pos < len(text):
-        if text[pos:].strip() == "":
-            break
-        m = _TOKEN.match(text, pos)
-        if not m:
-            raise AutomatonError(f"unexpected character {text[pos:].strip()[0]!r} in {text!r}")
-        kind = "op" if m.group("op") else "atom"
-        tokens.append((kind, m.group(kind), m.start(kind)))
-        pos = m.end()
-    i = 0
-
-    def peek() -> str | None:
-        return tokens[i][1] if i < len(tokens) else None
-
-    def expect_end() -> None:
-        if i < len(tokens):
-            raise AutomatonError(f"unexpected {tokens[i][1]!r} in {text!r}")
-
-    def disj() -> Guard:
-        nonlocal i
-        g = conj()
-        while peek() in ("|", "||"):
-            i += 1
-            g = g | conj()
-        return g
-
-    def conj() -> Guard:
-        nonlocal i
-        g = unary()
-        while peek() in ("&", "&&"):
-            i += 1
-            g = g & unary()
-        return g
-
-    def unary() -> Guard:
-        nonlocal i
-        tok = peek()
-        if tok is None:
-            raise AutomatonError(f"unexpected end of expression in {text!r}")
-        if tok in ("!", "~"):
-            i += 1
-            return ~unary()
-        if tok == "(":
-            i += 1
-            g = disj()
-            if peek() != ")":
-                raise AutomatonError(f"missing ')' in {text!r}")
-            i += 1
-            return g
-        if tokens[i][0] != "atom":
-            raise AutomatonError(f"unexpected {tok!r} in {text!r}")
-        i += 1
-        if tok in ("true", "1") or (tok == "t" and "t" not in atoms):
-            return Guard.true(atoms)
-        if tok in ("false", "0") or (tok == "f" and "f" not in atoms):
-            return Guard.false(atoms)
-        result: Guard = atom(tok)
-        return result
-
-    g = disj()
-    expect_end()
-    return g

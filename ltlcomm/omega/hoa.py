@@ -1,10 +1,12 @@
-"""HOA v1 (the Hanoi Omega-Automata format): reader and writer.
+"""HOA v1 and v1.1 (the Hanoi Omega-Automata format): reader and writer.
 
 The reader handles what LTL translators print and what people write by hand: state-based
 and transition-based Büchi and generalized Büchi acceptance (any positive Boolean
 combination of ``Inf`` conditions in conjunctive form; a disjunction inside a conjunct is
 the union of its sets), ``t`` and ``f``, aliases, explicit edge labels, state labels,
-implicit labels, several automata in one stream and ``--ABORT--``. Acceptance with ``Fin``
+implicit labels, several automata in one stream and ``--ABORT--`` (anywhere: the aborted
+automaton is discarded, the next one read), and v1.1's additions (``.`` in names, negated
+properties). Acceptance with ``Fin``
 (co-Büchi, Rabin, Streett, parity ...) or ``Inf(!x)`` raises
 :class:`~ltlcomm.errors.NotSupportedError` naming the condition, as do alternating
 automata (``Start: 0&1`` or conjunctive edge targets).
@@ -12,7 +14,11 @@ automata (``Start: 0&1`` or conjunctive edge targets).
 The tokenizer is hand-written rather than a Lark grammar: HOA is a flat token stream
 (headers in any order, unknown lowercase headers to skip, several automata and
 ``--ABORT--`` in one stream), and a hand-written loop reports every error with its line and
-recovers the header context for the message, which is what users act on.
+recovers the header context for the message, which is what users act on. Labels and the
+acceptance condition are parsed by :mod:`ltlcomm.omega.boolexpr`, without recursion, and
+every alias is evaluated once, so reading takes time linear in the text (up to the size of
+the guards themselves). Declared sizes are checked against the text before anything is
+allocated for them (:data:`MAX_UNLISTED_STATES`).
 
 Examples
 --------
@@ -42,76 +48,107 @@ from collections.abc import Iterable
 from dataclasses import dataclass, field
 
 from ltlcomm.errors import AutomatonError, AutomatonFormatError, NotSupportedError
+from ltlcomm.omega import boolexpr as bx
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
 
-__all__ = ["read_hoa", "read_hoa_all", "to_hoa", "write_hoa"]
+__all__ = ["MAX_UNLISTED_STATES", "read_hoa", "read_hoa_all", "to_hoa", "write_hoa"]
 
 Automaton = BuchiAutomaton | GeneralizedBuchiAutomaton
 
+MAX_UNLISTED_STATES = 4096
+"""``States:`` (or the largest state number) may exceed the text's length in bytes by at
+most this much: HOA lets a body leave states out, but a 100-byte text that declares 10^8
+states is corrupt, and reading it would allocate them all."""
+
 _TOKEN = re.compile(
     r"""
-    (?P<ws>[ \t\r\f\v]+)
-  | (?P<nl>\n)
-  | (?P<comment>/\*)
+    (?P<comment>/\*)
   | (?P<sep>--(?:BODY|END|ABORT)--)
-  | (?P<header>[A-Za-z_][A-Za-z0-9_-]*:)
+  | (?P<header>[A-Za-z_][A-Za-z0-9_.-]*:)
   | (?P<string>"(?:[^"\\]|\\.)*")
   | (?P<int>[0-9]+)
-  | (?P<alias>@[A-Za-z0-9_-]+)
-  | (?P<ident>[A-Za-z_][A-Za-z0-9_-]*)
+  | (?P<alias>@[A-Za-z0-9_.-]+)
+  | (?P<ident>[A-Za-z_][A-Za-z0-9_.-]*)
   | (?P<punct>[!&|()\[\]{}])
     """,
     re.VERBOSE,
 )
+_SPACE = re.compile(r"[ \t\r\f\v]+")
+_COMMENT_MARK = re.compile(r"/\*|\*/|\n")
+_VERSION = re.compile(r"v1(\.[0-9]+)*")
+_INT_LIMIT = 1 << 31  # an HOA INT is below 2^31
 
 
-@dataclass(frozen=True, slots=True)
-class _Tok:
-    kind: str
-    value: str
-    line: int
+def _fail(message: str, line: int) -> AutomatonFormatError:
+    return AutomatonFormatError(f"HOA line {line}: {message}", line=line)
 
 
-def _tokenize(text: str) -> list[_Tok]:
-    toks: list[_Tok] = []
+def _tokenize(text: str) -> list[bx.Token]:
+    toks: list[bx.Token] = []
     pos = 0
     line = 1
     n = len(text)
     while pos < n:
+        if text[pos] == "\n":
+            line += 1
+            pos += 1
+            continue
+        ws = _SPACE.match(text, pos)
+        if ws is not None:
+            pos = ws.end()
+            continue
         m = _TOKEN.match(text, pos)
         if m is None:
-            raise AutomatonFormatError(
-                f"HOA line {line}: unexpected character {text[pos]!r}", line=line
-            )
+            raise _fail(f"unexpected character {text[pos]!r}", line)
         kind = m.lastgroup
         assert kind is not None
         value = m.group()
-        if kind == "nl":
-            line += 1
-        elif kind == "comment":
+        if kind == "comment":
             # comments nest in HOA
-            depth, i = 1, m.end()
-            while depth and i < n:
-                if text.startswith("/*", i):
-                    depth, i = depth + 1, i + 2
-                elif text.startswith("*/", i):
-                    depth, i = depth - 1, i + 2
+            depth, i, start_line = 1, m.end(), line
+            while depth:
+                mark = _COMMENT_MARK.search(text, i)
+                if mark is None:
+                    raise _fail("unterminated comment", start_line)
+                i = mark.end()
+                if mark.group() == "\n":
+                    line += 1
                 else:
-                    if text[i] == "\n":
-                        line += 1
-                    i += 1
-            if depth:
-                raise AutomatonFormatError(f"HOA line {line}: unterminated comment", line=line)
+                    depth += 1 if mark.group() == "/*" else -1
             pos = i
             continue
-        elif kind == "string":
-            toks.append(_Tok(kind, re.sub(r"\\(.)", r"\1", value[1:-1]), line))
+        if kind == "string":
+            toks.append(bx.Token(kind, re.sub(r"\\(.)", r"\1", value[1:-1], flags=re.S), line))
             line += value.count("\n")
-        elif kind != "ws":
-            toks.append(_Tok(kind, value, line))
+        else:
+            toks.append(bx.Token(kind, value, line))
         pos = m.end()
     return toks
+
+
+def _automaton_tokens(toks: list[bx.Token]) -> list[list[bx.Token]]:
+    """Split a stream at ``--END--`` and ``--ABORT--``; an aborted automaton is dropped.
+
+    ``--ABORT--`` may follow any token, even in the middle of a statement or of an
+    automaton this reader could not represent (alternating, Rabin, ...): what came
+    before it in that automaton is discarded and the next automaton is read.
+    """
+    out: list[list[bx.Token]] = []
+    start = 0
+    for k, t in enumerate(toks):
+        if t.kind != "sep" or t.value == "--BODY--":
+            continue
+        if t.value == "--END--":
+            out.append(toks[start : k + 1])
+        start = k + 1
+    if start < len(toks):
+        out.append(toks[start:])
+    return out
+
+
+Label = bx.Expr | int
+"""An edge label: an expression, or (an implicit label) the index of its letter."""
 
 
 @dataclass
@@ -122,8 +159,8 @@ class _Raw:
     num_states: int | None = None
     start: list[int] = field(default_factory=list)
     ap: list[str] | None = None
-    aliases: dict[str, tuple] = field(default_factory=dict)
-    acceptance: tuple | None = None
+    aliases: dict[str, bx.Expr] = field(default_factory=dict)
+    acceptance: bx.Expr | None = None
     acceptance_line: int = 0
     acc_sets: int = 0
     acc_name: str | None = None
@@ -132,111 +169,68 @@ class _Raw:
     backend: str | None = None
     state_names: dict[int, str] = field(default_factory=dict)
     state_marks: dict[int, frozenset[int]] = field(default_factory=dict)
-    edges: list[tuple[int, tuple, int, frozenset[int], int]] = field(default_factory=list)
+    edges: list[tuple[int, Label, int, frozenset[int], int]] = field(default_factory=list)
     seen_states: set[int] = field(default_factory=set)
+    max_states: int = MAX_UNLISTED_STATES
 
 
-class _Parser:
-    def __init__(self, text: str):
-        self.toks = _tokenize(text)
-        self.i = 0
-
-    # --- helpers ---
-    def peek(self) -> _Tok | None:
-        return self.toks[self.i] if self.i < len(self.toks) else None
-
-    def line(self) -> int:
-        t = self.peek()
-        return t.line if t else (self.toks[-1].line if self.toks else 1)
-
-    def fail(self, msg: str, line: int | None = None) -> AutomatonFormatError:
-        ln = self.line() if line is None else line
-        return AutomatonFormatError(f"HOA line {ln}: {msg}", line=ln)
-
-    def next(self, what: str) -> _Tok:
-        t = self.peek()
-        if t is None:
-            raise self.fail(f"unexpected end of input, expected {what}")
-        self.i += 1
-        return t
-
-    def expect(self, kind: str, what: str, value: str | None = None) -> _Tok:
-        t = self.next(what)
-        if t.kind != kind or (value is not None and t.value != value):
-            raise self.fail(f"expected {what}, found {t.value!r}", t.line)
-        return t
+class _Parser(bx.Cursor):
+    def __init__(self, toks: list[bx.Token], text_size: int):
+        super().__init__(toks, _fail)
+        self.max_states = MAX_UNLISTED_STATES + text_size
 
     def integer(self, what: str) -> int:
-        return int(self.expect("int", what).value)
+        t = self.expect("int", what)
+        if len(t.value) > 10 or int(t.value) >= _INT_LIMIT:
+            raise self.fail(f"{what} {t.value[:20]} is not an HOA integer (below 2^31)", t.line)
+        return int(t.value)
 
-    def at(self, kind: str, value: str | None = None) -> bool:
-        t = self.peek()
-        return t is not None and t.kind == kind and (value is None or t.value == value)
+    # --- label expressions and the acceptance condition ---
+    def label(self) -> bx.Expr:
+        return bx.parse_infix(
+            self,
+            primary=self._label_atom,
+            op_kind="punct",
+            and_ops=frozenset({"&"}),
+            or_ops=frozenset({"|"}),
+            not_ops=frozenset({"!"}),
+            what="a label expression",
+        )
 
-    # --- label expressions: nested tuples ("t",), ("f",), ("ap", i), ("alias", name),
-    #     ("not", x), ("and", x, y), ("or", x, y) ---
-    def label_or(self) -> tuple:
-        x = self.label_and()
-        while self.at("punct", "|"):
-            self.i += 1
-            x = ("or", x, self.label_and())
-        return x
-
-    def label_and(self) -> tuple:
-        x = self.label_not()
-        while self.at("punct", "&"):
-            self.i += 1
-            x = ("and", x, self.label_not())
-        return x
-
-    def label_not(self) -> tuple:
+    def _label_atom(self, cur: bx.Cursor) -> bx.Expr:
         t = self.next("a label expression")
-        if t.kind == "punct" and t.value == "!":
-            return ("not", self.label_not())
-        if t.kind == "punct" and t.value == "(":
-            x = self.label_or()
-            self.expect("punct", "')'", ")")
-            return x
         if t.kind == "int":
-            return ("ap", int(t.value), t.line)
+            self.i -= 1
+            return bx.Var(self.integer("an atomic proposition number"), t.line)
         if t.kind == "alias":
-            return ("alias", t.value, t.line)
+            return bx.Alias(t.value, t.line)
         if t.kind == "ident" and t.value in ("t", "f"):
-            return (t.value,)
+            return bx.Const(t.value == "t")
         raise self.fail(f"unexpected {t.value!r} in a label expression", t.line)
 
-    # --- acceptance condition ---
-    def acc_or(self) -> tuple:
-        x = self.acc_and()
-        while self.at("punct", "|"):
-            self.i += 1
-            x = ("or", x, self.acc_and())
-        return x
+    def acceptance(self) -> bx.Expr:
+        return bx.parse_infix(
+            self,
+            primary=self._acc_atom,
+            op_kind="punct",
+            and_ops=frozenset({"&"}),
+            or_ops=frozenset({"|"}),
+            not_ops=frozenset(),
+            what="an acceptance condition",
+        )
 
-    def acc_and(self) -> tuple:
-        x = self.acc_atom()
-        while self.at("punct", "&"):
-            self.i += 1
-            x = ("and", x, self.acc_atom())
-        return x
-
-    def acc_atom(self) -> tuple:
+    def _acc_atom(self, cur: bx.Cursor) -> bx.Expr:
         t = self.next("an acceptance condition")
-        if t.kind == "punct" and t.value == "(":
-            x = self.acc_or()
-            self.expect("punct", "')'", ")")
-            return x
         if t.kind == "ident" and t.value in ("t", "f"):
-            return (t.value,)
+            return bx.Const(t.value == "t")
         if t.kind == "ident" and t.value in ("Inf", "Fin"):
             self.expect("punct", "'('", "(")
-            neg = False
-            if self.at("punct", "!"):
+            neg = self.at("punct", "!")
+            if neg:
                 self.i += 1
-                neg = True
             k = self.integer("an acceptance set number")
             self.expect("punct", "')'", ")")
-            return (t.value, k, neg)
+            return bx.AccSet(t.value, k, neg)
         raise self.fail(f"unexpected {t.value!r} in the acceptance condition", t.line)
 
     def acc_sig(self) -> frozenset[int]:
@@ -244,19 +238,30 @@ class _Parser:
         if self.at("punct", "{"):
             self.i += 1
             while self.at("int"):
-                marks.add(int(self.next("a set number").value))
+                marks.add(self.integer("a set number"))
             self.expect("punct", "'}'", "}")
         return frozenset(marks)
 
+    def state_number(self, what: str) -> int:
+        line = self.line()
+        q = self.integer(what)
+        if q >= self.max_states:
+            raise self.fail(
+                f"{what} {q} is larger than a text of this size can describe (at most "
+                f"{self.max_states - 1}); the text is corrupt",
+                line,
+            )
+        return q
+
     # --- one automaton ---
-    def automaton(self) -> _Raw | None:
+    def automaton(self) -> _Raw:
         t = self.expect("header", "'HOA:' at the start of an automaton", "HOA:")
-        raw = _Raw(first_line=t.line)
+        raw = _Raw(first_line=t.line, max_states=self.max_states)
         version = self.expect("ident", "the version after 'HOA:' (v1)")
-        if not version.value.startswith("v1"):
+        if not _VERSION.fullmatch(version.value):
             raise NotSupportedError(
                 f"HOA line {version.line}: format version {version.value} is not supported "
-                "(only v1)"
+                "(only v1 and its revisions v1.1, ...)"
             )
         while not self.at("sep"):
             if self.peek() is None:
@@ -264,8 +269,6 @@ class _Parser:
             self.header(raw)
         sep = self.next("--BODY--")
         if sep.value != "--BODY--":
-            if sep.value == "--ABORT--":
-                return None
             raise self.fail(f"expected --BODY--, found {sep.value}", sep.line)
         return self.body(raw)
 
@@ -277,9 +280,9 @@ class _Parser:
         if name == "HOA":
             raise self.fail("'HOA:' inside the header of another automaton", t.line)
         if name == "States":
-            raw.num_states = self.integer("the number of states")
+            raw.num_states = self.state_number("the number of states")
         elif name == "Start":
-            q = self.integer("an initial state")
+            q = self.state_number("an initial state")
             if self.at("punct", "&"):
                 raise NotSupportedError(
                     f"HOA line {t.line}: conjunctive Start (alternating automaton) is not supported"
@@ -297,10 +300,10 @@ class _Parser:
             raw.ap = names
         elif name == "Alias":
             a = self.expect("alias", "an alias name (@name)")
-            raw.aliases[a.value] = self.label_or()
+            raw.aliases[a.value] = self.label()
         elif name == "Acceptance":
             raw.acc_sets = self.integer("the number of acceptance sets")
-            raw.acceptance = self.acc_or()
+            raw.acceptance = self.acceptance()
             raw.acceptance_line = t.line
         elif name == "acc-name":
             words = []
@@ -323,14 +326,15 @@ class _Parser:
                 "uppercase letter change the meaning of the automaton)"
             )
         else:
-            # an optional header (properties:, controllable-AP:, ...): skip its values
+            # an optional header (properties:, controllable-AP:, ...; v1.1's negated
+            # properties such as !complete too): skip its values
             while not (self.at("header") or self.at("sep")) and self.peek() is not None:
                 self.i += 1
 
-    def body(self, raw: _Raw) -> _Raw | None:
+    def body(self, raw: _Raw) -> _Raw:
         ap_count = len(raw.ap or [])
         state: int | None = None
-        state_label: tuple | None = None
+        state_label: bx.Expr | None = None
         implicit_index = 0
         while True:
             t = self.peek()
@@ -340,8 +344,6 @@ class _Parser:
                 self.i += 1
                 if t.value == "--END--":
                     return raw
-                if t.value == "--ABORT--":
-                    return None
                 raise self.fail("--BODY-- inside a body", t.line)
             if t.kind == "header":
                 if t.value != "State:":
@@ -350,9 +352,9 @@ class _Parser:
                 state_label = None
                 if self.at("punct", "["):
                     self.i += 1
-                    state_label = self.label_or()
+                    state_label = self.label()
                     self.expect("punct", "']'", "]")
-                state = self.integer("a state number")
+                state = self.state_number("a state number")
                 if state in raw.seen_states:
                     raise self.fail(f"state {state} is defined twice", t.line)
                 raw.seen_states.add(state)
@@ -363,7 +365,7 @@ class _Parser:
                 continue
             if state is None:
                 raise self.fail(f"an edge before the first 'State:', found {t.value!r}", t.line)
-            label: tuple | None = None
+            label: Label
             line = t.line
             if self.at("punct", "["):
                 if state_label is not None:
@@ -371,7 +373,7 @@ class _Parser:
                         f"state {state} has a state label, so its edges must not be labelled"
                     )
                 self.i += 1
-                label = self.label_or()
+                label = self.label()
                 self.expect("punct", "']'", "]")
             elif state_label is not None:
                 label = state_label
@@ -381,9 +383,9 @@ class _Parser:
                         f"state {state} has more implicitly labelled edges than the "
                         f"{1 << ap_count} letters"
                     )
-                label = ("minterm", implicit_index)
+                label = implicit_index
                 implicit_index += 1
-            dst = self.integer("a destination state")
+            dst = self.state_number("a destination state")
             if self.at("punct", "&"):
                 raise NotSupportedError(
                     f"HOA line {line}: conjunctive edge targets (alternating automaton) are "
@@ -391,59 +393,16 @@ class _Parser:
                 )
             raw.edges.append((state, label, dst, self.acc_sig(), line))
 
-    def stream(self) -> list[_Raw]:
-        out = []
-        while self.peek() is not None:
-            raw = self.automaton()
-            if raw is not None:
-                out.append(raw)
-        return out
 
-
-def _guard(label: tuple, raw: _Raw, atoms: tuple[str, ...], line: int, depth: int = 0) -> Guard:
-    kind = label[0]
-    if kind == "t":
-        return Guard.true(atoms)
-    if kind == "f":
-        return Guard.false(atoms)
-    if kind == "ap":
-        if not 0 <= label[1] < len(atoms):
-            raise AutomatonFormatError(
-                f"HOA line {label[2]}: atomic proposition {label[1]} is not declared "
-                f"(AP: lists {len(atoms)})",
-                line=label[2],
-            )
-        return Guard(((1 << label[1], 0),), atoms)
-    if kind == "alias":
-        if label[1] not in raw.aliases:
-            raise AutomatonFormatError(
-                f"HOA line {label[2]}: alias {label[1]} is not defined", line=label[2]
-            )
-        if depth > 50:
-            raise AutomatonFormatError(
-                f"HOA line {label[2]}: alias {label[1]} is defined in terms of itself",
-                line=label[2],
-            )
-        return _guard(raw.aliases[label[1]], raw, atoms, line, depth + 1)
-    if kind == "not":
-        return ~_guard(label[1], raw, atoms, line, depth)
-    if kind == "and":
-        return _guard(label[1], raw, atoms, line, depth) & _guard(label[2], raw, atoms, line, depth)
-    if kind == "or":
-        return _guard(label[1], raw, atoms, line, depth) | _guard(label[2], raw, atoms, line, depth)
-    if kind == "minterm":
-        full = (1 << len(atoms)) - 1
-        return Guard(((label[1], full & ~label[1]),), atoms)
-    raise AssertionError(label)  # pragma: no cover
-
-
-def _show_acc(x: tuple) -> str:
-    if x[0] in ("t", "f"):
-        return x[0]
-    if x[0] in ("Inf", "Fin"):
-        return f"{x[0]}({'!' if x[2] else ''}{x[1]})"
-    op = " & " if x[0] == "and" else " | "
-    return "(" + _show_acc(x[1]) + op + _show_acc(x[2]) + ")"
+def _stream(text: str) -> list[_Raw]:
+    toks = _tokenize(text)
+    out = []
+    for part in _automaton_tokens(toks):
+        p = _Parser(part, len(text))
+        out.append(p.automaton())
+        if p.peek() is not None:  # pragma: no cover - parts end at --END--
+            raise p.fail(f"unexpected {p.value()!r} after --END--")
+    return out
 
 
 def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
@@ -456,31 +415,37 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
         )
     named = f" (acc-name: {raw.acc_name})" if raw.acc_name else ""
     unsupported = NotSupportedError(
-        f"HOA line {raw.acceptance_line}: acceptance {_show_acc(acc)}{named} is not "
+        f"HOA line {raw.acceptance_line}: acceptance {bx.show(acc)}{named} is not "
         "(generalized) Büchi; only conjunctions of Inf(...) are supported. Convert the "
         "automaton to Büchi first, e.g. with 'autfilt --ba'."
     )
 
-    def conjuncts(x: tuple) -> list[tuple]:
-        return conjuncts(x[1]) + conjuncts(x[2]) if x[0] == "and" else [x]
+    def flat(x: bx.Expr, kind: type[bx.And] | type[bx.Or]) -> list[bx.Expr]:
+        # the operands of nested x's of this kind, left to right, without recursion
+        out, stack = [], [x]
+        while stack:
+            y = stack.pop()
+            if isinstance(y, kind):
+                stack.extend(reversed(y.args))
+            else:
+                out.append(y)
+        return out
 
-    def disjunct_sets(x: tuple) -> frozenset[int] | None:
-        if x[0] == "or":
-            a, b = disjunct_sets(x[1]), disjunct_sets(x[2])
-            if a is None or b is None:
-                return None
-            return a | b
-        if x[0] == "Inf" and not x[2]:
-            return frozenset({x[1]})
-        if x[0] == "f":
-            return frozenset()
-        if x[0] == "t":
-            return None  # a true disjunct: the conjunct holds always
-        raise unsupported
+    def disjunct_sets(x: bx.Expr) -> frozenset[int] | None:
+        sets: set[int] = set()
+        always = False
+        for y in flat(x, bx.Or):
+            if isinstance(y, bx.AccSet) and y.kind == "Inf" and not y.negated:
+                sets.add(y.index)
+            elif isinstance(y, bx.Const):
+                always = always or y.value  # a true disjunct: the conjunct holds always
+            else:
+                raise unsupported
+        return None if always else frozenset(sets)
 
     sets: list[frozenset[int]] = []
-    for c in conjuncts(acc):
-        if c[0] == "t":
+    for c in flat(acc, bx.And):
+        if isinstance(c, bx.Const) and c.value:
             continue
         s = disjunct_sets(c)
         if s is None:
@@ -503,6 +468,7 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
     states_seen = set(raw.seen_states) | set(raw.start)
     for src, _, dst, _, _ in raw.edges:
         states_seen |= {src, dst}
+    # every state number was checked against raw.max_states when it was read
     n = raw.num_states if raw.num_states is not None else max(states_seen, default=-1) + 1
     for q in sorted(states_seen):
         if q >= n:
@@ -521,13 +487,20 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
     sets = _acceptance_sets(raw)
     edges = []
     raw_marks = []
+    alias_cache: dict[str, Guard] = {}
+    full = (1 << len(atoms)) - 1
     for src, label, dst, marks, line in raw.edges:
-        try:
-            guard = _guard(label, raw, atoms, line)
-        except AutomatonFormatError:
-            raise
-        except AutomatonError as exc:  # pragma: no cover - defensive
-            raise AutomatonFormatError(f"HOA line {line}: {exc}", line=line) from exc
+        if isinstance(label, int):  # implicit label: the letter with bits ``label``
+            guard = Guard(((label, full & ~label),), atoms)
+        else:
+            try:
+                guard = bx.to_guard(
+                    label, atoms, aliases=raw.aliases, alias_cache=alias_cache, fail=_fail
+                )
+            except AutomatonFormatError:
+                raise
+            except AutomatonError as exc:  # pragma: no cover - defensive
+                raise AutomatonFormatError(f"HOA line {line}: {exc}", line=line) from exc
         edges.append(Edge(src, guard, dst))
         raw_marks.append(marks | raw.state_marks.get(src, frozenset()))
     names = None
@@ -587,12 +560,17 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
 
 
 def read_hoa_all(text: str, *, generalized: bool = False) -> list[Automaton]:
-    """Read every automaton of an HOA stream (aborted ones are skipped).
+    """Read every automaton of an HOA stream, as a list (aborted ones are skipped).
+
+    Like Spot's ``automata()``, but a list rather than an iterator: the text is in memory
+    already, and a list says how many automata it held.
 
     Parameters
     ----------
     text
-        HOA v1 text holding one or more automata.
+        HOA text (v1, or v1.1: its additions are headers and properties) holding zero or
+        more automata. An automaton followed by ``--ABORT--`` (anywhere, even in the
+        middle of a statement) is discarded, as the format says.
     generalized
         Return :class:`GeneralizedBuchiAutomaton` objects (transition-based marks) instead
         of degeneralizing to :class:`BuchiAutomaton`.
@@ -600,23 +578,55 @@ def read_hoa_all(text: str, *, generalized: bool = False) -> list[Automaton]:
     Raises
     ------
     AutomatonFormatError
-        Malformed text; the message and the ``line`` attribute give the line.
+        Malformed text; the message and the ``line`` attribute give the line. Also a
+        declared size the text cannot back (``States:`` beyond the text's length plus
+        :data:`MAX_UNLISTED_STATES`, a number of 2^31 or more) and a label whose guard
+        would exceed :data:`~ltlcomm.omega.boolexpr.MAX_CUBES` cubes.
     NotSupportedError
         Acceptance that is not (generalized) Büchi, alternation, or an unknown header that
-        changes the meaning of the automaton.
+        changes the meaning of the automaton (v1.1's ``Alphabet:``, for instance).
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import translate
+    >>> two = write_hoa([translate("F a", "tableau"), translate("G a", "tableau")])
+    >>> [a.num_states for a in read_hoa_all(two)]
+    [2, 1]
     """
-    return [_build(raw, generalized) for raw in _Parser(text).stream()]
+    return [_build(raw, generalized) for raw in _stream(text)]
 
 
-def read_hoa(text: str, *, generalized: bool = False) -> Automaton | list[Automaton]:
-    """Read HOA text: the automaton, or the list of automata when the stream has several.
+def read_hoa(text: str, *, generalized: bool = False) -> Automaton:
+    """Read the one automaton of an HOA text (like Spot's ``automaton()``).
 
-    See :func:`read_hoa_all` for the parameters and errors.
+    See :func:`read_hoa_all` for the parameters and the other errors.
+
+    Raises
+    ------
+    AutomatonFormatError
+        When the text holds no automaton, or several (the message says how many and
+        where the second starts; read those with :func:`read_hoa_all`).
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import translate
+    >>> two = write_hoa([translate("F a", "tableau"), translate("G a", "tableau")])
+    >>> read_hoa(two)  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    ltlcomm.errors.AutomatonFormatError: HOA line 18: the text holds 2 automata; use ...
     """
-    auts = read_hoa_all(text, generalized=generalized)
-    if not auts:
+    raws = _stream(text)
+    if not raws:
         raise AutomatonFormatError("HOA line 1: no automaton in the text", line=1)
-    return auts[0] if len(auts) == 1 else auts
+    if len(raws) > 1:
+        line = raws[1].first_line
+        raise AutomatonFormatError(
+            f"HOA line {line}: the text holds {len(raws)} automata; use read_hoa_all to "
+            "read them all",
+            line=line,
+        )
+    return _build(raws[0], generalized)
 
 
 def _quote(s: str) -> str:

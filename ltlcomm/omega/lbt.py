@@ -31,106 +31,44 @@ import re
 from collections.abc import Sequence
 
 from ltlcomm.errors import AutomatonFormatError
+from ltlcomm.omega import boolexpr as bx
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.guard import Guard
 
 __all__ = ["read_lbt"]
 
-_TOKEN = re.compile(r'\s*("(?:[^"\\]|\\.)*"|[^\s"]+)')
+_TOKEN = re.compile(r'(?P<string>"(?:[^"\\\n]|\\.)*")|(?P<word>[^\s"]+)')
+_INT = re.compile(r"-?[0-9]{1,18}")
 
 
-def _tokenize(text: str) -> list[tuple[str, int]]:
-    toks = []
-    for lineno, line in enumerate(text.splitlines(), start=1):
-        pos = 0
-        while pos < len(line):
-            if not line[pos:].strip():
-                break
-            m = _TOKEN.match(line, pos)
-            if m is None:
-                raise AutomatonFormatError(f"LBT line {lineno}: unterminated string", line=lineno)
-            toks.append((m.group(1), lineno))
-            pos = m.end()
-    return toks
+def _fail(message: str, line: int) -> AutomatonFormatError:
+    return AutomatonFormatError(f"LBT line {line}: {message}", line=line)
 
 
-class _Reader:
+class _Reader(bx.Cursor):
     def __init__(self, text: str):
-        self.toks = _tokenize(text)
-        self.i = 0
-
-    def line(self) -> int:
-        if self.i < len(self.toks):
-            return self.toks[self.i][1]
-        return self.toks[-1][1] if self.toks else 1
-
-    def fail(self, msg: str) -> AutomatonFormatError:
-        ln = self.line()
-        return AutomatonFormatError(f"LBT line {ln}: {msg}", line=ln)
-
-    def peek(self) -> str | None:
-        return self.toks[self.i][0] if self.i < len(self.toks) else None
-
-    def take(self, what: str) -> str:
-        tok = self.peek()
-        if tok is None:
-            raise self.fail(f"unexpected end of input, expected {what}")
-        self.i += 1
-        return tok
+        super().__init__(bx.tokenize(text, _TOKEN, _fail), _fail)
 
     def integer(self, what: str) -> int:
-        tok = self.take(what)
-        try:
-            return int(tok)
-        except ValueError:
+        tok = self.next(what)
+        if not _INT.fullmatch(tok.value):
             self.i -= 1
-            raise self.fail(f"expected {what}, found {tok!r}") from None
+            raise self.fail(f"expected {what}, found {tok.value[:40]!r}")
+        return int(tok.value)
 
-    def guard(self) -> tuple:
-        tok = self.take("a guard")
-        if tok in ("!",):
-            return ("not", self.guard())
-        if tok in ("&", "|", "i", "e", "^"):
-            return (tok, self.guard(), self.guard())
-        if tok in ("t", "f"):
-            return (tok,)
-        if tok.startswith('"'):
-            return ("atom", re.sub(r"\\(.)", r"\1", tok[1:-1]))
-        if re.fullmatch(r"p[0-9]+", tok):
-            return ("atom", tok)
+    def guard(self) -> bx.Expr:
+        return bx.parse_prefix(self, leaf=self.leaf)
+
+    def leaf(self, tok: bx.Token) -> bx.Expr:
+        if tok.value in ("t", "f"):
+            return bx.Const(tok.value == "t")
+        if tok.kind == "string":
+            return bx.Var(re.sub(r"\\(.)", r"\1", tok.value[1:-1]), tok.line)
+        if re.fullmatch(r"p[0-9]+", tok.value):
+            return bx.Var(tok.value, tok.line)
         self.i -= 1
-        raise self.fail(f"unexpected {tok!r} in a guard (expected t, f, !, &, |, i, e, ^, pN)")
-
-
-def _atoms_of(x: tuple, out: list[str]) -> None:
-    if x[0] == "atom":
-        if x[1] not in out:
-            out.append(x[1])
-    else:
-        for child in x[1:]:
-            _atoms_of(child, out)
-
-
-def _guard(x: tuple, atoms: tuple[str, ...]) -> Guard:
-    kind = x[0]
-    if kind == "t":
-        return Guard.true(atoms)
-    if kind == "f":
-        return Guard.false(atoms)
-    if kind == "atom":
-        return Guard.literal(x[1], atoms)
-    if kind == "not":
-        return ~_guard(x[1], atoms)
-    a, b = _guard(x[1], atoms), _guard(x[2], atoms)
-    if kind == "&":
-        return a & b
-    if kind == "|":
-        return a | b
-    if kind == "i":
-        return ~a | b
-    if kind == "e":
-        return (a & b) | (~a & ~b)
-    return (a & ~b) | (~a & b)  # ^
+        raise self.fail(
+            f"unexpected {tok.value[:40]!r} in a guard (expected t, f, !, &, |, i, e, ^, pN)"
+        )
 
 
 def read_lbt(
@@ -154,17 +92,32 @@ def read_lbt(
     """
     r = _Reader(text)
     n = r.integer("the number of states")
-    sets_tok = r.take("the number of acceptance sets")
-    m = re.fullmatch(r"([0-9]+)([st]?)", sets_tok)
+    sets_tok = r.next("the number of acceptance sets").value
+    m = re.fullmatch(r"([0-9]{1,18})([st]?)", sets_tok)
     if m is None:
         r.i -= 1
-        raise r.fail(f"expected the number of acceptance sets, found {sets_tok!r}")
+        raise r.fail(f"expected the number of acceptance sets, found {sets_tok[:40]!r}")
     num_sets = int(m.group(1))
     transition_based = m.group(2) == "t"
+    # Declared sizes are checked against the text before anything is sized by them: each
+    # state takes at least three tokens, and a set that no token names is empty (it could
+    # only make the language empty), so more sets than tokens is a corrupt header.
+    if n < 0 or 3 * n > len(r.toks):
+        raise _fail(
+            f"the header declares {n} states, but the text has only {len(r.toks)} tokens "
+            "(each state needs at least three)",
+            r.toks[0].line,
+        )
+    if num_sets > max(64, len(r.toks)):
+        raise _fail(
+            f"the header declares {num_sets} acceptance sets, more than the text's "
+            f"{len(r.toks)} tokens could use",
+            r.toks[1].line,
+        )
     ids: dict[int, int] = {}
     initial: set[int] = set()
     state_marks: dict[int, frozenset[int]] = {}
-    raw_edges: list[tuple[int, int, tuple, frozenset[int], int]] = []
+    raw_edges: list[tuple[int, int, bx.Expr, frozenset[int], int]] = []
 
     def index(sid: int) -> int:
         if sid not in ids:
@@ -205,16 +158,14 @@ def read_lbt(
             edge_marks = marks() if transition_based else frozenset()
             raw_edges.append((q, index(dst), r.guard(), edge_marks, line))
     if r.peek() is not None:
-        raise r.fail(f"text after the {n} states: {r.peek()!r}")
+        raise r.fail(f"text after the {n} states: {r.value()!r}")
     undefined = set(ids) - defined
     if undefined:
         raise AutomatonFormatError(
             f"LBT line {r.line()}: transitions to undefined states {sorted(undefined)}",
             line=r.line(),
         )
-    found: list[str] = []
-    for *_, g, _, _ in raw_edges:
-        _atoms_of(g, found)
+    found = bx.first_names(g for _, _, g, _, _ in raw_edges)
     if atoms is None:
         atoms_t = tuple(found)
     else:
@@ -225,7 +176,7 @@ def read_lbt(
                 f"LBT line 1: atoms {unknown} are not among {atoms_t}", line=1
             )
     names = [str(sid) for sid in ids]
-    edges = [Edge(q, _guard(g, atoms_t), d) for q, d, g, _, _ in raw_edges]
+    edges = [Edge(q, bx.to_guard(g, atoms_t, fail=_fail), d) for q, d, g, _, _ in raw_edges]
     metadata = {"backend": "lbt", "formula": ""}
     if num_sets == 1 and not transition_based and not generalized:
         return BuchiAutomaton(

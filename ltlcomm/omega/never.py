@@ -29,6 +29,7 @@ import re
 from collections.abc import Sequence
 
 from ltlcomm.errors import AutomatonFormatError
+from ltlcomm.omega import boolexpr as bx
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge
 from ltlcomm.omega.guard import Guard
 
@@ -36,9 +37,7 @@ __all__ = ["read_never"]
 
 _TOKEN = re.compile(
     r"""
-    (?P<ws>[ \t\r\f\v]+)
-  | (?P<nl>\n)
-  | (?P<comment>/\*.*?\*/)
+    (?P<comment>/\*.*?\*/)
   | (?P<op>::|->|&&|\|\||[{}();:!])
   | (?P<ident>[A-Za-z_][A-Za-z0-9_.]*)
   | (?P<int>[0-9]+)
@@ -48,97 +47,57 @@ _TOKEN = re.compile(
 
 _KEYWORDS = {"never", "do", "od", "if", "fi", "goto", "skip", "atomic", "assert", "break"}
 
+_State = tuple[list[str], list[tuple[bx.Expr, str | None, int]], bool]
 
-def _tokenize(text: str) -> list[tuple[str, str, int]]:
-    toks = []
-    pos, line = 0, 1
-    while pos < len(text):
-        m = _TOKEN.match(text, pos)
-        if m is None:
-            raise AutomatonFormatError(
-                f"never claim line {line}: unexpected character {text[pos]!r}", line=line
-            )
-        kind = m.lastgroup
-        assert kind is not None
-        if kind not in ("ws", "nl", "comment"):
-            toks.append((kind, m.group(), line))
-        line += m.group().count("\n")
-        pos = m.end()
-    return toks
+
+def _fail(message: str, line: int) -> AutomatonFormatError:
+    return AutomatonFormatError(f"never claim line {line}: {message}", line=line)
 
 
 class _Parser:
     def __init__(self, text: str):
-        self.toks = _tokenize(text)
-        self.i = 0
-
-    def peek(self, k: int = 0) -> str | None:
-        j = self.i + k
-        return self.toks[j][1] if j < len(self.toks) else None
-
-    def line(self) -> int:
-        if self.i < len(self.toks):
-            return self.toks[self.i][2]
-        return self.toks[-1][2] if self.toks else 1
-
-    def fail(self, msg: str) -> AutomatonFormatError:
-        ln = self.line()
-        return AutomatonFormatError(f"never claim line {ln}: {msg}", line=ln)
+        self.cur = bx.Cursor(bx.tokenize(text, _TOKEN, _fail), _fail)
 
     def take(self, value: str | None = None, what: str = "") -> str:
-        tok = self.peek()
+        cur = self.cur
+        tok = cur.value()
         if tok is None:
-            raise self.fail(f"unexpected end of the claim, expected {what or value!r}")
+            raise cur.fail(f"unexpected end of the claim, expected {what or value!r}")
         if value is not None and tok != value:
-            raise self.fail(f"expected {what or repr(value)}, found {tok!r}")
-        self.i += 1
+            raise cur.fail(f"expected {what or repr(value)}, found {tok!r}")
+        cur.i += 1
         return tok
 
     def semicolon(self) -> None:
-        while self.peek() == ";":
-            self.i += 1
+        while self.cur.value() == ";":
+            self.cur.i += 1
 
-    # expressions: nested tuples
-    def expr(self) -> tuple:
-        x = self.conj()
-        while self.peek() == "||":
-            self.i += 1
-            x = ("or", x, self.conj())
-        return x
+    def expr(self) -> bx.Expr:
+        return bx.parse_infix(
+            self.cur,
+            primary=self.primary,
+            and_ops=frozenset({"&&"}),
+            or_ops=frozenset({"||"}),
+            not_ops=frozenset({"!"}),
+            what="a guard",
+        )
 
-    def conj(self) -> tuple:
-        x = self.unary()
-        while self.peek() == "&&":
-            self.i += 1
-            x = ("and", x, self.unary())
-        return x
+    @staticmethod
+    def primary(cur: bx.Cursor) -> bx.Expr:
+        tok = cur.next("a guard")
+        if tok.value in ("1", "true"):
+            return bx.Const(True)
+        if tok.value in ("0", "false"):
+            return bx.Const(False)
+        if tok.kind == "ident" and tok.value not in _KEYWORDS:
+            return bx.Var(tok.value, tok.line)
+        raise cur.fail(f"unexpected {tok.value!r} in a guard", tok.line)
 
-    def unary(self) -> tuple:
-        tok = self.peek()
-        if tok == "!":
-            self.i += 1
-            return ("not", self.unary())
-        if tok == "(":
-            self.i += 1
-            x = self.expr()
-            self.take(")", "')'")
-            return x
-        if tok is None:
-            raise self.fail("unexpected end of the claim in a guard")
-        kind = self.toks[self.i][0]
-        self.i += 1
-        if tok in ("1", "true"):
-            return ("t",)
-        if tok in ("0", "false"):
-            return ("f",)
-        if kind == "ident" and tok not in _KEYWORDS:
-            return ("atom", tok)
-        raise self.fail(f"unexpected {tok!r} in a guard")
-
-    def option(self) -> tuple[tuple, str | None]:
+    def option(self) -> tuple[bx.Expr, str | None]:
         """One ``:: ...`` option: (guard, target label or None for 'accept everything')."""
-        if self.peek() == "atomic":
-            self.i += 1
+        cur = self.cur
+        if cur.value() == "atomic":
+            cur.i += 1
             self.take("{", "'{' after atomic")
             guard = self.expr()
             self.take("->", "'->'")
@@ -153,86 +112,59 @@ class _Parser:
         guard = self.expr()
         self.take("->", "'->' after the guard")
         self.take("goto", "'goto'")
-        kind_tok = self.peek()
-        if kind_tok is None or self.toks[self.i][0] != "ident":
-            raise self.fail("expected a label after goto")
+        if not cur.at("ident"):
+            raise cur.fail("expected a label after goto")
         target = self.take()
         self.semicolon()
         return guard, target
 
-    def claim(self) -> list[tuple[list[str], list[tuple[tuple, str | None, int]], bool]]:
+    def claim(self) -> list[_State]:
+        cur = self.cur
         self.take("never", "'never' at the start of the claim")
         self.take("{", "'{' after never")
-        states: list[tuple[list[str], list[tuple[tuple, str | None, int]], bool]] = []
+        states: list[_State] = []
         while True:
-            tok = self.peek()
+            tok = cur.value()
             if tok is None:
-                raise self.fail("missing '}' closing the claim")
+                raise cur.fail("missing '}' closing the claim")
             if tok == "}":
-                self.i += 1
+                cur.i += 1
                 break
-            if self.toks[self.i][0] == "ident" and self.peek(1) == ":":
+            if cur.at("ident") and cur.value(1) == ":":
                 labels = []
-                while (
-                    self.i < len(self.toks)
-                    and self.toks[self.i][0] == "ident"
-                    and self.peek(1) == ":"
-                ):
+                while cur.at("ident") and cur.value(1) == ":":
                     labels.append(self.take())
                     self.take(":")
                 states.append((labels, [], False))
                 continue
             if not states:
-                raise self.fail(f"a statement before the first label: {tok!r}")
+                raise cur.fail(f"a statement before the first label: {tok!r}")
             edges = states[-1][1]
             if tok in ("do", "if"):
                 close = "od" if tok == "do" else "fi"
-                self.i += 1
-                while self.peek() == "::":
-                    self.i += 1
-                    line = self.line()
+                cur.i += 1
+                while cur.value() == "::":
+                    cur.i += 1
+                    line = cur.line()
                     guard, target = self.option()
                     edges.append((guard, target, line))
                 self.take(close, f"'{close}' or another '::' option")
                 self.semicolon()
             elif tok == "skip":
-                self.i += 1
+                cur.i += 1
                 self.semicolon()
-                if self.peek() != "}":
-                    raise self.fail("'skip' is only supported as the last statement")
+                if cur.value() != "}":
+                    raise cur.fail("'skip' is only supported as the last statement")
                 # falling off the end of the claim accepts every continuation
                 states[-1] = (states[-1][0], edges, True)
             elif tok == "false":
-                self.i += 1
+                cur.i += 1
                 self.semicolon()
             else:
-                raise self.fail(f"unexpected {tok!r}")
-        if self.i < len(self.toks):
-            raise self.fail(f"text after the claim: {self.peek()!r}")
+                raise cur.fail(f"unexpected {tok!r}")
+        if cur.peek() is not None:
+            raise cur.fail(f"text after the claim: {cur.value()!r}")
         return states
-
-
-def _atoms_of(x: tuple, out: list[str]) -> None:
-    if x[0] == "atom":
-        if x[1] not in out:
-            out.append(x[1])
-    else:
-        for child in x[1:]:
-            _atoms_of(child, out)
-
-
-def _guard(x: tuple, atoms: tuple[str, ...]) -> Guard:
-    kind = x[0]
-    if kind == "t":
-        return Guard.true(atoms)
-    if kind == "f":
-        return Guard.false(atoms)
-    if kind == "atom":
-        return Guard.literal(x[1], atoms)
-    if kind == "not":
-        return ~_guard(x[1], atoms)
-    left, right = _guard(x[1], atoms), _guard(x[2], atoms)
-    return left & right if kind == "and" else left | right
 
 
 def read_never(text: str, atoms: Sequence[str] | None = None) -> BuchiAutomaton:
@@ -254,10 +186,7 @@ def read_never(text: str, atoms: Sequence[str] | None = None) -> BuchiAutomaton:
     states = _Parser(text).claim()
     if not states:
         raise AutomatonFormatError("never claim line 1: the claim has no state", line=1)
-    found: list[str] = []
-    for _, edges, _ in states:
-        for guard, _, _ in edges:
-            _atoms_of(guard, found)
+    found = bx.first_names(guard for _, edges, _ in states for guard, _, _ in edges)
     if atoms is None:
         atoms_t = tuple(found)
     else:
@@ -283,7 +212,7 @@ def read_never(text: str, atoms: Sequence[str] | None = None) -> BuchiAutomaton:
         if ends:
             edges_out.append(Edge(q, Guard.true(atoms_t), q))
         for guard, target, line in edges:
-            g = _guard(guard, atoms_t)
+            g = bx.to_guard(guard, atoms_t, fail=_fail)
             if target is None:
                 # Spin's assert option ends the claim: every continuation is accepted
                 if sink is None:

@@ -91,7 +91,11 @@ State: 0
     assert g.accepts([], [{"a", "b"}]) and not g.accepts([{"a"}], [{"a"}])
     # implicit labels: edge k reads the letter with bits k (AP 0 least significant)
     assert [str(e.guard) for e in t.edges] == ["!a & !b", "a & !b", "!a & b", "a & b"]
-    assert isinstance(read_hoa(text), list)
+    # read_hoa returns one automaton, like Spot's automaton(); several are an error
+    with pytest.raises(AutomatonFormatError, match="holds 2 automata; use read_hoa_all") as info:
+        read_hoa(text)
+    # the second automaton read is the third in the text (the second was aborted)
+    assert info.value.line == len(text.splitlines()) - 11
 
 
 def test_round_trip_of_a_stream():
