@@ -239,11 +239,36 @@ def _gain() -> dict[str, Any]:
     }
 
 
+def _field_schema(hint: Any) -> dict[str, Any]:
+    """The schema of an RRTParams field read from its type hint (for fields without a
+    hand-written entry: a new parameter of Algorithm 1 is a problem key at once)."""
+    if typing.get_origin(hint) is typing.Literal:
+        return {"enum": [str(a) for a in typing.get_args(hint)]}
+    if hint is bool:
+        return {"type": "boolean"}
+    if hint is int:
+        return {"type": "integer"}
+    if hint is float:
+        return {"type": "number"}
+    if hint is str:
+        return {"type": "string"}
+    return {}
+
+
 def _rrt() -> dict[str, Any]:
     """``[rrt]``: the fields of RRTParams and the seed."""
+    import dataclasses
+
+    from ltlcomm.reach import RRTParams
+
+    hints = typing.get_type_hints(RRTParams)
+    derived = {
+        f.name: _field_schema(hints[f.name]) for f in dataclasses.fields(RRTParams) if f.init
+    }
     return {
         "rrt": _table(
-            {
+            derived
+            | {
                 "L_max": _POS_INT,
                 "N_max": _POS_INT,
                 "epsilon": {"type": "number", "exclusiveMinimum": 0},

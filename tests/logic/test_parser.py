@@ -232,9 +232,11 @@ def test_a_hundred_thousand_characters_parse_fast():
         parts.append(f"({random_formula(rng, 25, ['p1', 'p2', 'p3', 'p4'])})")
     text = " & ".join(parts)
     assert len(text) >= 100_000
-    start = time.perf_counter()
+    # CPU time of this process, not wall time: the bound catches an algorithmic blow-up and
+    # must not depend on what else the machine runs (wall time failed under load 20).
+    start = time.process_time()
     f = parse(text)
-    elapsed = time.perf_counter() - start
+    elapsed = time.process_time() - start
     assert f.atoms <= {"p1", "p2", "p3", "p4"}
     assert parse(str(f)) == f
     assert elapsed < 5.0  # the benchmark target is 0.5 s; this only catches a blow-up
