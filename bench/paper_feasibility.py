@@ -1,4 +1,4 @@
-"""Why the paper's Section 6 numbers cannot work as printed, and what can (PAPER_NOTES 1, 6-8).
+"""Why the paper's Section 6 numbers cannot work as printed, and what can (paper.md, errata 1, 6-8).
 
 Per axis, the ZOH double integrator (dt = 0.5) is A = [[1, 0.5], [0, 1]], B = [[0.125],
 [0.5]]; the 4-D problem is two copies of it, and every set below is a box per axis, so the

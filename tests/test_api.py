@@ -17,7 +17,7 @@ def test_export_resolves_to_its_module(name):
 
 
 def test_design_names_exist():
-    # The stable public names of ../shared/DESIGN.md ("Public API").
+    # The stable public names of the API that the tutorials and users rely on.
     for name in (
         "parse",
         "holds",

@@ -99,7 +99,7 @@ def held_dlqr(
 
     Between two communications the input is held; a gain designed for the hold length
     ``L`` keeps ``A^L + Gamma_L K`` stable where a one-step LQR gain may not (see
-    PAPER_NOTES points 6-7 and :func:`~ltlcomm.dynamics.held_spectral_radii`).
+    docs/paper.md, errata 6-7 and :func:`~ltlcomm.dynamics.held_spectral_radii`).
 
     Parameters
     ----------
@@ -112,7 +112,7 @@ def held_dlqr(
 
     Examples
     --------
-    The per-axis gain of PAPER_NOTES point 6 (double integrator, dt = 0.5, 8-step hold):
+    The per-axis gain of docs/paper.md, erratum 6 (double integrator, dt = 0.5, 8-step hold):
 
     >>> A = [[1, 0.5], [0, 1]]; B = [[0.125], [0.5]]
     >>> held_dlqr(A, B, 8, np.eye(2), [[1.0]]).round(4)

@@ -1,6 +1,6 @@
 """Schur stability of the closed loop, with the input held or not.
 
-The paper's printed gain (53) is not stabilising as printed (PAPER_NOTES point 1): the
+The paper's printed gain (53) is not stabilising as printed (docs/paper.md, erratum 1): the
 check reports the spectral radius and says when ``-K`` would be stable, but never flips
 the sign itself.
 
@@ -92,7 +92,7 @@ def held_spectral_radii(
 
     With the input ``u = K (x - x_hat) + u_hat`` held for ``L`` steps, the deviation from
     the nominal trajectory is multiplied by ``A^L + Gamma_L K`` between two
-    communications, ``Gamma_L = sum_{l=1..L} A^(l-1) B`` (PAPER_NOTES point 7).
+    communications, ``Gamma_L = sum_{l=1..L} A^(l-1) B`` (docs/paper.md, erratum 7).
 
     Examples
     --------

@@ -1,8 +1,8 @@
 """The product T x B of a transition system and a Büchi automaton.
 
 The construction is the standard one (Baier and Katoen, Def. 4.62), not the paper's
-Definition 6, which never lets the automaton read the first letter g(s_init) (PAPER_NOTES
-point 3). A product state ``(s, q)`` means: T is in ``s`` and the automaton, having read
+Definition 6, which never lets the automaton read the first letter g(s_init) (docs/paper.md,
+erratum 3). A product state ``(s, q)`` means: T is in ``s`` and the automaton, having read
 the labels of the states up to and including ``s``, is in ``q``.
 
 - initial states: ``{(s_init, q') : q0 in Q_init, q' in delta_B(q0, g(s_init))}``;

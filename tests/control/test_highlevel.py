@@ -46,7 +46,7 @@ def test_segment_validation(times, n_states, n_inputs, match):
 
 
 def test_schedule_sums_all_cycle_edges_including_the_closing_one():
-    # PAPER_NOTES point 2: the rate is over ALL cycle edges. Two-state cycle where the
+    # docs/paper.md, erratum 2: the rate is over ALL cycle edges. Two-state cycle where the
     # printed (33) (which drops the closing edge) would give 1/10 instead of 3/12.
     a = seg("R1", "R2", (0, 10))
     b = seg("R2", "R1", (0, 1, 2))

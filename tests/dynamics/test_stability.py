@@ -33,7 +33,7 @@ def _paper_4d():
 
 
 def test_paper_gain_53_is_unstable_and_minus_k_is_stable():
-    # PAPER_NOTES point 1: rho(A + BK) = 1.082 for the printed K; rho(A - BK) = 0.980.
+    # docs/paper.md, erratum 1: rho(A + BK) = 1.082 for the printed K; rho(A - BK) = 0.980.
     assert spectral_radius(A2 + B2 @ K53_AXIS) == pytest.approx(1.082, abs=5e-4)
     assert spectral_radius(A2 - B2 @ K53_AXIS) == pytest.approx(0.980, abs=5e-4)
     s, K = _paper_4d()
@@ -83,7 +83,7 @@ def test_held_radii_match_simulated_deviation_map(seed, n, m, L_max):
 
 
 def test_held_radii_of_one_step_lqr_grow_with_the_hold():
-    # PAPER_NOTES point 6: a one-step LQR gain becomes unstable once the input is held
+    # docs/paper.md, erratum 6: a one-step LQR gain becomes unstable once the input is held
     # for a few steps.
     from ltlcomm.dynamics import dlqr
 

@@ -1,4 +1,4 @@
-"""T x B by the standard construction (the first letter is read: PAPER_NOTES point 3)."""
+"""T x B by the standard construction (the first letter is read: docs/paper.md, erratum 3)."""
 
 from __future__ import annotations
 
