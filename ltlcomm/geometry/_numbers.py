@@ -10,13 +10,20 @@ binary value, so no information is lost.
 from __future__ import annotations
 
 import math
+from collections.abc import Sequence
 from fractions import Fraction
 from numbers import Rational
 from typing import Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from ltlcomm.errors import DimensionError, GeometryError, NonFiniteError
+
+#: Numbers as the geometry layer takes them: a scalar, a vector or a matrix of ints, floats
+#: or :class:`~fractions.Fraction` (nested sequences or numpy arrays; object arrays hold
+#: Fractions in exact mode). Every public function converts them once, at the boundary.
+NumberArray = ArrayLike | Fraction | Sequence[Fraction] | Sequence[Sequence[Fraction]] | np.ndarray
 
 __all__ = [
     "as_matrix",

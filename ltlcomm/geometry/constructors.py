@@ -2,18 +2,16 @@
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
 
 from ltlcomm.errors import DimensionError, EmptySetError, GeometryError
-from ltlcomm.geometry._numbers import as_vector, fraction_array
+from ltlcomm.geometry._numbers import NumberArray, as_vector, fraction_array
 from ltlcomm.geometry.hpolytope import HPolytope
 
 __all__ = ["box", "simplex", "unit_ball_inf"]
 
 
-def box(lo: Any, hi: Any, *, exact: bool = False) -> HPolytope:
+def box(lo: NumberArray, hi: NumberArray, *, exact: bool = False) -> HPolytope:
     """The axis-aligned box ``{x : lo <= x <= hi}``.
 
     Rows are ``x_j <= hi_j`` for every j, then ``-x_j <= -lo_j``.
@@ -53,7 +51,7 @@ def box(lo: Any, hi: Any, *, exact: bool = False) -> HPolytope:
     return HPolytope(A, np.concatenate([hiv, -lov]), exact=exact)
 
 
-def unit_ball_inf(n: int, radius: Any = 1, *, exact: bool = False) -> HPolytope:
+def unit_ball_inf(n: int, radius: NumberArray = 1, *, exact: bool = False) -> HPolytope:
     """The ball ``{x : ||x||_inf <= radius}`` in ``R^n``.
 
     Examples
@@ -69,7 +67,7 @@ def unit_ball_inf(n: int, radius: Any = 1, *, exact: bool = False) -> HPolytope:
     return box([-r] * n, [r] * n, exact=exact)
 
 
-def simplex(n: int, scale: Any = 1, *, exact: bool = False) -> HPolytope:
+def simplex(n: int, scale: NumberArray = 1, *, exact: bool = False) -> HPolytope:
     """The simplex ``{x >= 0 : sum(x) <= scale}`` in ``R^n`` (vertices 0 and scale·e_i).
 
     Examples

@@ -11,6 +11,7 @@ import numpy as np
 from ltlcomm.errors import DimensionError, EmptySetError, GeometryError, UnboundedSetError
 from ltlcomm.geometry import _convert
 from ltlcomm.geometry._numbers import (
+    NumberArray,
     as_matrix,
     as_vector,
     exact_det,
@@ -72,11 +73,11 @@ class HPolytope(LazySet):
 
     def __init__(
         self,
-        A: Any,
-        b: Any,
+        A: NumberArray,
+        b: NumberArray,
         *,
-        Aeq: Any = None,
-        beq: Any = None,
+        Aeq: NumberArray | None = None,
+        beq: NumberArray | None = None,
         exact: bool = False,
     ) -> None:
         self.exact = bool(exact)
@@ -256,7 +257,7 @@ class HPolytope(LazySet):
                 out[i] = float("-inf")
         return out
 
-    def support_vector(self, d: Any) -> np.ndarray:
+    def support_vector(self, d: NumberArray) -> np.ndarray:
         """A maximizer of ``d . x`` over the set.
 
         Raises
@@ -322,7 +323,7 @@ class HPolytope(LazySet):
             np.full(n, np.inf),
         )
 
-    def contains(self, x: Any, tol: float = 1e-9) -> bool:
+    def contains(self, x: NumberArray, tol: float = 1e-9) -> bool:
         """Whether ``A x <= b + tol`` and ``|Aeq x - beq| <= tol`` (exactly, in exact mode).
 
         Examples
@@ -369,7 +370,7 @@ class HPolytope(LazySet):
 
     # --- operations -------------------------------------------------------------------
 
-    def affine_map(self, M: Any, t: Any = None) -> HPolytope:
+    def affine_map(self, M: NumberArray, t: NumberArray | None = None) -> HPolytope:
         """The image ``{M x + t}``: directly on (A, b) when ``M`` is square and
         invertible, otherwise through the generators (points, rays, lines).
 
@@ -403,7 +404,7 @@ class HPolytope(LazySet):
         )
         return HPolytope(A, b, Aeq=Aeq, beq=beq, exact=self.exact)
 
-    def translate(self, t: Any) -> HPolytope:
+    def translate(self, t: NumberArray) -> HPolytope:
         """The translate ``{x + t}`` (``b + A t``)."""
         tv = as_vector(t, "t", exact=self.exact, size=self.dim)
         return HPolytope(

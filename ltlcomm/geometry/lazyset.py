@@ -26,7 +26,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError, EmptySetError, SolverError, UnboundedSetError
-from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
+from ltlcomm.geometry._numbers import NumberArray, as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.lp import solve_lp
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -85,7 +85,7 @@ class LazySet(ABC):
         """Support values for the rows of ``D`` (already validated, in the given mode)."""
 
     @abstractmethod
-    def support_vector(self, d: Any) -> np.ndarray:
+    def support_vector(self, d: NumberArray) -> np.ndarray:
         """A point of the set that maximizes ``d . x``."""
 
     @abstractmethod
@@ -97,19 +97,19 @@ class LazySet(ABC):
         """The set as a V-polytope (bounded sets only)."""
 
     @abstractmethod
-    def affine_map(self, M: Any, t: Any = None) -> LazySet:
+    def affine_map(self, M: NumberArray, t: NumberArray | None = None) -> LazySet:
         """The image ``{M x + t : x in S}``."""
 
     # --- derived ----------------------------------------------------------------------
 
-    def support(self, d: Any) -> Any:
+    def support(self, d: NumberArray) -> Any:
         """The support function ``max {d . x : x in S}`` (``inf`` if unbounded in ``d``,
         ``-inf`` if the set is empty); a Fraction in exact mode."""
         dv = as_vector(d, "d", exact=self.exact, size=self.dim)
         value = self._support_many(dv.reshape(1, -1), self.exact)[0]
         return value if self.exact else float(value)
 
-    def support_many(self, D: Any) -> np.ndarray:
+    def support_many(self, D: NumberArray) -> np.ndarray:
         """Support values for every row of ``D`` (shape ``(k, dim)``) -> shape ``(k,)``."""
         Dm = as_matrix(D, "D", exact=self.exact, cols=self.dim)
         return self._support_many(Dm, self.exact)
@@ -141,7 +141,7 @@ class LazySet(ABC):
         )
         return not any(_is_inf(v) and v > 0 for v in vals)
 
-    def contains(self, x: Any, tol: float = 1e-9) -> bool:
+    def contains(self, x: NumberArray, tol: float = 1e-9) -> bool:
         """Whether the point ``x`` lies in the set (within ``tol``; exactly in exact mode).
 
         One LP over the lifted description: in float mode it minimizes the largest
@@ -351,7 +351,7 @@ class LazySet(ABC):
         """The vertices, one per row (bounded sets only)."""
         return self.to_v().points
 
-    def translate(self, t: Any) -> LazySet:
+    def translate(self, t: NumberArray) -> LazySet:
         """The translate ``{x + t : x in S}``."""
         return self.affine_map(np.eye(self.dim, dtype=int), t)
 

@@ -17,14 +17,13 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import Any
 
 import numpy as np
 from scipy.optimize import linprog
 
 from ltlcomm.errors import SolverError
 from ltlcomm.geometry import _cdd
-from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array
+from ltlcomm.geometry._numbers import NumberArray, as_matrix, as_vector, fraction_array
 
 __all__ = ["LPResult", "solve_lp"]
 
@@ -41,14 +40,14 @@ class LPResult:
 
 
 def solve_lp(
-    c: Any,
-    A_ub: Any = None,
-    b_ub: Any = None,
-    A_eq: Any = None,
-    b_eq: Any = None,
+    c: NumberArray,
+    A_ub: NumberArray | None = None,
+    b_ub: NumberArray | None = None,
+    A_eq: NumberArray | None = None,
+    b_eq: NumberArray | None = None,
     *,
-    lower: Any = None,
-    upper: Any = None,
+    lower: NumberArray | None = None,
+    upper: NumberArray | None = None,
     maximize: bool = False,
     exact: bool = False,
     presolve: bool = True,

@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError
-from ltlcomm.geometry._numbers import to_float
+from ltlcomm.geometry._numbers import NumberArray, to_float
 
 if TYPE_CHECKING:  # pragma: no cover
     from matplotlib.axes import Axes
@@ -17,7 +17,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["hull_2d", "plot_set", "polygon_2d"]
 
 
-def hull_2d(points: Any) -> np.ndarray:
+def hull_2d(points: NumberArray) -> np.ndarray:
     """Vertices of the convex hull of 2-D points, counter-clockwise (Andrew's monotone
     chain; a segment or a single point for degenerate input).
 

@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError, GeometryError
-from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
+from ltlcomm.geometry._numbers import NumberArray, as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.hpolytope import HPolytope
 from ltlcomm.geometry.lazyset import LazySet, Lifted, _is_inf
 from ltlcomm.geometry.vpolytope import VPolytope
@@ -75,9 +75,9 @@ class ReachSet(LazySet):
 
     def __init__(
         self,
-        center: Any,
+        center: NumberArray,
         terms: Any = (),
-        generators: Any = None,
+        generators: NumberArray | None = None,
         *,
         exact: bool = False,
     ) -> None:
@@ -200,7 +200,7 @@ class ReachSet(LazySet):
                 out = out + np.asarray(vals, dtype=float)
         return out
 
-    def support_vector(self, d: Any) -> np.ndarray:
+    def support_vector(self, d: NumberArray) -> np.ndarray:
         """A maximizer: the sum of the parts' maximizers."""
         dv = as_vector(d, "d", exact=self.exact, size=self.dim)
         x = self._c.copy()
@@ -298,7 +298,7 @@ class ReachSet(LazySet):
 
     # --- lazy operations --------------------------------------------------------------
 
-    def affine_map(self, M: Any, t: Any = None) -> ReachSet:
+    def affine_map(self, M: NumberArray, t: NumberArray | None = None) -> ReachSet:
         """``{M x + t}``: maps the centre, the term matrices and the generators."""
         Mm = as_matrix(M, "M", exact=self.exact, cols=self.dim)
         p = Mm.shape[0]
@@ -308,7 +308,7 @@ class ReachSet(LazySet):
         terms = tuple((Mm @ Mj, P) for Mj, P in self._terms)
         return ReachSet._raw(c, terms, Mm @ self._G, self.exact)
 
-    def translate(self, t: Any) -> ReachSet:
+    def translate(self, t: NumberArray) -> ReachSet:
         """``{x + t}``."""
         tv = as_vector(t, "t", exact=self.exact, size=self.dim)
         return ReachSet._raw(self._c + tv, self._terms, self._G, self.exact)
@@ -393,7 +393,7 @@ class DisturbanceSums:
     (0.0, 1.0, 3.0)
     """
 
-    def __init__(self, A: Any, W: LazySet, *, exact: bool | None = None) -> None:
+    def __init__(self, A: NumberArray, W: LazySet, *, exact: bool | None = None) -> None:
         self.exact = W.exact if exact is None else bool(exact)
         self._A = as_matrix(A, "A", exact=self.exact, rows=W.dim, cols=W.dim)
         self.W = W
@@ -461,9 +461,9 @@ class DisturbanceSums:
 
 def uncertain_set(
     X0: LazySet,
-    x0_hat: Any,
-    x_hat: Any,
-    Phi: Any,
+    x0_hat: NumberArray,
+    x_hat: NumberArray,
+    Phi: NumberArray,
     disturbance: LazySet | None = None,
 ) -> ReachSet:
     """The set (14): ``x_hat + Phi (X0 - x0_hat) ⊕ disturbance``.

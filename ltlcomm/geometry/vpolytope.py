@@ -9,7 +9,7 @@ import numpy as np
 
 from ltlcomm.errors import DimensionError, EmptySetError
 from ltlcomm.geometry import _convert
-from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
+from ltlcomm.geometry._numbers import NumberArray, as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.hpolytope import HPolytope, _empty, _sample, _volume
 from ltlcomm.geometry.lazyset import LazySet, Lifted
 
@@ -35,7 +35,9 @@ class VPolytope(LazySet):
     (2.0, True, False)
     """
 
-    def __init__(self, points: Any, *, exact: bool = False, _irredundant: bool = False) -> None:
+    def __init__(
+        self, points: NumberArray, *, exact: bool = False, _irredundant: bool = False
+    ) -> None:
         self.exact = bool(exact)
         P = as_matrix(points, "points", exact=self.exact)
         if P.shape[1] == 0:
@@ -82,7 +84,7 @@ class VPolytope(LazySet):
         vals = (D @ self._points(exact).T).max(axis=1)
         return np.array(list(vals), dtype=object) if exact else vals.astype(float)
 
-    def support_vector(self, d: Any) -> np.ndarray:
+    def support_vector(self, d: NumberArray) -> np.ndarray:
         """The point maximizing ``d . x`` (the first one on ties).
 
         Raises
@@ -149,7 +151,7 @@ class VPolytope(LazySet):
                 self._cache["h"] = H
         return self._cache["h"]
 
-    def affine_map(self, M: Any, t: Any = None) -> VPolytope:
+    def affine_map(self, M: NumberArray, t: NumberArray | None = None) -> VPolytope:
         """``{M x + t}``: the points mapped."""
         Mm = as_matrix(M, "M", exact=self.exact, cols=self.dim)
         P = self.vertices() @ Mm.T
@@ -157,7 +159,7 @@ class VPolytope(LazySet):
             P = P + as_vector(t, "t", exact=self.exact, size=Mm.shape[0])
         return VPolytope(P, exact=self.exact)
 
-    def translate(self, t: Any) -> VPolytope:
+    def translate(self, t: NumberArray) -> VPolytope:
         """``{x + t}``."""
         return VPolytope(
             self.vertices() + as_vector(t, "t", exact=self.exact, size=self.dim),

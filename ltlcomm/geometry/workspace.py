@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from ltlcomm.errors import DimensionError, GeometryError, UnboundedSetError
-from ltlcomm.geometry._numbers import as_vector, to_float
+from ltlcomm.geometry._numbers import NumberArray, as_vector, to_float
 from ltlcomm.geometry.hpolytope import HPolytope
 from ltlcomm.geometry.lazyset import LazySet
 
@@ -118,7 +118,7 @@ class Workspace:
                         "must be pairwise disjoint (each state satisfies at most one)"
                     )
 
-    def in_obstacle(self, x: Any, tol: float = 1e-9) -> bool:
+    def in_obstacle(self, x: NumberArray, tol: float = 1e-9) -> bool:
         """Whether ``x`` lies in the interior of some obstacle (boundary is free)."""
         xv = as_vector(x, "x", size=self.dim)
         for O in self.obstacles:
@@ -129,14 +129,14 @@ class Workspace:
                 return True
         return False
 
-    def contains(self, x: Any, tol: float = 1e-9) -> bool:
+    def contains(self, x: NumberArray, tol: float = 1e-9) -> bool:
         """Whether ``x`` is in the free space: inside ``bounds`` and in no obstacle's
         interior."""
         if not self.bounds.contains(x, tol=tol) or self.in_obstacle(x, tol=tol):
             return False
         return not self.free_cells or any(C.contains(x, tol=tol) for C in self.free_cells)
 
-    def region_of(self, x: Any, tol: float = 1e-9) -> str | None:
+    def region_of(self, x: NumberArray, tol: float = 1e-9) -> str | None:
         """The name of the region containing ``x``, or None."""
         for name, R in self._regions.items():
             if R.contains(x, tol=tol):

@@ -8,7 +8,7 @@ import numpy as np
 
 from ltlcomm.errors import GeometryError
 from ltlcomm.geometry import _convert
-from ltlcomm.geometry._numbers import as_matrix, as_vector, fraction_array, to_float
+from ltlcomm.geometry._numbers import NumberArray, as_matrix, as_vector, fraction_array, to_float
 from ltlcomm.geometry.hpolytope import HPolytope
 from ltlcomm.geometry.lazyset import LazySet, Lifted
 from ltlcomm.geometry.vpolytope import VPolytope
@@ -40,7 +40,9 @@ class Zonotope(LazySet):
     4
     """
 
-    def __init__(self, center: Any, generators: Any = None, *, exact: bool = False) -> None:
+    def __init__(
+        self, center: NumberArray, generators: NumberArray | None = None, *, exact: bool = False
+    ) -> None:
         self.exact = bool(exact)
         c = as_vector(center, "center", exact=self.exact)
         n = c.shape[0]
@@ -134,7 +136,7 @@ class Zonotope(LazySet):
             out = out + np.abs(D @ G).sum(axis=1)
         return out
 
-    def support_vector(self, d: Any) -> np.ndarray:
+    def support_vector(self, d: NumberArray) -> np.ndarray:
         """``c + G sign(G^T d)`` (generators orthogonal to ``d`` contribute 0)."""
         dv = as_vector(d, "d", exact=self.exact, size=self.dim)
         s = self._G.T @ dv
@@ -175,7 +177,7 @@ class Zonotope(LazySet):
         """The zonotope as an H-polytope (through its vertices)."""
         return self.to_v().to_h()
 
-    def affine_map(self, M: Any, t: Any = None) -> Zonotope:
+    def affine_map(self, M: NumberArray, t: NumberArray | None = None) -> Zonotope:
         """``{M x + t}`` = ``Zonotope(M c + t, M G)``."""
         Mm = as_matrix(M, "M", exact=self.exact, cols=self.dim)
         c = Mm @ self._c
@@ -183,7 +185,7 @@ class Zonotope(LazySet):
             c = c + as_vector(t, "t", exact=self.exact, size=Mm.shape[0])
         return Zonotope(c, Mm @ self._G, exact=self.exact)
 
-    def translate(self, t: Any) -> Zonotope:
+    def translate(self, t: NumberArray) -> Zonotope:
         """``{x + t}``."""
         return Zonotope(
             self._c + as_vector(t, "t", exact=self.exact, size=self.dim),
