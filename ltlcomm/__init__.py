@@ -51,6 +51,7 @@ _EXPORTS: dict[str, str] = {
     "CheckpointError": "ltlcomm.errors",
     "ProblemError": "ltlcomm.errors",
     "SimulationError": "ltlcomm.errors",
+    "OutputError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",

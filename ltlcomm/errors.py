@@ -30,6 +30,7 @@ __all__ = [
     "LtlcommError",
     "NonFiniteError",
     "NotSupportedError",
+    "OutputError",
     "ParameterError",
     "ParameterTypeError",
     "ProblemError",
@@ -178,3 +179,11 @@ class ProblemError(LtlcommError, ValueError):
     def __init__(self, message: str, *, path: str | None = None):
         super().__init__(message)
         self.path = path
+
+
+# --- output files ----------------------------------------------------------------------
+
+
+class OutputError(LtlcommError, OSError):
+    """An output or checkpoint directory or file cannot be written (read-only, a file in
+    place of the directory, a pseudo file system); names the path and what to do."""

@@ -22,6 +22,7 @@ import dataclasses
 import hashlib
 import json
 import math
+import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
@@ -32,7 +33,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint
+from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint, verify_pair_result
 from ltlcomm.abstraction.executors import make_executor
 from ltlcomm.abstraction.progress import BuildProgress
 from ltlcomm.abstraction.spec import AbstractionSpec, SupportsAbstractionSpec, as_abstraction_spec
@@ -467,6 +468,27 @@ def _check_result(result: PairResult, job: PairJob) -> None:
             raise CheckpointError("its weights do not match its trajectory")
 
 
+def _reused(data: Mapping[str, Any], job: PairJob, solver: Solver) -> PairResult:
+    """The result a checkpoint holds, if it may enter T; else :class:`CheckpointError`.
+
+    The check is the solver's ``verify_result(job, result) -> str | None`` attribute if it
+    has one, else :func:`~ltlcomm.abstraction.checkpoints.verify_pair_result` (a found
+    pair's trajectory is re-certified with :func:`ltlcomm.reach.certify`).
+    """
+    try:
+        result = PairResult.from_dict(data, from_checkpoint=True)
+        _check_result(result, job)
+    except CheckpointError:
+        raise
+    except Exception as exc:  # untrusted data: any failure means "do not reuse"
+        raise CheckpointError(f"malformed pair result ({type(exc).__name__}: {exc})") from None
+    verify = getattr(solver, "verify_result", verify_pair_result)
+    why = verify(job, result)
+    if why is not None:
+        raise CheckpointError(why)
+    return result
+
+
 # --- the build's steps -----------------------------------------------------------------
 
 
@@ -505,6 +527,7 @@ class PairRunner:
         self._progress = progress
         self._nodes = 0
         self._executor = executor
+        self._made_executor = False
         self._n_jobs = jobs
         self._stack = contextlib.ExitStack()
         self._start = time.perf_counter()
@@ -531,14 +554,15 @@ class PairRunner:
         self._event(result, None)
 
     def _from_checkpoint(self, job: PairJob) -> bool:
-        """Take the pair from its checkpoint if valid; report an unusable one."""
+        """Take the pair from its checkpoint if it verifies (for a found pair: its
+        trajectory is re-certified, see :func:`verify_pair_result`); report an unusable
+        one, naming the file."""
         if self.store is None:
             return False
         data, warning = self.store.load(job.source, job.target)
         if data is not None:
             try:
-                cached = PairResult.from_dict(data, from_checkpoint=True)
-                _check_result(cached, job)
+                cached = _reused(data, job, self.solver)
             except CheckpointError as exc:
                 warning = (
                     f"checkpoint {self.store.path(job.source, job.target)} is not "
@@ -567,6 +591,7 @@ class PairRunner:
         if self._executor is None:
             n = self.spec.jobs if self._n_jobs is None else self._n_jobs
             self._executor = self._stack.enter_context(make_executor(n, self.spec.scheduler))
+            self._made_executor = True
         return self._executor
 
     def _submit_all(self, todo: Sequence[PairJob]) -> None:
@@ -582,6 +607,13 @@ class PairRunner:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for f in done:
                     self._collect(f, pending.pop(f))
+        except BaseException:
+            # An error, Ctrl-C or SIGTERM: tear down the executor this runner made now
+            # (make_executor then terminates its workers instead of waiting for them).
+            if self._made_executor:
+                self._made_executor, self._executor = False, None
+                self._stack.__exit__(*sys.exc_info())
+            raise
         finally:
             for f in pending:
                 f.cancel()
@@ -668,6 +700,10 @@ def build_transition_system(
     solver : callable, optional
         ``PairJob -> PairResult``; defaults to :func:`solve_pair` (Algorithm 1). Must be
         picklable (a module-level function) for process pools. Part of the fingerprint.
+        A result read from a checkpoint enters T only if the solver's
+        ``verify_result(job, result)`` attribute returns ``None``; without that
+        attribute, :func:`~ltlcomm.abstraction.checkpoints.verify_pair_result` decides
+        (a found pair's trajectory must pass :func:`ltlcomm.reach.certify`).
 
     Returns
     -------

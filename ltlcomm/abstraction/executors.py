@@ -7,6 +7,13 @@ a Dask cluster's executor when a scheduler address is given. Any other executor 
 Dask ``Client.get_executor()``, ...) can be passed to
 :func:`~ltlcomm.abstraction.build_transition_system` directly.
 
+Worker processes never outlive the build: the process pool's workers ignore SIGINT (the
+parent handles Ctrl-C), exit when their parent dies, even by ``kill -9`` (Linux:
+``prctl(PR_SET_PDEATHSIG, SIGTERM)``; everywhere: a watchdog thread that polls
+:func:`os.getppid`), and :func:`make_executor` terminates them on every exit path of the
+``with`` block that is not a normal end (an error, :class:`KeyboardInterrupt`, SIGTERM
+turned into an interrupt by the CLI) instead of waiting for the running pairs.
+
 Examples
 --------
 >>> with SerialExecutor() as ex:
@@ -17,14 +24,19 @@ Examples
 from __future__ import annotations
 
 import contextlib
+import multiprocessing
 import os
+import signal
+import sys
+import threading
+import time
 from collections.abc import Callable, Iterator
 from concurrent.futures import Executor, Future, ProcessPoolExecutor
 from typing import Any
 
 from ltlcomm.errors import BackendUnavailable
 
-__all__ = ["SerialExecutor", "default_jobs", "make_executor"]
+__all__ = ["SerialExecutor", "default_jobs", "make_executor", "process_pool", "terminate_pool"]
 
 
 class SerialExecutor(Executor):
@@ -63,6 +75,91 @@ def default_jobs() -> int:
     return max(1, os.cpu_count() or 1)
 
 
+#: How often a worker's watchdog thread checks that its parent is alive (seconds).
+WATCHDOG_INTERVAL = 0.5
+_PR_SET_PDEATHSIG = 1  # from <linux/prctl.h>
+
+
+def _set_parent_death_signal(sig: int) -> bool:
+    """Ask Linux to send `sig` to this process when its parent dies; False elsewhere."""
+    if not sys.platform.startswith("linux"):
+        return False
+    try:
+        import ctypes
+
+        libc = ctypes.CDLL(None, use_errno=True)
+        return int(libc.prctl(_PR_SET_PDEATHSIG, int(sig), 0, 0, 0)) == 0
+    except (OSError, AttributeError):  # pragma: no cover - no prctl in this libc
+        return False
+
+
+def _watch_parent(parent: int, interval: float) -> None:
+    while True:
+        time.sleep(interval)
+        if os.getppid() != parent:  # re-parented: the parent is gone
+            os._exit(1)
+
+
+def _worker_init(parent_pid: int, direct_child: bool) -> None:
+    """Initializer of the pool's worker processes: die with the parent.
+
+    ``direct_child`` says whether the worker's parent is the process that made the pool
+    (start methods ``fork`` and ``spawn``); with ``forkserver`` it is the fork server,
+    which itself exits when the pool's process does.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the CLI's handler, inherited
+    _set_parent_death_signal(signal.SIGTERM)
+    parent = os.getppid()
+    if direct_child and parent != parent_pid:  # the parent died before prctl took effect
+        os._exit(1)
+    threading.Thread(
+        target=_watch_parent,
+        args=(parent, WATCHDOG_INTERVAL),
+        name="ltlcomm-parent-watchdog",
+        daemon=True,
+    ).start()
+
+
+def process_pool(jobs: int) -> ProcessPoolExecutor:
+    """A process pool of `jobs` workers that die with this process (see the module
+    docstring). Use it as a context manager or through :func:`make_executor`, which
+    also kills the workers when the block is left by an exception.
+
+    Examples
+    --------
+    >>> with process_pool(1) as pool:
+    ...     pool.submit(pow, 2, 8).result()
+    256
+    """
+    ctx = multiprocessing.get_context()
+    return ProcessPoolExecutor(
+        max_workers=jobs,
+        mp_context=ctx,
+        initializer=_worker_init,
+        initargs=(os.getpid(), ctx.get_start_method() != "forkserver"),
+    )
+
+
+def terminate_pool(pool: ProcessPoolExecutor, timeout: float = 5.0) -> None:
+    """Cancel the pool's pending jobs and end its workers now, without waiting for the
+    running ones: SIGTERM, then SIGKILL for a worker still alive after `timeout` s."""
+    # ProcessPoolExecutor has no public handle on its processes; _processes is stable
+    # from Python 3.8 to 3.13 (and shutdown() drops it, so read it first).
+    procs = list((getattr(pool, "_processes", None) or {}).values())
+    pool.shutdown(wait=False, cancel_futures=True)
+    for p in procs:
+        with contextlib.suppress(OSError, ValueError, AttributeError):
+            p.terminate()
+    deadline = time.monotonic() + timeout
+    for p in procs:
+        with contextlib.suppress(OSError, ValueError, AttributeError, AssertionError):
+            p.join(max(0.0, deadline - time.monotonic()))
+            if p.is_alive():
+                p.kill()
+                p.join(1.0)
+
+
 @contextlib.contextmanager
 def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iterator[Executor]:
     """Create the executor the problem file asks for, and shut it down afterwards.
@@ -71,7 +168,9 @@ def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iter
     ----------
     jobs : int, optional
         Number of worker processes; ``None`` means :func:`default_jobs`. ``1`` runs the
-        jobs in this process (:class:`SerialExecutor`).
+        jobs in this process (:class:`SerialExecutor`); more gives a :func:`process_pool`,
+        shut down normally at the end of the block and terminated
+        (:func:`terminate_pool`) when the block is left by an exception.
     scheduler : str, optional
         Address of a Dask distributed scheduler (``"tcp://host:8786"``); when given, the
         jobs run on that cluster through ``Client.get_executor()`` and `jobs` is ignored.
@@ -98,8 +197,11 @@ def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iter
     if n <= 1:
         yield SerialExecutor()
         return
-    pool = ProcessPoolExecutor(max_workers=n)
+    pool = process_pool(n)
     try:
         yield pool
-    finally:
-        pool.shutdown(wait=True, cancel_futures=True)
+    except BaseException:
+        # an error, Ctrl-C or SIGTERM: do not wait for the running pairs
+        terminate_pool(pool)
+        raise
+    pool.shutdown(wait=True, cancel_futures=True)

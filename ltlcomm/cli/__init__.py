@@ -21,6 +21,9 @@ Exit codes
     bad input: a syntax error, an invalid file, a missing backend, bad arguments.
 130
     interrupted (Ctrl-C).
+143
+    terminated (SIGTERM, handled like Ctrl-C: the build's worker processes are ended and
+    no partial output is left; a second SIGTERM ends the process at once).
 """
 
 from __future__ import annotations
@@ -29,12 +32,14 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
+from ltlcomm._signals import Terminated, sigterm_as_interrupt
 from ltlcomm.cli import abstraction, logic, pipeline
 from ltlcomm.cli._common import (
     EXIT_INPUT,
     EXIT_INTERRUPTED,
     EXIT_NO,
     EXIT_OK,
+    EXIT_TERMINATED,
     Handler,
     Subparsers,
     _Parser,
@@ -47,6 +52,7 @@ __all__ = [
     "EXIT_INTERRUPTED",
     "EXIT_NO",
     "EXIT_OK",
+    "EXIT_TERMINATED",
     "build_parser",
     "main",
 ]
@@ -80,12 +86,19 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run the command line; return the exit code (see the module docstring)."""
+    """Run the command line; return the exit code (see the module docstring).
+
+    SIGTERM is handled like Ctrl-C while the command runs (exit code 143).
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     handler: Handler = args.handler
     try:
-        return handler(args)
+        with sigterm_as_interrupt():
+            return handler(args)
+    except Terminated:
+        print("ltlcomm: terminated", file=sys.stderr)
+        return EXIT_TERMINATED
     except KeyboardInterrupt:
         print("ltlcomm: interrupted", file=sys.stderr)
         return EXIT_INTERRUPTED

@@ -6,6 +6,8 @@ from __future__ import annotations
 import argparse
 from collections.abc import Callable
 
+from ltlcomm._signals import EXIT_TERMINATED as EXIT_TERMINATED  # 143 = 128 + SIGTERM
+
 EXIT_OK = 0
 EXIT_NO = 1
 EXIT_INPUT = 2

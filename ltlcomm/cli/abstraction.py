@@ -48,12 +48,12 @@ def _cmd_build(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
+    from ltlcomm._write import atomic_write_text, check_writable_dir
     from ltlcomm.abstraction import BuildProgress, TqdmProgress, build_transition_system
     from ltlcomm.problem import Problem
 
     problem = Problem.from_toml(args.problem)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = check_writable_dir(Path(args.out), "output directory")  # before any tree grows
     n = len(problem.region_names)
     bar = TqdmProgress(n * (n - 1), file=sys.stderr) if sys.stderr.isatty() else None
 
@@ -75,7 +75,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
         if bar is not None:
             bar.close()
     ts.write(out / "ts.json")
-    (out / "build.json").write_text(json.dumps(report.to_dict(), indent=1) + "\n")
+    atomic_write_text(out / "build.json", json.dumps(report.to_dict(), indent=1) + "\n")
     print(report.table())
     print(f"wrote {out / 'ts.json'}")
     return EXIT_OK if report.found else EXIT_NO

@@ -424,12 +424,16 @@ class TransitionSystem:
         return cls.from_dict(data)
 
     def write(self, path: str | os.PathLike[str]) -> None:
-        """Write the system as JSON to `path` (atomically: a temporary file, then rename)."""
-        target = Path(path)
-        text = self.to_json()
-        tmp = target.with_name(target.name + ".tmp")
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, target)
+        """Write the system as JSON to `path`, atomically.
+
+        Through :func:`ltlcomm._write.atomic_write_text`: a fresh temporary file in the
+        same directory, fsynced, then renamed over `path`; a reader sees the old or the
+        new file, never a partial one; a symlink at `path` is replaced, not followed; no
+        temporary file is left on failure.
+        """
+        from ltlcomm._write import atomic_write_text
+
+        atomic_write_text(path, self.to_json())
 
     @classmethod
     def read(cls, path: str | os.PathLike[str]) -> TransitionSystem:

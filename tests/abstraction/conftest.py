@@ -95,8 +95,19 @@ def make_fake_result(job: PairJob, delay: float = 0.0) -> PairResult:
     )
 
 
+def verify_fake(job: PairJob, result: PairResult) -> str | None:
+    # The fake's trajectories are not certified transitions, so the build's default check
+    # of a reused checkpoint (re-certification) would refuse them; the fake is
+    # deterministic, so its exact oracle is a recomputation.
+    fresh = make_fake_result(job).to_dict()
+    return None if result.to_dict() == fresh else "differs from the fake solver's result"
+
+
 def fake_solver(job: PairJob) -> PairResult:
     return make_fake_result(job)
+
+
+fake_solver.verify_result = verify_fake  # type: ignore[attr-defined]
 
 
 @pytest.fixture
@@ -107,6 +118,9 @@ def fake() -> Any:
 def jittery_solver(job: PairJob) -> PairResult:
     # Finishes in an order unrelated to submission (sleep derived from the seed).
     return make_fake_result(job, delay=(job.seed % 7) * 0.01)
+
+
+jittery_solver.verify_result = verify_fake  # type: ignore[attr-defined]
 
 
 @pytest.fixture

@@ -16,9 +16,17 @@ from ltlcomm.abstraction import (
     build_transition_system,
     fingerprint,
 )
-from ltlcomm.abstraction.checkpoints import CHECKPOINT_FORMAT
+from ltlcomm.abstraction.checkpoints import CHECKPOINT_FORMAT, CHECKPOINT_VERSION, content_hash
 from ltlcomm.errors import CheckpointError
 from ltlcomm.problem import Problem
+
+
+def _hashed(**fields):
+    # A well-formed record (current version, valid content hash) with the given fields,
+    # so the check under test is the one that fires.
+    record = {"format": CHECKPOINT_FORMAT, "version": CHECKPOINT_VERSION, **fields}
+    return json.dumps(record | {"sha256": content_hash(record)})
+
 
 json_values = st.recursive(
     st.none()
@@ -57,42 +65,15 @@ def test_fingerprint_is_order_independent_and_sensitive():
         (json.dumps({"format": "other"}), "has format 'other'"),
         (json.dumps({"format": CHECKPOINT_FORMAT, "version": 9}), "has version 9"),
         (
-            json.dumps(
-                {
-                    "format": CHECKPOINT_FORMAT,
-                    "version": 1,
-                    "fingerprint": "zz",
-                    "source": "p1",
-                    "target": "p2",
-                    "result": {},
-                }
-            ),
+            _hashed(fingerprint="zz", source="p1", target="p2", result={}),
             "another problem",
         ),
         (
-            json.dumps(
-                {
-                    "format": CHECKPOINT_FORMAT,
-                    "version": 1,
-                    "fingerprint": "f",
-                    "source": "p2",
-                    "target": "p1",
-                    "result": {},
-                }
-            ),
+            _hashed(fingerprint="f", source="p2", target="p1", result={}),
             "is for the pair",
         ),
         (
-            json.dumps(
-                {
-                    "format": CHECKPOINT_FORMAT,
-                    "version": 1,
-                    "fingerprint": "f",
-                    "source": "p1",
-                    "target": "p2",
-                    "result": 3,
-                }
-            ),
+            _hashed(fingerprint="f", source="p1", target="p2", result=3),
             "has no result",
         ),
     ],
@@ -171,6 +152,7 @@ def test_tampered_checkpoint_is_not_trusted(small_problem, fake, tmp_path):
     path = ck / f"pair-{found.source}--{found.target}.json"
     record = json.loads(path.read_text())
     record["result"]["communications"] += 1  # weights no longer match the trajectory
+    record["sha256"] = content_hash(record)  # a forger recomputes the content hash too
     path.write_text(json.dumps(record))
     ts, report = build_transition_system(
         small_problem, solver=fake, checkpoint_dir=ck, executor=SerialExecutor()
