@@ -90,8 +90,10 @@ _EXPORTS: dict[str, str] = {
     "Trajectory": "ltlcomm.reach",
     "certify": "ltlcomm.reach",
     "build_transition_system": "ltlcomm.abstraction",
+    "AbstractionSpec": "ltlcomm.abstraction",
     # end to end
     "Problem": "ltlcomm.problem",
+    "preflight": "ltlcomm.problem",
     "run": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
     "SimulationResult": "ltlcomm.control",

@@ -337,6 +337,7 @@ def run(
     checkpoint_dir: str | Path | None = None,
     progress: Callable[[Any], None] | None = None,
     figures: bool = True,
+    transitions: str | None = None,
 ) -> RunResult:
     """Build T, synthesize a plan, simulate it; with ``out_dir``, write files and figures.
 
@@ -357,6 +358,8 @@ def run(
         Called with each :class:`~ltlcomm.abstraction.BuildProgress` of the build.
     figures
         Draw the PNG figures (only with ``out_dir``).
+    transitions
+        ``"all"`` pairs or ``"on-demand"`` (default: the file's ``[abstraction]``).
 
     Returns
     -------
@@ -368,6 +371,7 @@ def run(
         The problem file is invalid.
     """
     from ltlcomm.abstraction import build_transition_system
+    from ltlcomm.problem.checks import preflight
     from ltlcomm.synthesis import synthesize
 
     prob = _load(problem)
@@ -379,6 +383,7 @@ def run(
             "`ltlcomm build` to build T alone)",
             path="specification.formula",
         )
+    preflight(prob, progress=progress)  # fail fast, before any tree grows
     seconds: dict[str, float] = {}
     t0 = time.perf_counter()
     ts, build = build_transition_system(
@@ -386,6 +391,7 @@ def run(
         progress=progress,
         checkpoint_dir=checkpoint_dir,
         seed=seed,
+        transitions=transitions,
         jobs=jobs,
     )
     seconds["build"] = time.perf_counter() - t0

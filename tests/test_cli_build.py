@@ -105,7 +105,33 @@ def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):
 def test_no_transition_gives_exit_code_1(tmp_path, capsys):
     problem = write_problem(tmp_path, n_max=1)
     assert main(["build", str(problem), "--out", str(tmp_path / "o")]) == 1
-    assert "0 of 6 pairs found" in capsys.readouterr().out
+    out = capsys.readouterr().out
+    assert "0 of 6 pairs found" in out
+    # each pair's most frequent rejection reasons, as build.json has them
+    assert "no transition for 6 pairs; their most frequent rejections:" in out
+    report = json.loads((tmp_path / "o" / "build.json").read_text())
+    for pair in report["pairs"]:
+        counts = pair["stats"].get("rejections", {})
+        top = max(counts, key=lambda k: counts[k]) if counts else "no rejection reported"
+        line = next(
+            li
+            for li in out.splitlines()
+            if li.startswith(f"  {pair['source']} -> {pair['target']}: ")
+        )
+        assert top in line
+
+
+def test_preflight_stops_an_unstable_hold_before_any_tree(tmp_path, capsys):
+    # K = -0.5 I on A = B = I: A^L + Gamma_L K = (1 - L/2) I, unstable for L = 4, 5
+    path = tmp_path / "p.toml"
+    path.write_text(PROBLEM.replace("{n_max}", "200").replace("-0.2", "-0.5"))
+    assert main(["build", str(path), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err
+    assert (
+        err.startswith("ltlcomm: error: rrt.L_max: the held loop is unstable")
+        and err.count("\n") == 1
+    )
+    assert "L = 4, 5" in err and not (tmp_path / "o" / "ts.json").exists()
 
 
 @pytest.mark.parametrize(

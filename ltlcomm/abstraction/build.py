@@ -35,10 +35,16 @@ from numpy.typing import NDArray
 from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint
 from ltlcomm.abstraction.executors import make_executor
 from ltlcomm.abstraction.progress import BuildProgress
-from ltlcomm.abstraction.spec import AbstractionSpec, SupportsAbstractionSpec, as_abstraction_spec
+from ltlcomm.abstraction.spec import (
+    TRANSITIONS,
+    AbstractionSpec,
+    SupportsAbstractionSpec,
+    as_abstraction_spec,
+)
 from ltlcomm.errors import CheckpointError, LtlcommError, ProblemError
 
 if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.abstraction.ondemand import OnDemandGoal
     from ltlcomm.geometry import HPolytope
     from ltlcomm.graphs import TransitionSystem
 
@@ -284,6 +290,27 @@ class BuildReport:
             f"checkpoints, {self.nodes} nodes, {self.seconds:.1f} s"
         )
         return "\n".join(lines)
+
+    def rejections(self, top: int = 3) -> list[str]:
+        """For every pair without a transition, its most frequent rejection reasons.
+
+        Examples
+        --------
+        >>> r = PairResult("p1", "p2", 7, False, None, None, None,
+        ...                {"rejections": {"meets obstacle 0": 40, "outside the bounds": 9}}, 0.5)
+        >>> BuildReport((r,), 0.6, 0, "f").rejections()
+        ['p1 -> p2: meets obstacle 0 (40), outside the bounds (9)']
+        """
+        lines = []
+        for p in self.pairs:
+            if p.found:
+                continue
+            raw = p.stats.get("rejections")
+            counts = dict(raw) if isinstance(raw, Mapping) else {}
+            ranked = sorted(counts.items(), key=lambda kv: (-int(kv[1]), str(kv[0])))[:top]
+            why = ", ".join(f"{k} ({int(c)})" for k, c in ranked) or "no rejection reported"
+            lines.append(f"{p.source} -> {p.target}: {why}")
+        return lines
 
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready summary (trajectories left out: they are the payloads of T)."""
@@ -643,8 +670,11 @@ def build_transition_system(
     seed: int | None = None,
     jobs: int | None = None,
     solver: Solver | None = None,
+    transitions: str | None = None,
+    stop: str | None = None,
 ) -> tuple[TransitionSystem, BuildReport]:
-    """Build T: run Algorithm 1 on every ordered pair of regions, in parallel.
+    """Build T: run Algorithm 1 on every ordered pair of regions (or, on demand, only on
+    the pairs a plan can use), in parallel.
 
     Parameters
     ----------
@@ -668,6 +698,12 @@ def build_transition_system(
     solver : callable, optional
         ``PairJob -> PairResult``; defaults to :func:`solve_pair` (Algorithm 1). Must be
         picklable (a module-level function) for process pools. Part of the fingerprint.
+    transitions : {"all", "on-demand"}, optional
+        Overrides the spec's mode. "on-demand" needs the spec's ``formula`` and computes
+        only the pairs that a plan can use (:mod:`ltlcomm.abstraction.ondemand`); T then
+        has the edges of the computed pairs only.
+    stop : {"optimal", "feasible"}, optional
+        Overrides the spec's ``stop`` (on-demand only).
 
     Returns
     -------
@@ -682,9 +718,14 @@ def build_transition_system(
     LtlcommError
         A pair's job failed (the error is re-raised here).
     """
+    spec = as_abstraction_spec(spec)
+    mode = spec.transitions if transitions is None else transitions
+    if mode not in TRANSITIONS:
+        raise ProblemError(f"transitions must be 'all' or 'on-demand', got {mode!r}")
+    goal = _on_demand_goal(spec, stop) if mode == "on-demand" else None
     runner = PairRunner(
-        as_abstraction_spec(spec),
-        seed=as_abstraction_spec(spec).seed if seed is None else int(seed),
+        spec,
+        seed=spec.seed if seed is None else int(seed),
         solver=solve_pair if solver is None else solver,
         executor=executor,
         jobs=jobs,
@@ -692,7 +733,24 @@ def build_transition_system(
         progress=progress,
     )
     try:
-        runner.compute(list(runner.jobs))
+        if goal is None:
+            runner.compute(list(runner.jobs))
+        else:
+            from ltlcomm.abstraction.ondemand import run_on_demand
+
+            run_on_demand(runner, goal)
     finally:
         runner.close()
-    return runner.transition_system(), runner.report("all")
+    return runner.transition_system(), runner.report(mode)
+
+
+def _on_demand_goal(spec: AbstractionSpec, stop: str | None) -> OnDemandGoal:
+    from ltlcomm.abstraction.ondemand import OnDemandGoal
+
+    if spec.formula is None:
+        raise ProblemError(
+            "specification.formula: missing; an on-demand build computes only the pairs "
+            'a plan for the formula can use (or use transitions = "all")',
+            path="specification.formula",
+        )
+    return OnDemandGoal(spec.formula, spec.rho_bar, spec.stop if stop is None else stop)  # type: ignore[arg-type]

@@ -56,7 +56,13 @@ class AbstractionSpec:
     jobs, scheduler : int or None, str or None
         The default executor: local worker processes, or a Dask scheduler address.
     transitions : {"all", "on-demand"}
-        The default mode of the build.
+        The default mode of the build: every ordered pair, or only the pairs a plan for
+        ``formula`` can use (:mod:`ltlcomm.abstraction.ondemand`).
+    formula, rho_bar : str or None, number or None
+        The specification an on-demand build plans for (unused by a full build).
+    stop : {"optimal", "feasible"}
+        When an on-demand build stops: at the least rate, or at the first plan whose rate
+        is below ``rho_bar``.
     identity : mapping
         JSON-ready data that determines T (for a problem file: its canonical content less
         the specification, simulation and executor); the checkpoints' fingerprint hashes it.
@@ -75,6 +81,9 @@ class AbstractionSpec:
     scheduler: str | None = None
     transitions: Transitions = "all"
     identity: Mapping[str, Any] = field(default_factory=dict, repr=False)
+    formula: str | None = None
+    rho_bar: float | None = None
+    stop: Literal["optimal", "feasible"] = "optimal"
 
     def __post_init__(self) -> None:
         missing = [r for r in self.regions if r not in self.initial_sets]

@@ -41,6 +41,12 @@ def _add_build(sub: Subparsers) -> None:
         metavar="DIR",
         help="write one checkpoint per finished pair there and reuse valid ones",
     )
+    p.add_argument(
+        "--transitions",
+        choices=["all", "on-demand"],
+        help="compute every ordered pair, or only the pairs a plan for the formula can use "
+        "(default: the file's [abstraction] transitions, else all)",
+    )
     p.set_defaults(handler=_cmd_build)
 
 
@@ -49,7 +55,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from ltlcomm.abstraction import BuildProgress, TqdmProgress, build_transition_system
-    from ltlcomm.problem import Problem
+    from ltlcomm.problem import Problem, preflight
 
     problem = Problem.from_toml(args.problem)
     out = Path(args.out)
@@ -63,6 +69,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
         elif event.message is not None:
             print(f"ltlcomm: warning: {event.message}", file=sys.stderr)
 
+    preflight(problem, progress=progress)  # fail fast, before any tree grows
     try:
         ts, report = build_transition_system(
             problem.abstraction_spec(),
@@ -70,6 +77,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
             checkpoint_dir=args.checkpoint,
             seed=args.seed,
             jobs=args.jobs,
+            transitions=args.transitions,
         )
     finally:
         if bar is not None:
@@ -77,5 +85,10 @@ def _cmd_build(args: argparse.Namespace) -> int:
     ts.write(out / "ts.json")
     (out / "build.json").write_text(json.dumps(report.to_dict(), indent=1) + "\n")
     print(report.table())
+    missing = report.rejections()
+    if missing:
+        print(f"no transition for {len(missing)} pairs; their most frequent rejections:")
+        for line in missing:
+            print(f"  {line}")
     print(f"wrote {out / 'ts.json'}")
     return EXIT_OK if report.found else EXIT_NO

@@ -42,6 +42,12 @@ def _add_run(sub: Subparsers) -> None:
         metavar="DIR",
         help="write one checkpoint per finished pair there and reuse valid ones",
     )
+    p.add_argument(
+        "--transitions",
+        choices=["all", "on-demand"],
+        help="compute every ordered pair, or only the pairs a plan for the formula can use "
+        "(default: the file's [abstraction] transitions, else all)",
+    )
     p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.set_defaults(handler=_cmd_run)
 
@@ -72,6 +78,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             checkpoint_dir=args.checkpoint,
             progress=progress,
             figures=not args.no_figures,
+            transitions=args.transitions,
         )
     finally:
         if bar is not None:

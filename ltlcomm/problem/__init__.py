@@ -15,7 +15,7 @@ The package has one module per concern: :mod:`~ltlcomm.problem.sets` (the four s
 forms), :mod:`~ltlcomm.problem.sections` (one parser per section, each returning a frozen
 spec with ``to_dict()``), :mod:`~ltlcomm.problem.assemble` (the plant, gain, workspace and
 initial sets), :mod:`~ltlcomm.problem.model` (:class:`Problem`),
-:mod:`~ltlcomm.problem.schema` (the JSON Schema), :mod:`~ltlcomm.problem.preflight`
+:mod:`~ltlcomm.problem.schema` (the JSON Schema), :mod:`~ltlcomm.problem.checks`
 (the checks a build runs first) and :mod:`~ltlcomm.problem.example`.
 
 A complete, annotated example (it is :data:`EXAMPLE`; the paper's Section 6 setting with
@@ -50,6 +50,7 @@ from __future__ import annotations
 
 import textwrap
 
+from ltlcomm.problem.checks import preflight
 from ltlcomm.problem.example import EXAMPLE
 from ltlcomm.problem.model import Problem
 from ltlcomm.problem.schema import problem_schema, schema_json
@@ -75,6 +76,7 @@ __all__ = [
     "RegionSpec",
     "SetSpec",
     "SimulationSpec",
+    "preflight",
     "problem_schema",
     "schema_json",
 ]

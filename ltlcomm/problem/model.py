@@ -135,6 +135,9 @@ class Problem:
             scheduler=self.scheduler,
             transitions=self.transitions,
             identity=self.fingerprint_data(),
+            formula=self.formula,
+            rho_bar=self.rho_bar,
+            stop=self.sections.abstraction.stop,
         )
 
     # -- derived views ---------------------------------------------------------------------

@@ -18,6 +18,7 @@ from ltlcomm.problem.sections import (
     GAIN_METHODS,
     OBJECTIVES,
     RESERVED,
+    STOPS,
     TRANSITIONS,
     VERSION,
 )
@@ -272,7 +273,9 @@ def _rrt() -> dict[str, Any]:
 def _run() -> dict[str, Any]:
     """``[abstraction]``, ``[executor]``, ``[specification]``, ``[simulation]``."""
     return {
-        "abstraction": _table({"transitions": {"enum": list(TRANSITIONS)}}),
+        "abstraction": _table(
+            {"transitions": {"enum": list(TRANSITIONS)}, "stop": {"enum": list(STOPS)}}
+        ),
         "executor": _table({"jobs": _POS_INT, "scheduler": {"type": "string"}}),
         "specification": _table(
             {

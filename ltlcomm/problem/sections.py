@@ -51,6 +51,7 @@ DISTURBANCES = ("uniform", "vertex", "zero")
 OBJECTIVES = ("rate", "time")
 GAIN_METHODS = ("matrix", "dlqr", "held_dlqr")
 TRANSITIONS = ("all", "on-demand")
+STOPS = ("optimal", "feasible")
 
 
 def _rrt_fields() -> tuple[str, ...]:
@@ -452,23 +453,30 @@ def parse_executor(value: Any) -> ExecutorSpec:
 
 @dataclass(frozen=True)
 class AbstractionOptions:
-    """``[abstraction]``: ``transitions`` = "all" (every ordered pair, the paper's) or
-    "on-demand" (only the pairs a plan can use); ``given`` says whether the file had the
-    section (it is recorded only then, so older files keep their fingerprint)."""
+    r"""``[abstraction]``: ``transitions`` = "all" (every ordered pair, the paper's) or
+    "on-demand" (only the pairs a plan can use), and when an on-demand build stops (``stop``):
+    "optimal" (the least rate) or "feasible" (the first plan below rho_bar). ``given``
+    says whether the file had the section (it is recorded only then)."""
 
     transitions: Literal["all", "on-demand"] = "all"
+    stop: Literal["optimal", "feasible"] = "optimal"
     given: bool = False
 
     def to_dict(self) -> dict[str, Any]:
-        return {"transitions": self.transitions}
+        return {"transitions": self.transitions, "stop": self.stop}
 
 
 def parse_abstraction(top: Mapping[str, Any]) -> AbstractionOptions:
     if "abstraction" not in top:
         return AbstractionOptions()
-    t = v.table(top["abstraction"], "abstraction", optional=["transitions"])
+    t = v.table(top["abstraction"], "abstraction", optional=["transitions", "stop"])
     mode = v.string(t.get("transitions", "all"), "abstraction.transitions", choices=TRANSITIONS)
-    return AbstractionOptions(cast(Literal["all", "on-demand"], mode), given=True)
+    stop = v.string(t.get("stop", "optimal"), "abstraction.stop", choices=STOPS)
+    return AbstractionOptions(
+        cast(Literal["all", "on-demand"], mode),
+        cast(Literal["optimal", "feasible"], stop),
+        given=True,
+    )
 
 
 @dataclass(frozen=True)

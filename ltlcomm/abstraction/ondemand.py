@@ -1,0 +1,146 @@
+"""On-demand abstraction: compute only the region pairs that a plan can use.
+
+A full build runs Algorithm 1 on all ``N_I (N_I - 1)`` ordered pairs. The on-demand build
+plans on the *optimistic* transition system instead: the pairs computed so far with their
+true weights, and every pair not yet computed as an edge of the best weights it could
+possibly have. It computes the pairs on the best candidate plan, plans again, and stops
+when
+
+- ``stop="optimal"`` (the rate objective): the best plan on the optimistic system uses
+  only computed pairs. Its rate is then the least rate of the full build's T: no pair left
+  out could give a better one;
+- ``stop="feasible"``: the computed pairs alone admit a plan whose rate is below
+  ``rho_bar`` (the first such plan; not necessarily the least rate).
+
+**The optimistic weights.** Every trajectory holds the input at most ``L_max`` steps, so an
+edge with ``M`` communications over ``k_M`` steps has ``M >= k_M / L_max``, and a tree of
+``N_max`` iterations gives at most ``k_M <= N_max L_max``. A pair not yet computed gets
+``w1 = N_max``, ``w2 = N_max L_max``: rate ``1 / L_max`` at the longest possible time. Then
+the rate of every closed walk on the optimistic system is at most its rate with any true
+weights: replacing ``(M, k)`` by ``(k'/L_max, k')`` with ``k' >= k`` moves
+``(A + M) / (B + k)`` towards ``1 / L_max`` from above (``A / B >= 1 / L_max`` for the rest
+of the walk). A shorter optimistic time would *not* be a bound: a long edge of rate near
+``1 / L_max`` pulls a walk's rate down more than a short one.
+
+Each pair has the same seed as in the full build (:func:`~ltlcomm.abstraction.pair_seed`),
+so each computed pair gives exactly the full build's answer, and checkpoints are shared
+between the two modes.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import TYPE_CHECKING, Literal
+
+from ltlcomm.errors import ProblemError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.abstraction.build import PairResult, PairRunner
+    from ltlcomm.abstraction.spec import AbstractionSpec
+    from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.synthesis import NoPlan, Plan
+
+__all__ = [
+    "OnDemandGoal",
+    "OnDemandLog",
+    "optimistic_system",
+    "optimistic_weights",
+    "run_on_demand",
+]
+
+Stop = Literal["optimal", "feasible"]
+
+
+@dataclass(frozen=True)
+class OnDemandGoal:
+    """What the plan must satisfy: the formula, the rate bound and when to stop."""
+
+    formula: str
+    rho_bar: float | Fraction | str | None = None
+    stop: Stop = "optimal"
+
+    def __post_init__(self) -> None:
+        if self.stop not in ("optimal", "feasible"):
+            raise ProblemError(f"on-demand stop must be 'optimal' or 'feasible', got {self.stop!r}")
+
+
+@dataclass(frozen=True)
+class OnDemandLog:
+    """What an on-demand build did: per round, the pairs it computed."""
+
+    rounds: tuple[tuple[tuple[str, str], ...], ...]
+    plan: Plan | NoPlan
+
+
+def optimistic_weights(spec: AbstractionSpec) -> tuple[int, int]:
+    """``(w1, w2)`` of a pair not computed yet: ``(N_max, N_max L_max)``, rate 1/L_max."""
+    return spec.rrt.N_max, spec.rrt.N_max * spec.rrt.L_max
+
+
+def optimistic_system(
+    spec: AbstractionSpec,
+    results: dict[tuple[str, str], PairResult],
+    *,
+    optimistic: bool = True,
+) -> TransitionSystem:
+    """T with the computed pairs (true weights) and, with ``optimistic``, every pair not
+    computed yet at :func:`optimistic_weights`; pairs computed without a transition are
+    left out."""
+    from ltlcomm.graphs import TransitionSystem
+
+    w1, w2 = optimistic_weights(spec)
+    edges: list[tuple[str, str, int, int]] = []
+    for pair in spec.pairs:
+        r = results.get(pair)
+        if r is None:
+            if optimistic:
+                edges.append((*pair, w1, w2))
+        elif r.found:
+            assert r.communications is not None and r.steps is not None
+            edges.append((*pair, r.communications, r.steps))
+    return TransitionSystem(
+        states=list(spec.regions),
+        initial=spec.initial_region,
+        labels={name: frozenset({name}) for name in spec.regions},
+        edges=edges,
+    )
+
+
+def _plan_pairs(plan: Plan) -> list[tuple[str, str]]:
+    seen: dict[tuple[str, str], None] = {}
+    for e in (*plan.prefix_edges, *plan.cycle_edges):
+        seen[(str(e.src), str(e.dst))] = None
+    return list(seen)
+
+
+def _plan(ts: TransitionSystem, goal: OnDemandGoal) -> Plan | NoPlan:
+    from ltlcomm.synthesis import synthesize
+
+    return synthesize(ts, goal.formula, rho_bar=goal.rho_bar, objective="rate")
+
+
+def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
+    """Compute pairs on ``runner`` until ``goal`` is decided (see the module docstring).
+
+    Returns the rounds (the pairs computed in each) and the last plan on the optimistic
+    system (a :class:`~ltlcomm.synthesis.NoPlan` when not even it has one, or, for
+    ``stop="feasible"``, the plan found on the computed pairs).
+    """
+    from ltlcomm.synthesis import Plan
+
+    spec = runner.spec
+    rounds: list[tuple[tuple[str, str], ...]] = []
+    while True:
+        if goal.stop == "feasible" and runner.results:
+            found = _plan(optimistic_system(spec, runner.results, optimistic=False), goal)
+            if isinstance(found, Plan):
+                return OnDemandLog(tuple(rounds), found)
+        plan = _plan(optimistic_system(spec, runner.results), goal)
+        if not isinstance(plan, Plan):
+            return OnDemandLog(tuple(rounds), plan)
+        needed = [p for p in _plan_pairs(plan) if p not in runner.results]
+        if not needed:
+            return OnDemandLog(tuple(rounds), plan)
+        runner.compute(needed)
+        rounds.append(tuple(needed))
