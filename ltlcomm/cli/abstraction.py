@@ -41,6 +41,12 @@ def _add_build(sub: Subparsers) -> None:
         metavar="DIR",
         help="write one checkpoint per finished pair there and reuse valid ones",
     )
+    p.add_argument(
+        "--transitions",
+        choices=["all", "on-demand"],
+        help="compute every ordered pair, or only the pairs a plan for the formula can use "
+        "(default: the file's [abstraction] transitions, else all)",
+    )
     p.set_defaults(handler=_cmd_build)
 
 
@@ -50,10 +56,12 @@ def _cmd_build(args: argparse.Namespace) -> int:
 
     from ltlcomm._write import atomic_write_text, check_writable_dir
     from ltlcomm.abstraction import BuildProgress, TqdmProgress, build_transition_system
-    from ltlcomm.problem import Problem
+    from ltlcomm.problem import Problem, preflight
 
     problem = Problem.from_toml(args.problem)
     out = check_writable_dir(Path(args.out), "output directory")  # before any tree grows
+    if args.checkpoint is not None:
+        check_writable_dir(Path(args.checkpoint), "checkpoint directory")
     n = len(problem.region_names)
     bar = TqdmProgress(n * (n - 1), file=sys.stderr) if sys.stderr.isatty() else None
 
@@ -63,13 +71,15 @@ def _cmd_build(args: argparse.Namespace) -> int:
         elif event.message is not None:
             print(f"ltlcomm: warning: {event.message}", file=sys.stderr)
 
+    preflight(problem, progress=progress)  # fail fast, before any tree grows
     try:
         ts, report = build_transition_system(
-            problem,
+            problem.abstraction_spec(),
             progress=progress,
             checkpoint_dir=args.checkpoint,
             seed=args.seed,
             jobs=args.jobs,
+            transitions=args.transitions,
         )
     finally:
         if bar is not None:
@@ -77,5 +87,10 @@ def _cmd_build(args: argparse.Namespace) -> int:
     ts.write(out / "ts.json")
     atomic_write_text(out / "build.json", json.dumps(report.to_dict(), indent=1) + "\n")
     print(report.table())
+    missing = report.rejections()
+    if missing:
+        print(f"no transition for {len(missing)} pairs; their most frequent rejections:")
+        for line in missing:
+            print(f"  {line}")
     print(f"wrote {out / 'ts.json'}")
     return EXIT_OK if report.found else EXIT_NO
