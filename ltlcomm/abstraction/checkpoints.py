@@ -5,20 +5,17 @@ atomically (through :func:`ltlcomm._write.atomic_write_text`: a fresh temporary 
 same directory, fsynced, then :func:`os.replace`), so a file is either absent or complete,
 even if the process is killed.
 
-What a file binds
------------------
-Each file carries the format and version, the ordered pair ``(source, target)``, the
-*fingerprint* of the problem (a hash of everything that determines T: plant, sets, map,
-gain, Algorithm 1 parameters, seed, the pair solver and the ltlcomm version), the pair's
-result, and ``sha256``: the SHA-256 of the canonical JSON (sorted keys, no spaces) of all
-the other fields. A file whose hash does not match its content (an edited digit, a
-truncated or swapped body), that has another format, version or fingerprint, or names
-another pair is reported and ignored, and the pair is recomputed.
+*What a file binds.* Each file carries the format and version, the ordered pair ``(source,
+target)``, the *fingerprint* of the problem (a hash of everything that determines T:
+plant, sets, map, gain, Algorithm 1 parameters, seed, the pair solver and the ltlcomm
+version), the pair's result, and ``sha256``: the SHA-256 of the canonical JSON (sorted
+keys, no spaces) of all the other fields. A file whose hash does not match its content (an
+edited digit, a truncated or swapped body), that has another format, version or
+fingerprint, or names another pair is reported and ignored, and the pair is recomputed.
 
-What is re-checked before a pair enters T
------------------------------------------
-The hash is not a signature: anyone who can write the directory can also recompute it.
-So a checkpoint is never trusted for what it claims about the plant:
+*What is re-checked before a pair enters T.* The hash is not a signature: anyone who can
+write the directory can also recompute it. So a checkpoint is never trusted for what it
+claims about the plant:
 
 * a *found* pair is re-certified with :func:`ltlcomm.reach.certify` against the build's own
   plant, map, gain and sets (not the ones stored in the file), after checking that the
@@ -35,7 +32,8 @@ So a checkpoint is never trusted for what it claims about the plant:
   directory) to have them searched again.
 
 Files are opened only if they are regular files (no FIFO, device or symlink: a FIFO in
-place of a checkpoint is reported, not waited on) and only up to :data:`MAX_CHECKPOINT_BYTES`.
+place of a checkpoint is reported, not waited on) and only up to
+:data:`MAX_CHECKPOINT_BYTES`.
 
 Examples
 --------
