@@ -138,7 +138,8 @@ def atomic_write_bytes(path: str | os.PathLike[str], data: bytes) -> Path:
     try:
         fd, tmp = tempfile.mkstemp(prefix=f".{dest.name}.", suffix=".tmp", dir=directory)
         try:
-            os.fchmod(fd, 0o666 & ~_umask())
+            if hasattr(os, "fchmod"):  # mkstemp makes 0o600; give the usual mode
+                os.fchmod(fd, 0o666 & ~_umask())
             written = 0
             while written < len(view):
                 written += os.write(fd, view[written:])
@@ -179,10 +180,12 @@ def atomic_write_text(path: str | os.PathLike[str], text: str, encoding: str = "
 def check_writable_dir(path: str | os.PathLike[str], what: str) -> Path:
     """Make sure `path` is (or can be created as) a directory this process can write to.
 
-    Creates the directory (and its parents) if missing, then creates and removes a probe
-    file in it, so every reason a later write would fail for (read-only directory or file
-    system, no permission, a file or FIFO where the directory should be, a pseudo file
-    system such as ``/proc``) is found now, before any expensive work.
+    Creates the directory (and its parents) if missing, then writes, fsyncs and removes a
+    probe file in it, so every reason a later write would fail for (read-only directory or
+    file system, no permission, a file or FIFO where the directory should be, a pseudo file
+    system such as ``/proc``, a disk that is already full) is found now, before any
+    expensive work. (A disk that fills up *during* the work is reported by the write
+    itself, which leaves no temporary file.)
 
     Parameters
     ----------
@@ -243,6 +246,7 @@ def check_writable_dir(path: str | os.PathLike[str], what: str) -> Path:
         fd, tmp = tempfile.mkstemp(prefix=".ltlcomm-probe.", suffix=".tmp", dir=p)
         try:
             os.write(fd, b"ltlcomm")
+            os.fsync(fd)  # a full disk may only tell at fsync
         finally:
             os.close(fd)
     except OSError as exc:

@@ -329,6 +329,14 @@ def test_read_only_directory():
         base.rmdir()
 
 
+def test_full_disk_is_found_up_front(tmp_path, monkeypatch):
+    monkeypatch.setattr(os, "write", _no_space)
+    with pytest.raises(OutputError, match="No space left") as info:
+        check_writable_dir(tmp_path, "output directory")
+    monkeypatch.undo()
+    assert str(tmp_path) in str(info.value) and list(tmp_path.iterdir()) == []
+
+
 def test_check_leaves_nothing_behind(tmp_path):
     for _ in range(5):
         check_writable_dir(tmp_path, "output directory")
