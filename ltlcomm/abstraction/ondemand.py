@@ -7,8 +7,9 @@ possibly have. It computes the pairs on the best candidate plan, plans again, an
 when
 
 - ``stop="optimal"`` (the rate objective): the best plan on the optimistic system uses
-  only computed pairs. Its rate is then the least rate of the full build's T: no pair left
-  out could give a better one;
+  only computed pairs (planned without ``rho_bar``, so that a suffix whose infimum is not
+  attained contains the best cycle, see :func:`_plan`). Its infimum is then the least rate
+  of the full build's T: no pair left out could give a better one;
 - ``stop="feasible"``: the computed pairs alone admit a plan whose rate is below
   ``rho_bar`` (the first such plan; not necessarily the least rate).
 
@@ -114,10 +115,18 @@ def _plan_pairs(plan: Plan) -> list[tuple[str, str]]:
     return list(seen)
 
 
-def _plan(ts: TransitionSystem, goal: OnDemandGoal) -> Plan | NoPlan:
+def _plan(ts: TransitionSystem, goal: OnDemandGoal, *, bound: bool) -> Plan | NoPlan:
+    """The rate plan of ``ts``; with ``bound``, below ``goal.rho_bar``.
+
+    Without the bound, a suffix whose infimum is not attained holds the best cycle once
+    (k = 1) besides the detour, so its pairs are asked for too: with rho_bar, k can be 0
+    and a plan of computed pairs could stand for an infimum that only a cycle of pairs not
+    yet computed reaches.
+    """
     from ltlcomm.synthesis import synthesize
 
-    return synthesize(ts, goal.formula, rho_bar=goal.rho_bar, objective="rate")
+    rho_bar = goal.rho_bar if bound else None
+    return synthesize(ts, goal.formula, rho_bar=rho_bar, objective="rate")
 
 
 def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
@@ -132,11 +141,13 @@ def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
     spec = runner.spec
     rounds: list[tuple[tuple[str, str], ...]] = []
     while True:
-        if goal.stop == "feasible" and runner.results:
-            found = _plan(optimistic_system(spec, runner.results, optimistic=False), goal)
+        feasible = goal.stop == "feasible"
+        if feasible and runner.results:
+            computed = optimistic_system(spec, runner.results, optimistic=False)
+            found = _plan(computed, goal, bound=True)
             if isinstance(found, Plan):
                 return OnDemandLog(tuple(rounds), found)
-        plan = _plan(optimistic_system(spec, runner.results), goal)
+        plan = _plan(optimistic_system(spec, runner.results), goal, bound=feasible)
         if not isinstance(plan, Plan):
             return OnDemandLog(tuple(rounds), plan)
         needed = [p for p in _plan_pairs(plan) if p not in runner.results]

@@ -95,10 +95,15 @@ def test_by_hand_computes_fewer_pairs_and_agrees(small_problem, fake):
     assert full.to_dict()["transitions"] == "all" and full.to_dict()["pairs_computed"] == 6
 
 
-@settings(max_examples=40, deadline=None)
-@given(st.integers(3, 8), st.sampled_from(FORMULAS), st.integers(0, 10**6))
-def test_on_demand_rate_equals_the_full_builds_optimal_rate(n, formula, seed):
-    problem = grid_problem(n, formula, seed=seed)
+@settings(max_examples=60, deadline=None)
+@given(
+    st.integers(3, 8),
+    st.sampled_from(FORMULAS),
+    st.integers(0, 10**6),
+    st.sampled_from([None, 0.3, 0.5, 0.9]),
+)
+def test_on_demand_rate_equals_the_full_builds_optimal_rate(n, formula, seed, rho_bar):
+    problem = grid_problem(n, formula, rho_bar=rho_bar, seed=seed)
     (ts, full), (ts2, lazy) = full_and_on_demand(problem)
     best, got = synthesize(ts, formula), synthesize(ts2, formula)
     assert isinstance(best, Plan) == isinstance(got, Plan)
@@ -109,6 +114,13 @@ def test_on_demand_rate_equals_the_full_builds_optimal_rate(n, formula, seed):
             assert got.rate == best.rate
     else:
         assert isinstance(got, NoPlan) and got.kind == best.kind
+    # with the bound: a plan below rho_bar exactly when the full T has one
+    if rho_bar is not None:
+        bounded = (
+            synthesize(ts, formula, rho_bar=rho_bar),
+            synthesize(ts2, formula, rho_bar=rho_bar),
+        )
+        assert isinstance(bounded[0], Plan) == isinstance(bounded[1], Plan)
     # T on demand is a part of the full T, edge for edge
     assert {tuple(e[:4]) for e in ts2.edges} <= {tuple(e[:4]) for e in ts.edges}
     assert len(lazy.pairs) <= len(full.pairs)

@@ -1,0 +1,210 @@
+"""Benchmark of the on-demand abstraction against the full build (issue 12, item 2).
+
+A 2-D map like the paper's Section 6 (the double integrator with dt = 0.5, W = {||w||_inf
+<= 0.004}, X = [-10, 10]^2 x [-2, 2]^2, the centre obstacle [-3, 3] x [-7, 2], the held LQR
+gain of examples/paper.toml) with N_I = 6, 10, 20 regions: 1x1 boxes on a grid of cells
+3 apart outside the obstacle, chosen at random (seeded), velocity sets of radius 0.2. The
+specification is the paper's formula over the first four regions p1..p4 (the others are
+places a run may pass through), from p4, with rho_bar = 1/8.
+
+For each N_I, in the same process and with the same per-pair seeds:
+
+- ``full``: T over all N_I (N_I - 1) ordered pairs (2 workers), timed;
+- ``feasible``: on demand, stopping at the first plan with rate < rho_bar, timed, cold
+  (its own empty checkpoint directory);
+- ``optimal``: on demand, stopping at the least rate. It is run on the full build's
+  checkpoints (so its wall time is not measured: it is about the full build's time
+  times pairs_computed / pairs), which gives the same answer for every pair it asks for.
+
+Reported: pairs computed, wall time, the plan's rate (synthesis on each T), and the ratio of
+pairs full / on-demand. Algorithm 1 runs with N_max = 200 and stop_when_found (every pair
+stops at its first certified trajectory), so the whole benchmark stays within ~15 minutes
+on 2 cores; the per-pair answers are the same in all modes, whatever N_max.
+
+Why "optimal" saves little: a pair not yet computed must be given the best rate it could
+possibly have for the stopping rule to be exact, and that is 1/L_max at the longest
+trajectory a tree can grow (N_max L_max steps), see ltlcomm.abstraction.ondemand. Every
+accepting cycle through an uncomputed pair then looks better than any computed cycle whose
+rate is above 1/L_max, so it is computed: the optimal mode computes every pair that lies on
+some accepting cycle or prefix that could beat the incumbent.
+
+Run:  .venv/bin/python bench/ondemand.py [--regions 6 10 20] [--jobs 2] [--seed 0]
+Results: bench/results/ondemand.json, bench/results/ondemand.csv.
+"""
+
+from __future__ import annotations
+
+import argparse
+import copy
+import csv
+import json
+import os
+import platform
+import sys
+import tempfile
+import time
+import tomllib
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+RESULTS = ROOT / "bench" / "results"
+sys.path.insert(0, str(ROOT))
+
+from ltlcomm.abstraction import build_transition_system  # noqa: E402
+from ltlcomm.problem import Problem, preflight  # noqa: E402
+from ltlcomm.synthesis import Plan, synthesize  # noqa: E402
+
+FORMULA = "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))"
+RHO_BAR = "1/8"
+
+
+def machine() -> dict[str, Any]:
+    import scipy
+
+    import ltlcomm
+
+    return {
+        "platform": platform.platform(),
+        "processor": platform.processor() or platform.machine(),
+        "cpu_count": os.cpu_count(),
+        "load_average": os.getloadavg(),
+        "python": sys.version.split()[0],
+        "numpy": np.__version__,
+        "scipy": scipy.__version__,
+        "ltlcomm": ltlcomm.__version__,
+    }
+
+
+def cells() -> list[tuple[float, float]]:
+    """Centres of candidate 1x1 regions: a grid 3 apart, clear of the obstacle."""
+    out = []
+    for x in np.arange(-8.5, 9.0, 3.0):
+        for y in np.arange(-8.5, 9.0, 3.0):
+            if -4.0 <= x <= 4.0 and -8.0 <= y <= 3.0:  # the obstacle plus a margin
+                continue
+            out.append((float(x), float(y)))
+    return out
+
+
+def problem(n_regions: int, seed: int) -> Problem:
+    data = tomllib.loads((ROOT / "examples" / "paper.toml").read_text())
+    rng = np.random.default_rng(seed)
+    grid = cells()
+    chosen = rng.choice(len(grid), size=n_regions, replace=False)
+    data["regions"] = [
+        {
+            "name": f"p{i + 1}",
+            "lo": [grid[c][0] - 0.5, grid[c][1] - 0.5],
+            "hi": [grid[c][0] + 0.5, grid[c][1] + 0.5],
+        }
+        for i, c in enumerate(chosen)
+    ]
+    x, y = grid[chosen[3]]
+    data["initial"] = {"region": "p4", "x0": [x, y, 0.0, 0.0]}
+    data["rrt"] |= {"N_max": 200, "stop_when_found": True, "seed": seed}
+    data["specification"] = {"formula": FORMULA, "rho_bar": float(Fraction(RHO_BAR))}
+    data.pop("simulation", None)
+    return Problem.from_dict(copy.deepcopy(data))
+
+
+def rate(ts: Any) -> str:
+    plan = synthesize(ts, FORMULA, rho_bar=Fraction(RHO_BAR))
+    return str(plan.rate) if isinstance(plan, Plan) else f"no plan ({plan.kind})"
+
+
+def infimum(ts: Any) -> str:
+    plan = synthesize(ts, FORMULA)
+    return str(plan.infimum) if isinstance(plan, Plan) else "no plan"
+
+
+def one(n_regions: int, jobs: int, seed: int) -> list[dict[str, Any]]:
+    p = problem(n_regions, seed)
+    warnings = preflight(p)
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        start = time.perf_counter()
+        ts_f, rep_f = build_transition_system(
+            p, jobs=jobs, transitions="on-demand", stop="feasible", checkpoint_dir=Path(tmp, "a")
+        )
+        t_feasible = time.perf_counter() - start
+        start = time.perf_counter()
+        ts, rep = build_transition_system(p, jobs=jobs, checkpoint_dir=Path(tmp, "b"))
+        t_full = time.perf_counter() - start
+        ts_o, rep_o = build_transition_system(
+            p, jobs=jobs, transitions="on-demand", stop="optimal", checkpoint_dir=Path(tmp, "b")
+        )
+    total = len(rep.pairs)
+    for mode, t, r, seconds in (
+        ("full", ts, rep, f"{t_full:.1f}"),
+        ("feasible", ts_f, rep_f, f"{t_feasible:.1f}"),
+        ("optimal", ts_o, rep_o, "(checkpoints)"),
+    ):
+        rows.append(
+            {
+                "N_I": n_regions,
+                "mode": mode,
+                "pairs": total,
+                "pairs_computed": r.pairs_computed,
+                "found": len(r.found),
+                "ratio": f"{total / max(1, r.pairs_computed):.1f}",
+                "wall_s": seconds,
+                "rate": rate(t),
+                "infimum": infimum(t),
+                "preflight_warnings": len(warnings),
+            }
+        )
+    return rows
+
+
+def table(rows: list[dict[str, Any]], columns: list[str]) -> str:
+    cells_ = [[str(r[c]) for c in columns] for r in rows]
+    widths = [max(len(c), *(len(row[i]) for row in cells_)) for i, c in enumerate(columns)]
+    lines = ["  ".join(c.rjust(w) for c, w in zip(columns, widths, strict=True))]
+    lines += ["  ".join(v.rjust(w) for v, w in zip(row, widths, strict=True)) for row in cells_]
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--regions", type=int, nargs="+", default=[6, 10, 20])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=0)
+    args = ap.parse_args(argv)
+    print(
+        f"on-demand vs full build, N_I = {args.regions}, {args.jobs} workers, seed "
+        f"{args.seed}; N_max = 200 with stop_when_found (kept short on purpose)",
+        flush=True,
+    )
+    rows: list[dict[str, Any]] = []
+    for n in args.regions:
+        rows.extend(one(n, args.jobs, args.seed))
+        print(table(rows[-3:], list(rows[-1])), flush=True)
+    columns = list(rows[0])
+    text = table(rows, columns)
+    print(text)
+    RESULTS.mkdir(parents=True, exist_ok=True)
+    record = {
+        "benchmark": "ondemand",
+        "command": "python bench/ondemand.py " + " ".join(argv or sys.argv[1:]),
+        "machine": machine(),
+        "seed": args.seed,
+        "jobs": args.jobs,
+        "formula": FORMULA,
+        "rho_bar": RHO_BAR,
+        "rows": rows,
+        "table": text,
+    }
+    (RESULTS / "ondemand.json").write_text(json.dumps(record, indent=1) + "\n")
+    with (RESULTS / "ondemand.csv").open("w", newline="") as fh:
+        w = csv.DictWriter(fh, fieldnames=columns)
+        w.writeheader()
+        w.writerows(rows)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
