@@ -385,6 +385,7 @@ byte_damage = st.one_of(
     st.tuples(st.just("cut"), st.integers(0, 10**6), st.integers(1, 50)),
     st.tuples(st.just("insert"), st.integers(0, 10**6), st.binary(min_size=1, max_size=8)),
     st.tuples(st.just("truncate"), st.integers(0, 10**6), st.just(0)),
+    st.tuples(st.just("swap"), st.integers(0, len(FILES) - 1), st.just(0)),
 )
 
 
@@ -410,7 +411,10 @@ def test_fuzz_byte_damage_never_changes_t(clean, tmp_path_factory, name, how):
     tmp = tmp_path_factory.mktemp("fuzz")
     ck = _copy(clean, tmp)
     p = ck / name
-    p.write_bytes(_damage_bytes(p.read_bytes(), how))
+    if how[0] == "swap":  # another pair's file copied over this one
+        p.write_bytes((ck / FILES[how[1]]).read_bytes())
+    else:
+        p.write_bytes(_damage_bytes(p.read_bytes(), how))
     data, _ = _resume(clean, ck, tmp)
     assert data == clean[2]
 
