@@ -226,3 +226,24 @@ def test_sigkill_then_resume_gives_the_same_t(tmp_path):
     assert TransitionSystem.read(tmp_path / "out" / "ts.json") == TransitionSystem.read(
         tmp_path / "ref" / "ts.json"
     )
+
+
+def test_on_demand_build_from_the_command_line(tmp_path, capsys):
+    path = tmp_path / "p.toml"
+    path.write_text(
+        PROBLEM.replace("{n_max}", "200") + '\n[specification]\nformula = "G F a & G F b"\n'
+    )
+    out = tmp_path / "o"
+    assert main(["build", str(path), "--out", str(out), "--transitions", "on-demand"]) == 0
+    report = json.loads((out / "build.json").read_text())
+    assert report["transitions"] == "on-demand" and report["pairs_total"] == 6
+    assert report["pairs_computed"] == len(report["pairs"]) <= 6
+    ts = TransitionSystem.read(out / "ts.json")
+    assert len(ts.edges) == sum(p["found"] for p in report["pairs"])
+    capsys.readouterr()
+    # without a formula there is nothing to plan for: one line, exit 2
+    bare = tmp_path / "bare.toml"
+    bare.write_text(PROBLEM.replace("{n_max}", "200"))
+    assert main(["build", str(bare), "--out", str(out), "--transitions", "on-demand"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith("ltlcomm: error: specification.formula: missing") and err.count("\n") == 1

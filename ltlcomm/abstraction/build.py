@@ -514,6 +514,7 @@ class PairRunner:
         solver: Solver,
         executor: Executor | None = None,
         jobs: int | None = None,
+        scheduler: str | None = None,
         checkpoint_dir: str | Path | None = None,
         progress: Callable[[BuildProgress], None] | None = None,
     ) -> None:
@@ -533,6 +534,7 @@ class PairRunner:
         self._nodes = 0
         self._executor = executor
         self._n_jobs = jobs
+        self._scheduler = spec.scheduler if scheduler is None else scheduler
         self._stack = contextlib.ExitStack()
         self._start = time.perf_counter()
 
@@ -593,7 +595,7 @@ class PairRunner:
     def _pool(self) -> Executor:
         if self._executor is None:
             n = self.spec.jobs if self._n_jobs is None else self._n_jobs
-            self._executor = self._stack.enter_context(make_executor(n, self.spec.scheduler))
+            self._executor = self._stack.enter_context(make_executor(n, self._scheduler))
         return self._executor
 
     def _submit_all(self, todo: Sequence[PairJob]) -> None:
@@ -672,6 +674,7 @@ def build_transition_system(
     solver: Solver | None = None,
     transitions: str | None = None,
     stop: str | None = None,
+    scheduler: str | None = None,
 ) -> tuple[TransitionSystem, BuildReport]:
     """Build T: run Algorithm 1 on every ordered pair of regions (or, on demand, only on
     the pairs a plan can use), in parallel.
@@ -704,6 +707,9 @@ def build_transition_system(
         has the edges of the computed pairs only.
     stop : {"optimal", "feasible"}, optional
         Overrides the spec's ``stop`` (on-demand only).
+    scheduler : str, optional
+        Address of a Dask scheduler (``"tcp://host:port"``) to run the pairs on, overriding
+        the spec's (when no `executor` is given).
 
     Returns
     -------
@@ -729,6 +735,7 @@ def build_transition_system(
         solver=solve_pair if solver is None else solver,
         executor=executor,
         jobs=jobs,
+        scheduler=scheduler,
         checkpoint_dir=checkpoint_dir,
         progress=progress,
     )

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from ltlcomm.cli._common import (
@@ -42,6 +43,14 @@ def _add_build(sub: Subparsers) -> None:
         help="write one checkpoint per finished pair there and reuse valid ones",
     )
     p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=os.environ.get("LTLCOMM_SCHEDULER") or None,
+        help="run the pairs on this Dask scheduler (tcp://host:port; default: the "
+        "environment variable LTLCOMM_SCHEDULER, else the file's executor, else local "
+        "processes)",
+    )
+    p.add_argument(
         "--transitions",
         choices=["all", "on-demand"],
         help="compute every ordered pair, or only the pairs a plan for the formula can use "
@@ -78,6 +87,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
             seed=args.seed,
             jobs=args.jobs,
             transitions=args.transitions,
+            scheduler=args.scheduler,
         )
     finally:
         if bar is not None:

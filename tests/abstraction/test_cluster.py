@@ -1,0 +1,169 @@
+"""A real Dask cluster: `dask scheduler` and two `dask worker` processes on 127.0.0.1 (the
+distributed package's own command line, separate processes, always stopped at the end);
+`ltlcomm build --scheduler tcp://127.0.0.1:PORT` must write a ts.json byte-identical to the
+serial build's."""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+
+from ltlcomm.cli import main
+
+DASK = Path(sys.executable).parent / "dask"
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return int(s.getsockname()[1])
+
+
+def _stop(proc: subprocess.Popen[bytes]) -> None:
+    """Stop a process we started and everything it started (its own session)."""
+    if proc.poll() is None:
+        with contextlib.suppress(ProcessLookupError):
+            os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(timeout=15)
+
+
+@contextlib.contextmanager
+def dask_cluster(tmp: Path, workers: int = 2) -> Iterator[str]:
+    port = _free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    log = (tmp / "dask.log").open("wb")
+    common = {"stdout": log, "stderr": subprocess.STDOUT, "start_new_session": True}
+    procs: list[subprocess.Popen[bytes]] = []
+    try:
+        procs.append(
+            subprocess.Popen(
+                [
+                    str(DASK),
+                    "scheduler",
+                    "--host",
+                    "127.0.0.1",
+                    "--port",
+                    str(port),
+                    "--no-dashboard",
+                ],
+                **common,  # type: ignore[arg-type]
+            )
+        )
+        for i in range(workers):
+            procs.append(
+                subprocess.Popen(
+                    [
+                        str(DASK),
+                        "worker",
+                        address,
+                        "--nthreads",
+                        "1",
+                        "--no-dashboard",
+                        "--host",
+                        "127.0.0.1",
+                        "--local-directory",
+                        str(tmp / f"w{i}"),
+                    ],
+                    **common,  # type: ignore[arg-type]
+                )
+            )
+        import distributed
+
+        deadline = time.monotonic() + 120
+        while True:
+            try:
+                with distributed.Client(address, timeout=10) as client:
+                    client.wait_for_workers(workers, timeout=60)
+                break
+            except (OSError, TimeoutError):
+                if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
+                    raise
+                time.sleep(1)
+        yield address
+    finally:
+        for p in reversed(procs):
+            _stop(p)
+        log.close()
+
+
+PROBLEM = """\
+name = "cluster"
+
+[system]
+time = "discrete"
+A = [[1, 0], [0, 1]]
+B = [[1, 0], [0, 1]]
+
+[disturbance]
+radius = 0.01
+
+[constraints]
+state = { lo = [0, 0], hi = [10, 10] }
+
+[[workspace.obstacles]]
+lo = [4, 0]
+hi = [6, 6]
+
+[[regions]]
+name = "a"
+lo = [1, 1]
+hi = [2, 2]
+
+[[regions]]
+name = "b"
+lo = [8, 1]
+hi = [9, 2]
+
+[[regions]]
+name = "c"
+vertices = [[5, 7], [6, 9], [4, 9]]
+
+[initial]
+region = "a"
+x0 = [1.5, 1.5]
+
+[gain]
+K = [[-0.2, 0], [0, -0.2]]
+
+[rrt]
+L_max = 5
+N_max = 200
+sampling = "near"
+seed = 3
+"""
+
+
+def test_build_on_a_dask_cluster_equals_the_serial_build(tmp_path, capsys):
+    assert DASK.exists(), "the dask command line comes with the dev install (distributed)"
+    problem = tmp_path / "problem.toml"
+    problem.write_text(PROBLEM)
+    serial, cluster = tmp_path / "serial", tmp_path / "cluster"
+    assert main(["build", str(problem), "--out", str(serial), "--jobs", "1"]) == 0
+    with dask_cluster(tmp_path) as address:
+        assert main(["build", str(problem), "--out", str(cluster), "--scheduler", address]) == 0
+    assert (cluster / "ts.json").read_bytes() == (serial / "ts.json").read_bytes()
+    capsys.readouterr()
+
+
+def test_the_scheduler_comes_from_the_environment(tmp_path, monkeypatch):
+    # the address is trusted code: the command line or the environment name it
+    from ltlcomm.cli import build_parser
+
+    monkeypatch.setenv("LTLCOMM_SCHEDULER", "tcp://127.0.0.1:1")
+    args = build_parser().parse_args(["build", "p.toml", "--out", str(tmp_path)])
+    assert args.scheduler == "tcp://127.0.0.1:1"
+    monkeypatch.delenv("LTLCOMM_SCHEDULER")
+    args = build_parser().parse_args(["build", "p.toml", "--out", str(tmp_path)])
+    assert args.scheduler is None
