@@ -536,6 +536,7 @@ class PairRunner:
         solver: Solver,
         executor: Executor | None = None,
         jobs: int | None = None,
+        scheduler: str | None = None,
         checkpoint_dir: str | Path | None = None,
         progress: Callable[[BuildProgress], None] | None = None,
     ) -> None:
@@ -556,6 +557,7 @@ class PairRunner:
         self._executor = executor
         self._made_executor = False
         self._n_jobs = jobs
+        self._scheduler = spec.scheduler if scheduler is None else scheduler
         self._stack = contextlib.ExitStack()
         self._start = time.perf_counter()
 
@@ -617,7 +619,7 @@ class PairRunner:
     def _pool(self) -> Executor:
         if self._executor is None:
             n = self.spec.jobs if self._n_jobs is None else self._n_jobs
-            self._executor = self._stack.enter_context(make_executor(n, self.spec.scheduler))
+            self._executor = self._stack.enter_context(make_executor(n, self._scheduler))
             self._made_executor = True
         return self._executor
 
@@ -704,6 +706,7 @@ def build_transition_system(
     solver: Solver | None = None,
     transitions: str | None = None,
     stop: str | None = None,
+    scheduler: str | None = None,
 ) -> tuple[TransitionSystem, BuildReport]:
     """Build T: run Algorithm 1 on every ordered pair of regions (or, on demand, only on
     the pairs a plan can use), in parallel.
@@ -740,6 +743,9 @@ def build_transition_system(
         has the edges of the computed pairs only.
     stop : {"optimal", "feasible"}, optional
         Overrides the spec's ``stop`` (on-demand only).
+    scheduler : str, optional
+        Address of a Dask scheduler (``"tcp://host:port"``) to run the pairs on, overriding
+        the spec's (when no `executor` is given).
 
     Returns
     -------
@@ -765,6 +771,7 @@ def build_transition_system(
         solver=solve_pair if solver is None else solver,
         executor=executor,
         jobs=jobs,
+        scheduler=scheduler,
         checkpoint_dir=checkpoint_dir,
         progress=progress,
     )
