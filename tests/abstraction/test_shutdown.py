@@ -114,9 +114,13 @@ def _start_build(tmp_path: Path) -> tuple[subprocess.Popen[bytes], list[int]]:
         except psutil.Error:
             return []
 
-    if _wait_until(lambda: len(workers()) >= 2, 60) is None:
-        _cleanup(proc)
-        pytest.fail(f"the build did not start two workers: {proc.communicate()[1]!r}")
+    # (a generous limit: on a loaded 2-core machine the start alone can take 20 s)
+    started = _wait_until(lambda: len(workers()) >= 2 or proc.poll() is not None, 180)
+    if started is None or proc.poll() is not None:
+        for pid in _group(proc.pid):
+            os.kill(pid, signal.SIGKILL)
+        err = proc.communicate(timeout=10)[1].decode()
+        pytest.fail(f"the build did not start two workers (exit {proc.returncode}): {err}")
     time.sleep(0.5)  # both are busy with a pair now
     assert proc.poll() is None, "the build ended before it could be interrupted"
     return proc, workers()
