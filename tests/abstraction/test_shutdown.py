@@ -109,10 +109,18 @@ def _start_build(tmp_path: Path) -> tuple[subprocess.Popen[bytes], list[int]]:
     cmd = main.cmdline()
 
     def workers() -> list[int]:
+        out = []
         try:
-            return [c.pid for c in main.children() if c.cmdline() == cmd]
+            children = main.children()
         except psutil.Error:
             return []
+        for c in children:
+            try:  # a child that exited (a zombie) has no command line: skip it
+                if c.cmdline() == cmd:
+                    out.append(c.pid)
+            except psutil.Error:
+                pass
+        return out
 
     # (a generous limit: on a loaded 2-core machine the start alone can take 20 s)
     started = _wait_until(lambda: len(workers()) >= 2 or proc.poll() is not None, 180)
@@ -146,17 +154,28 @@ def test_kill_9_of_the_main_process_ends_the_workers(tmp_path):
         _cleanup(proc)
 
 
-def test_sigterm_exits_143_without_orphans(tmp_path):
+@pytest.mark.parametrize(
+    ("how", "code", "word"),
+    [
+        ("SIGTERM to the main process", 143, "terminated"),
+        ("Ctrl-C: SIGINT to the whole group", 130, "interrupted"),
+    ],
+)
+def test_sigterm_and_ctrl_c_exit_cleanly_without_orphans(tmp_path, how, code, word):
     proc, workers = _start_build(tmp_path)
     try:
-        os.kill(proc.pid, signal.SIGTERM)
+        if how.startswith("SIGTERM"):
+            os.kill(proc.pid, signal.SIGTERM)
+        else:
+            os.killpg(proc.pid, signal.SIGINT)  # what a terminal does
         try:
-            code = proc.wait(15)
+            got = proc.wait(15)
         except subprocess.TimeoutExpired:
-            pytest.fail("SIGTERM did not end the build within 15 s")
+            pytest.fail(f"{how} did not end the build within 15 s")
         err = proc.stderr.read().decode() if proc.stderr else ""
-        assert code == 143, err
-        assert "terminated" in err and "Traceback" not in err, err
+        assert got == code, err
+        # one line from the main process; the workers (which ignore SIGINT) print nothing
+        assert err.strip() == f"ltlcomm: {word}", err
         assert not any(_alive(w) for w in workers)
         assert _wait_until(lambda: _group(proc.pid) == [], 5) is not None, _group(proc.pid)
         # nothing half-written: no output yet, and no temporary file anywhere
