@@ -40,7 +40,9 @@ def _stop(proc: subprocess.Popen[bytes]) -> None:
 
 
 @contextlib.contextmanager
-def dask_cluster(tmp: Path, workers: int = 2) -> Iterator[str]:
+def dask_cluster(
+    tmp: Path, workers: int = 2
+) -> Iterator[tuple[str, list[subprocess.Popen[bytes]]]]:
     port = _free_port()
     address = f"tcp://127.0.0.1:{port}"
     log = (tmp / "dask.log").open("wb")
@@ -91,7 +93,7 @@ def dask_cluster(tmp: Path, workers: int = 2) -> Iterator[str]:
                 if time.monotonic() > deadline or any(p.poll() is not None for p in procs):
                     raise
                 time.sleep(1)
-        yield address
+        yield address, procs
     finally:
         for p in reversed(procs):
             _stop(p)
@@ -151,7 +153,7 @@ def test_build_on_a_dask_cluster_equals_the_serial_build(tmp_path, capsys):
     problem.write_text(PROBLEM)
     serial, cluster = tmp_path / "serial", tmp_path / "cluster"
     assert main(["build", str(problem), "--out", str(serial), "--jobs", "1"]) == 0
-    with dask_cluster(tmp_path) as address:
+    with dask_cluster(tmp_path) as (address, _):
         assert main(["build", str(problem), "--out", str(cluster), "--scheduler", address]) == 0
     assert (cluster / "ts.json").read_bytes() == (serial / "ts.json").read_bytes()
     capsys.readouterr()
@@ -167,3 +169,34 @@ def test_the_scheduler_comes_from_the_environment(tmp_path, monkeypatch):
     monkeypatch.delenv("LTLCOMM_SCHEDULER")
     args = build_parser().parse_args(["build", "p.toml", "--out", str(tmp_path)])
     assert args.scheduler is None
+
+
+def test_a_worker_killed_mid_build_loses_and_duplicates_no_pair(tmp_path):
+    import json
+
+    from ltlcomm.abstraction import BuildProgress, build_transition_system
+    from ltlcomm.problem import Problem
+
+    problem = Problem.from_text(PROBLEM.replace("N_max = 200", "N_max = 400"))
+    serial, _ = build_transition_system(problem, jobs=1)
+    ck = tmp_path / "ck"
+    with dask_cluster(tmp_path) as (address, procs):
+        killed: list[int] = []
+
+        def progress(event: BuildProgress) -> None:
+            if event.pair is not None and not killed:  # after the first finished pair
+                os.killpg(procs[1].pid, signal.SIGKILL)  # a worker and its nanny
+                killed.append(procs[1].pid)
+
+        ts, report = build_transition_system(
+            problem, scheduler=address, progress=progress, checkpoint_dir=ck
+        )
+    assert killed
+    assert ts.to_json() == serial.to_json()
+    pairs = [(p.source, p.target) for p in report.pairs]
+    assert len(pairs) == len(set(pairs)) == 6
+    # every checkpoint is there and valid: a rerun takes all six from them
+    assert len(list(ck.glob("pair-*.json"))) == 6
+    _, again = build_transition_system(problem, jobs=1, checkpoint_dir=ck)
+    assert again.computed == 0 and not again.warnings
+    json.loads(next(ck.glob("pair-*.json")).read_text())
