@@ -29,7 +29,8 @@ rate is above 1/L_max, so it is computed: the optimal mode computes every pair t
 some accepting cycle or prefix that could beat the incumbent.
 
 Run:  .venv/bin/python bench/ondemand.py [--regions 6 10 20] [--jobs 2] [--seed 0]
-Results: bench/results/ondemand.json, bench/results/ondemand.csv.
+      [--modes full feasible optimal] [--tag NAME]
+Results: bench/results/ondemand[_NAME].json, bench/results/ondemand[_NAME].csv.
 """
 
 from __future__ import annotations
@@ -121,28 +122,37 @@ def infimum(ts: Any) -> str:
     return str(plan.infimum) if isinstance(plan, Plan) else "no plan"
 
 
-def one(n_regions: int, jobs: int, seed: int) -> list[dict[str, Any]]:
+def one(n_regions: int, jobs: int, seed: int, modes: list[str]) -> list[dict[str, Any]]:
     p = problem(n_regions, seed)
     warnings = preflight(p)
     rows = []
+    runs = []
     with tempfile.TemporaryDirectory() as tmp:
-        start = time.perf_counter()
-        ts_f, rep_f = build_transition_system(
-            p, jobs=jobs, transitions="on-demand", stop="feasible", checkpoint_dir=Path(tmp, "a")
-        )
-        t_feasible = time.perf_counter() - start
-        start = time.perf_counter()
-        ts, rep = build_transition_system(p, jobs=jobs, checkpoint_dir=Path(tmp, "b"))
-        t_full = time.perf_counter() - start
-        ts_o, rep_o = build_transition_system(
-            p, jobs=jobs, transitions="on-demand", stop="optimal", checkpoint_dir=Path(tmp, "b")
-        )
-    total = len(rep.pairs)
-    for mode, t, r, seconds in (
-        ("full", ts, rep, f"{t_full:.1f}"),
-        ("feasible", ts_f, rep_f, f"{t_feasible:.1f}"),
-        ("optimal", ts_o, rep_o, "(checkpoints)"),
-    ):
+        if "feasible" in modes:
+            start = time.perf_counter()
+            ts_f, rep_f = build_transition_system(
+                p,
+                jobs=jobs,
+                transitions="on-demand",
+                stop="feasible",
+                checkpoint_dir=Path(tmp, "a"),
+            )
+            runs.append(("feasible", ts_f, rep_f, f"{time.perf_counter() - start:.1f}"))
+        if "full" in modes:
+            start = time.perf_counter()
+            ts, rep = build_transition_system(p, jobs=jobs, checkpoint_dir=Path(tmp, "b"))
+            runs.insert(0, ("full", ts, rep, f"{time.perf_counter() - start:.1f}"))
+            if "optimal" in modes:
+                ts_o, rep_o = build_transition_system(
+                    p,
+                    jobs=jobs,
+                    transitions="on-demand",
+                    stop="optimal",
+                    checkpoint_dir=Path(tmp, "b"),
+                )
+                runs.append(("optimal", ts_o, rep_o, "(checkpoints)"))
+    total = n_regions * (n_regions - 1)
+    for mode, t, r, seconds in runs:
         rows.append(
             {
                 "N_I": n_regions,
@@ -173,6 +183,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--regions", type=int, nargs="+", default=[6, 10, 20])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument(
+        "--modes",
+        nargs="+",
+        default=["full", "feasible", "optimal"],
+        choices=["full", "feasible", "optimal"],
+        help="optimal needs full (it runs on the full build's checkpoints)",
+    )
+    ap.add_argument("--tag", default="", help="suffix of the result files' names")
     args = ap.parse_args(argv)
     print(
         f"on-demand vs full build, N_I = {args.regions}, {args.jobs} workers, seed "
@@ -181,8 +199,9 @@ def main(argv: list[str] | None = None) -> int:
     )
     rows: list[dict[str, Any]] = []
     for n in args.regions:
-        rows.extend(one(n, args.jobs, args.seed))
-        print(table(rows[-3:], list(rows[-1])), flush=True)
+        new = one(n, args.jobs, args.seed, args.modes)
+        rows.extend(new)
+        print(table(new, list(new[-1])), flush=True)
     columns = list(rows[0])
     text = table(rows, columns)
     print(text)
@@ -198,8 +217,9 @@ def main(argv: list[str] | None = None) -> int:
         "rows": rows,
         "table": text,
     }
-    (RESULTS / "ondemand.json").write_text(json.dumps(record, indent=1) + "\n")
-    with (RESULTS / "ondemand.csv").open("w", newline="") as fh:
+    name = "ondemand" + (f"_{args.tag}" if args.tag else "")
+    (RESULTS / f"{name}.json").write_text(json.dumps(record, indent=1) + "\n")
+    with (RESULTS / f"{name}.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=columns)
         w.writeheader()
         w.writerows(rows)

@@ -11,7 +11,10 @@ when
   attained contains the best cycle, see :func:`_plan`). Its infimum is then the least rate
   of the full build's T: no pair left out could give a better one;
 - ``stop="feasible"``: the computed pairs alone admit a plan whose rate is below
-  ``rho_bar`` (the first such plan; not necessarily the least rate).
+  ``rho_bar`` (the first such plan; not necessarily the least rate). Which pairs to
+  compute next is a guess here (:func:`expected_system`: the least-time plan with the
+  pairs not yet computed at weights estimated from the computed ones), with the
+  optimistic plan as the fallback, so the mode still finds a plan whenever one exists.
 
 **The optimistic weights.** Every trajectory holds the input at most ``L_max`` steps, so an
 edge with ``M`` communications over ``k_M`` steps has ``M >= k_M / L_max``, and a tree of
@@ -45,6 +48,7 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = [
     "OnDemandGoal",
     "OnDemandLog",
+    "expected_system",
     "optimistic_system",
     "optimistic_weights",
     "run_on_demand",
@@ -108,6 +112,47 @@ def optimistic_system(
     )
 
 
+def expected_system(
+    spec: AbstractionSpec, results: dict[tuple[str, str], PairResult]
+) -> TransitionSystem | None:
+    """T with the computed pairs and every other pair at *estimated* weights: the time
+    from the distance between the regions' centres at the median speed of the computed
+    transitions, the communications at their median rate. A guess, not a bound: the
+    feasible mode uses it only to choose which pairs to compute next (short, likely
+    pairs first); None before any transition has been found."""
+    import math
+
+    import numpy as np
+
+    from ltlcomm.graphs import TransitionSystem
+
+    found = [r for r in results.values() if r.found]
+    if not found:
+        return None
+    centre = {name: spec.workspace.regions[name].chebyshev_center()[0] for name in spec.regions}
+
+    def distance(a: str, b: str) -> float:
+        return float(np.linalg.norm(np.asarray(centre[a]) - np.asarray(centre[b])))
+
+    speed = float(np.median([distance(r.source, r.target) / (r.steps or 1) for r in found]))
+    rate = float(np.median([(r.communications or 1) / (r.steps or 1) for r in found]))
+    edges: list[tuple[str, str, int, int]] = []
+    for pair in spec.pairs:
+        r = results.get(pair)
+        if r is None:
+            k = max(1, math.ceil(distance(*pair) / max(speed, 1e-9)))
+            edges.append((*pair, max(1, math.ceil(k * rate)), k))
+        elif r.found:
+            assert r.communications is not None and r.steps is not None
+            edges.append((*pair, r.communications, r.steps))
+    return TransitionSystem(
+        states=list(spec.regions),
+        initial=spec.initial_region,
+        labels={name: frozenset({name}) for name in spec.regions},
+        edges=edges,
+    )
+
+
 def _plan_pairs(plan: Plan) -> list[tuple[str, str]]:
     seen: dict[tuple[str, str], None] = {}
     for e in (*plan.prefix_edges, *plan.cycle_edges):
@@ -129,6 +174,24 @@ def _plan(ts: TransitionSystem, goal: OnDemandGoal, *, bound: bool) -> Plan | No
     return synthesize(ts, goal.formula, rho_bar=rho_bar, objective="rate")
 
 
+def _guess(
+    spec: AbstractionSpec, results: dict[tuple[str, str], PairResult], goal: OnDemandGoal
+) -> Plan | None:
+    """The feasible mode's next candidate: the least-time plan below rho_bar on
+    :func:`expected_system` (None: no estimate yet, or no such plan)."""
+    from ltlcomm.synthesis import Plan, synthesize
+
+    if goal.rho_bar is None:
+        return None
+    guess = expected_system(spec, results)
+    if guess is None:
+        return None
+    plan = synthesize(guess, goal.formula, rho_bar=goal.rho_bar, objective="time")
+    if not isinstance(plan, Plan) or all(p in results for p in _plan_pairs(plan)):
+        return None
+    return plan
+
+
 def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
     """Compute pairs on ``runner`` until ``goal`` is decided (see the module docstring).
 
@@ -147,7 +210,12 @@ def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
             found = _plan(computed, goal, bound=True)
             if isinstance(found, Plan):
                 return OnDemandLog(tuple(rounds), found)
-        plan = _plan(optimistic_system(spec, runner.results), goal, bound=feasible)
+        guess = _guess(spec, runner.results, goal) if feasible else None
+        plan: Plan | NoPlan = (
+            guess
+            if guess is not None
+            else _plan(optimistic_system(spec, runner.results), goal, bound=feasible)
+        )
         if not isinstance(plan, Plan):
             return OnDemandLog(tuple(rounds), plan)
         needed = [p for p in _plan_pairs(plan) if p not in runner.results]

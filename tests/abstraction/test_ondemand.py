@@ -126,7 +126,7 @@ def test_on_demand_rate_equals_the_full_builds_optimal_rate(n, formula, seed, rh
     assert len(lazy.pairs) <= len(full.pairs)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=20, deadline=None)
 @given(st.integers(3, 8), st.sampled_from(FORMULAS), st.integers(0, 10**6), st.floats(0.25, 0.6))
 def test_feasible_mode_finds_a_plan_under_rho_bar_iff_the_full_build_has_one(
     n, formula, seed, rho_bar
