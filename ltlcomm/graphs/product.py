@@ -1,8 +1,8 @@
 """The product T x B of a transition system and a Büchi automaton.
 
 The construction is the standard one (Baier and Katoen, Def. 4.62), not the paper's
-Definition 6, which never lets the automaton read the first letter g(s_init) (PAPER_NOTES
-point 3). A product state ``(s, q)`` means: T is in ``s`` and the automaton, having read
+Definition 6, which never lets the automaton read the first letter g(s_init) (docs/paper.md,
+erratum 3). A product state ``(s, q)`` means: T is in ``s`` and the automaton, having read
 the labels of the states up to and including ``s``, is in ``q``.
 
 - initial states: ``{(s_init, q') : q0 in Q_init, q' in delta_B(q0, g(s_init))}``;
@@ -36,12 +36,15 @@ from __future__ import annotations
 from collections import deque
 from collections.abc import Hashable, Mapping
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING
 
 import networkx as nx
 
 from ltlcomm.errors import NotSupportedError
 from ltlcomm.graphs.transition_system import TransitionSystem
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.omega import BuchiAutomaton
 
 __all__ = ["Product", "product"]
 
@@ -61,7 +64,7 @@ class Product:
     """The reachable accepting product states."""
     ts: TransitionSystem
     """The transition system T."""
-    automaton: Any
+    automaton: BuchiAutomaton
     """The Büchi automaton B."""
 
     def trace(self, states: tuple[ProductState, ...]) -> tuple[frozenset[str], ...]:
@@ -69,7 +72,7 @@ class Product:
         return tuple(self.ts.label(s) for s, _ in states)
 
 
-def product(ts: TransitionSystem, automaton: Any) -> Product:
+def product(ts: TransitionSystem, automaton: BuchiAutomaton) -> Product:
     """Return the reachable part of ``ts x automaton`` (the standard construction).
 
     Parameters
