@@ -51,6 +51,7 @@ _EXPORTS: dict[str, str] = {
     "CheckpointError": "ltlcomm.errors",
     "ProblemError": "ltlcomm.errors",
     "SimulationError": "ltlcomm.errors",
+    "OutputError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",
@@ -90,8 +91,10 @@ _EXPORTS: dict[str, str] = {
     "Trajectory": "ltlcomm.reach",
     "certify": "ltlcomm.reach",
     "build_transition_system": "ltlcomm.abstraction",
+    "AbstractionSpec": "ltlcomm.abstraction",
     # end to end
     "Problem": "ltlcomm.problem",
+    "preflight": "ltlcomm.problem",
     "run": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
     "SimulationResult": "ltlcomm.control",

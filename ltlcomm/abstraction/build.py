@@ -22,6 +22,7 @@ import dataclasses
 import hashlib
 import json
 import math
+import sys
 import time
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Executor, Future, wait
@@ -32,13 +33,19 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint
+from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint, verify_pair_result
 from ltlcomm.abstraction.executors import make_executor
 from ltlcomm.abstraction.progress import BuildProgress
-from ltlcomm.abstraction.spec import AbstractionSpec, SupportsAbstractionSpec, as_abstraction_spec
+from ltlcomm.abstraction.spec import (
+    TRANSITIONS,
+    AbstractionSpec,
+    SupportsAbstractionSpec,
+    as_abstraction_spec,
+)
 from ltlcomm.errors import CheckpointError, LtlcommError, ProblemError
 
 if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.abstraction.ondemand import OnDemandGoal
     from ltlcomm.geometry import HPolytope
     from ltlcomm.graphs import TransitionSystem
 
@@ -285,6 +292,27 @@ class BuildReport:
         )
         return "\n".join(lines)
 
+    def rejections(self, top: int = 3) -> list[str]:
+        """For every pair without a transition, its most frequent rejection reasons.
+
+        Examples
+        --------
+        >>> r = PairResult("p1", "p2", 7, False, None, None, None,
+        ...                {"rejections": {"meets obstacle 0": 40, "outside the bounds": 9}}, 0.5)
+        >>> BuildReport((r,), 0.6, 0, "f").rejections()
+        ['p1 -> p2: meets obstacle 0 (40), outside the bounds (9)']
+        """
+        lines = []
+        for p in self.pairs:
+            if p.found:
+                continue
+            raw = p.stats.get("rejections")
+            counts = dict(raw) if isinstance(raw, Mapping) else {}
+            ranked = sorted(counts.items(), key=lambda kv: (-int(kv[1]), str(kv[0])))[:top]
+            why = ", ".join(f"{k} ({int(c)})" for k, c in ranked) or "no rejection reported"
+            lines.append(f"{p.source} -> {p.target}: {why}")
+        return lines
+
     def to_dict(self) -> dict[str, Any]:
         """JSON-ready summary (trajectories left out: they are the payloads of T)."""
         return {
@@ -467,6 +495,27 @@ def _check_result(result: PairResult, job: PairJob) -> None:
             raise CheckpointError("its weights do not match its trajectory")
 
 
+def _reused(data: Mapping[str, Any], job: PairJob, solver: Solver) -> PairResult:
+    """The result a checkpoint holds, if it may enter T; else :class:`CheckpointError`.
+
+    The check is the solver's ``verify_result(job, result) -> str | None`` attribute if it
+    has one, else :func:`~ltlcomm.abstraction.checkpoints.verify_pair_result` (a found
+    pair's trajectory is re-certified with :func:`ltlcomm.reach.certify`).
+    """
+    try:
+        result = PairResult.from_dict(data, from_checkpoint=True)
+        _check_result(result, job)
+    except CheckpointError:
+        raise
+    except Exception as exc:  # untrusted data: any failure means "do not reuse"
+        raise CheckpointError(f"malformed pair result ({type(exc).__name__}: {exc})") from None
+    verify = getattr(solver, "verify_result", verify_pair_result)
+    why = verify(job, result)
+    if why is not None:
+        raise CheckpointError(why)
+    return result
+
+
 # --- the build's steps -----------------------------------------------------------------
 
 
@@ -487,6 +536,7 @@ class PairRunner:
         solver: Solver,
         executor: Executor | None = None,
         jobs: int | None = None,
+        scheduler: str | None = None,
         checkpoint_dir: str | Path | None = None,
         progress: Callable[[BuildProgress], None] | None = None,
     ) -> None:
@@ -505,7 +555,9 @@ class PairRunner:
         self._progress = progress
         self._nodes = 0
         self._executor = executor
+        self._made_executor = False
         self._n_jobs = jobs
+        self._scheduler = spec.scheduler if scheduler is None else scheduler
         self._stack = contextlib.ExitStack()
         self._start = time.perf_counter()
 
@@ -531,14 +583,15 @@ class PairRunner:
         self._event(result, None)
 
     def _from_checkpoint(self, job: PairJob) -> bool:
-        """Take the pair from its checkpoint if valid; report an unusable one."""
+        """Take the pair from its checkpoint if it verifies (for a found pair: its
+        trajectory is re-certified, see :func:`verify_pair_result`); report an unusable
+        one, naming the file."""
         if self.store is None:
             return False
         data, warning = self.store.load(job.source, job.target)
         if data is not None:
             try:
-                cached = PairResult.from_dict(data, from_checkpoint=True)
-                _check_result(cached, job)
+                cached = _reused(data, job, self.solver)
             except CheckpointError as exc:
                 warning = (
                     f"checkpoint {self.store.path(job.source, job.target)} is not "
@@ -566,7 +619,8 @@ class PairRunner:
     def _pool(self) -> Executor:
         if self._executor is None:
             n = self.spec.jobs if self._n_jobs is None else self._n_jobs
-            self._executor = self._stack.enter_context(make_executor(n, self.spec.scheduler))
+            self._executor = self._stack.enter_context(make_executor(n, self._scheduler))
+            self._made_executor = True
         return self._executor
 
     def _submit_all(self, todo: Sequence[PairJob]) -> None:
@@ -582,6 +636,13 @@ class PairRunner:
                 done, _ = wait(pending, return_when=FIRST_COMPLETED)
                 for f in done:
                     self._collect(f, pending.pop(f))
+        except BaseException:
+            # An error, Ctrl-C or SIGTERM: tear down the executor this runner made now
+            # (make_executor then terminates its workers instead of waiting for them).
+            if self._made_executor:
+                self._made_executor, self._executor = False, None
+                self._stack.__exit__(*sys.exc_info())
+            raise
         finally:
             for f in pending:
                 f.cancel()
@@ -643,8 +704,12 @@ def build_transition_system(
     seed: int | None = None,
     jobs: int | None = None,
     solver: Solver | None = None,
+    transitions: str | None = None,
+    stop: str | None = None,
+    scheduler: str | None = None,
 ) -> tuple[TransitionSystem, BuildReport]:
-    """Build T: run Algorithm 1 on every ordered pair of regions, in parallel.
+    """Build T: run Algorithm 1 on every ordered pair of regions (or, on demand, only on
+    the pairs a plan can use), in parallel.
 
     Parameters
     ----------
@@ -668,6 +733,19 @@ def build_transition_system(
     solver : callable, optional
         ``PairJob -> PairResult``; defaults to :func:`solve_pair` (Algorithm 1). Must be
         picklable (a module-level function) for process pools. Part of the fingerprint.
+        A result read from a checkpoint enters T only if the solver's
+        ``verify_result(job, result)`` attribute returns ``None``; without that
+        attribute, :func:`~ltlcomm.abstraction.checkpoints.verify_pair_result` decides
+        (a found pair's trajectory must pass :func:`ltlcomm.reach.certify`).
+    transitions : {"all", "on-demand"}, optional
+        Overrides the spec's mode. "on-demand" needs the spec's ``formula`` and computes
+        only the pairs that a plan can use (:mod:`ltlcomm.abstraction.ondemand`); T then
+        has the edges of the computed pairs only.
+    stop : {"optimal", "feasible"}, optional
+        Overrides the spec's ``stop`` (on-demand only).
+    scheduler : str, optional
+        Address of a Dask scheduler (``"tcp://host:port"``) to run the pairs on, overriding
+        the spec's (when no `executor` is given).
 
     Returns
     -------
@@ -682,17 +760,40 @@ def build_transition_system(
     LtlcommError
         A pair's job failed (the error is re-raised here).
     """
+    spec = as_abstraction_spec(spec)
+    mode = spec.transitions if transitions is None else transitions
+    if mode not in TRANSITIONS:
+        raise ProblemError(f"transitions must be 'all' or 'on-demand', got {mode!r}")
+    goal = _on_demand_goal(spec, stop) if mode == "on-demand" else None
     runner = PairRunner(
-        as_abstraction_spec(spec),
-        seed=as_abstraction_spec(spec).seed if seed is None else int(seed),
+        spec,
+        seed=spec.seed if seed is None else int(seed),
         solver=solve_pair if solver is None else solver,
         executor=executor,
         jobs=jobs,
+        scheduler=scheduler,
         checkpoint_dir=checkpoint_dir,
         progress=progress,
     )
     try:
-        runner.compute(list(runner.jobs))
+        if goal is None:
+            runner.compute(list(runner.jobs))
+        else:
+            from ltlcomm.abstraction.ondemand import run_on_demand
+
+            run_on_demand(runner, goal)
     finally:
         runner.close()
-    return runner.transition_system(), runner.report("all")
+    return runner.transition_system(), runner.report(mode)
+
+
+def _on_demand_goal(spec: AbstractionSpec, stop: str | None) -> OnDemandGoal:
+    from ltlcomm.abstraction.ondemand import OnDemandGoal
+
+    if spec.formula is None:
+        raise ProblemError(
+            "specification.formula: missing; an on-demand build computes only the pairs "
+            'a plan for the formula can use (or use transitions = "all")',
+            path="specification.formula",
+        )
+    return OnDemandGoal(spec.formula, spec.rho_bar, spec.stop if stop is None else stop)  # type: ignore[arg-type]

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from ltlcomm.cli._common import (
@@ -41,6 +42,20 @@ def _add_build(sub: Subparsers) -> None:
         metavar="DIR",
         help="write one checkpoint per finished pair there and reuse valid ones",
     )
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=os.environ.get("LTLCOMM_SCHEDULER") or None,
+        help="run the pairs on this Dask scheduler (tcp://host:port; default: the "
+        "environment variable LTLCOMM_SCHEDULER, else the file's executor, else local "
+        "processes)",
+    )
+    p.add_argument(
+        "--transitions",
+        choices=["all", "on-demand"],
+        help="compute every ordered pair, or only the pairs a plan for the formula can use "
+        "(default: the file's [abstraction] transitions, else all)",
+    )
     p.set_defaults(handler=_cmd_build)
 
 
@@ -48,12 +63,14 @@ def _cmd_build(args: argparse.Namespace) -> int:
     import json
     from pathlib import Path
 
+    from ltlcomm._write import atomic_write_text, check_writable_dir
     from ltlcomm.abstraction import BuildProgress, TqdmProgress, build_transition_system
-    from ltlcomm.problem import Problem
+    from ltlcomm.problem import Problem, preflight
 
     problem = Problem.from_toml(args.problem)
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
+    out = check_writable_dir(Path(args.out), "output directory")  # before any tree grows
+    if args.checkpoint is not None:
+        check_writable_dir(Path(args.checkpoint), "checkpoint directory")
     n = len(problem.region_names)
     bar = TqdmProgress(n * (n - 1), file=sys.stderr) if sys.stderr.isatty() else None
 
@@ -63,6 +80,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
         elif event.message is not None:
             print(f"ltlcomm: warning: {event.message}", file=sys.stderr)
 
+    preflight(problem, progress=progress)  # fail fast, before any tree grows
     try:
         ts, report = build_transition_system(
             problem.abstraction_spec(),
@@ -70,12 +88,19 @@ def _cmd_build(args: argparse.Namespace) -> int:
             checkpoint_dir=args.checkpoint,
             seed=args.seed,
             jobs=args.jobs,
+            transitions=args.transitions,
+            scheduler=args.scheduler,
         )
     finally:
         if bar is not None:
             bar.close()
     ts.write(out / "ts.json")
-    (out / "build.json").write_text(json.dumps(report.to_dict(), indent=1) + "\n")
+    atomic_write_text(out / "build.json", json.dumps(report.to_dict(), indent=1) + "\n")
     print(report.table())
+    missing = report.rejections()
+    if missing:
+        print(f"no transition for {len(missing)} pairs; their most frequent rejections:")
+        for line in missing:
+            print(f"  {line}")
     print(f"wrote {out / 'ts.json'}")
     return EXIT_OK if report.found else EXIT_NO
