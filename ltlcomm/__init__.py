@@ -51,6 +51,9 @@ _EXPORTS: dict[str, str] = {
     "CheckpointError": "ltlcomm.errors",
     "ProblemError": "ltlcomm.errors",
     "SimulationError": "ltlcomm.errors",
+    "PlanError": "ltlcomm.errors",
+    "UnknownAtomError": "ltlcomm.errors",
+    "OutputError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",

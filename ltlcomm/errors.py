@@ -30,14 +30,17 @@ __all__ = [
     "LtlcommError",
     "NonFiniteError",
     "NotSupportedError",
+    "OutputError",
     "ParameterError",
     "ParameterTypeError",
+    "PlanError",
     "ProblemError",
     "SimulationError",
     "SolverError",
     "StabilityError",
     "TransitionSystemError",
     "UnboundedSetError",
+    "UnknownAtomError",
     "WordSyntaxError",
 ]
 
@@ -178,3 +181,22 @@ class ProblemError(LtlcommError, ValueError):
     def __init__(self, message: str, *, path: str | None = None):
         super().__init__(message)
         self.path = path
+
+
+# --- plans and run outputs -------------------------------------------------------------
+
+
+class PlanError(LtlcommError, ValueError):
+    """A plan document (``plan.json``) is malformed, of another format or version, or does
+    not fit the transition system it is read with; the message names the key, the state or
+    the edge."""
+
+
+class UnknownAtomError(LtlcommError, ValueError):
+    """A formula names an atomic proposition that labels no state of the transition system;
+    the message names it and lists the known labels."""
+
+
+class OutputError(LtlcommError, OSError):
+    """An output directory cannot be written, or holds outputs of an earlier run that would
+    be left stale; the message says what to do."""

@@ -82,13 +82,18 @@ class TransitionSystem:
     allow_self_loops : bool, default False
         The paper's T has no self-loops (a region is never "reached from itself"); set True
         for general transition systems.
+    allow_rate_above_one : bool, default False
+        The plant communicates at most once per time step, so every edge of a T has
+        ``w1 <= w2``; set True for weighted graphs that are not a T (as in tests of the
+        rate algorithms).
 
     Raises
     ------
     TransitionSystemError
         Naming the bad state or edge: unknown or duplicate state, missing label, unknown
-        initial state, negative ``w1``, ``w2 < 1``, non-integer weights, duplicate edge,
-        self-loop when `allow_self_loops` is False, payload that is not a dict.
+        initial state, negative ``w1``, ``w2 < 1``, non-integer weights, ``w1 > w2`` (more
+        communications than time steps) when `allow_rate_above_one` is False, duplicate
+        edge, self-loop when `allow_self_loops` is False, payload that is not a dict.
 
     Examples
     --------
@@ -100,7 +105,15 @@ class TransitionSystem:
     (['p'], True)
     """
 
-    __slots__ = ("_allow_self_loops", "_edges", "_graph", "_initial", "_labels", "_states")
+    __slots__ = (
+        "_allow_rate_above_one",
+        "_allow_self_loops",
+        "_edges",
+        "_graph",
+        "_initial",
+        "_labels",
+        "_states",
+    )
 
     def __init__(
         self,
@@ -110,6 +123,7 @@ class TransitionSystem:
         edges: Iterable[Sequence[Any]] = (),
         *,
         allow_self_loops: bool = False,
+        allow_rate_above_one: bool = False,
     ) -> None:
         if isinstance(states, str | bytes):
             raise TransitionSystemError(
@@ -197,6 +211,12 @@ class TransitionSystem:
                 )
             w1 = _check_weight(w1, "w1", 0, where)
             w2 = _check_weight(w2, "w2", 1, where)
+            if w1 > w2 and not allow_rate_above_one:
+                raise TransitionSystemError(
+                    f"{where}: w1 = {w1} communications over w2 = {w2} time steps; the plant "
+                    "communicates at most once per time step, so w1 <= w2 (pass "
+                    "allow_rate_above_one=True for a weighted graph that is not a T)"
+                )
             if payload is not None and not isinstance(payload, dict):
                 raise TransitionSystemError(
                     f"{where}: the payload must be a JSON-serialisable dict or None, got "
@@ -215,6 +235,7 @@ class TransitionSystem:
         self._labels = label_map
         self._edges: tuple[EdgeTuple, ...] = tuple(edge_list)
         self._allow_self_loops = bool(allow_self_loops)
+        self._allow_rate_above_one = bool(allow_rate_above_one)
         self._graph: nx.DiGraph = nx.freeze(graph)
 
     # --- read access ----------------------------------------------------------------------
@@ -238,6 +259,12 @@ class TransitionSystem:
     def edges(self) -> tuple[EdgeTuple, ...]:
         """The edges as ``(src, dst, w1, w2, payload)`` tuples, in the order given."""
         return self._edges
+
+    @property
+    def allow_rate_above_one(self) -> bool:
+        """Whether edges with ``w1 > w2`` were allowed at construction (not stored in JSON:
+        a T read from a file always has ``w1 <= w2``)."""
+        return self._allow_rate_above_one
 
     @property
     def allow_self_loops(self) -> bool:

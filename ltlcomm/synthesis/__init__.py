@@ -19,24 +19,40 @@ from ltlcomm.synthesis.cycles import (
     cycle_options,
     simple_cycles,
 )
-from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
+from ltlcomm.synthesis.plan import (
+    PLAN_FORMAT,
+    PLAN_VERSION,
+    NoPlan,
+    Plan,
+    PlanEdge,
+    format_rate,
+    plan_from_dict,
+    read_plan,
+    write_plan,
+)
 from ltlcomm.synthesis.rate import ComponentSuffix, component_suffix, least_repetitions
-from ltlcomm.synthesis.synthesize import as_rate_bound, synthesize
+from ltlcomm.synthesis.synthesize import as_rate_bound, check_atoms, synthesize
 from ltlcomm.synthesis.time import least_time_lasso
 
 __all__ = [
     "CYCLE_ENUMERATION_LIMIT",
+    "PLAN_FORMAT",
+    "PLAN_VERSION",
     "ComponentSuffix",
     "CycleOption",
     "NoPlan",
     "Plan",
     "PlanEdge",
     "as_rate_bound",
+    "check_atoms",
     "component_suffix",
     "cycle_options",
     "format_rate",
     "least_repetitions",
     "least_time_lasso",
+    "plan_from_dict",
+    "read_plan",
     "simple_cycles",
     "synthesize",
+    "write_plan",
 ]

@@ -10,18 +10,44 @@ Examples
 ...             rate=Fraction(3, 20), infimum=Fraction(3, 20), attained=True)
 >>> plan.cycle_steps, plan.cycle_communications, plan.rate
 (20, 3, Fraction(3, 20))
->>> plan.to_dict()["rate"]
-'3/20'
+>>> d = plan.to_dict()
+>>> d["format"], d["version"], d["rate"]
+('ltlcomm.plan', 1, '3/20')
+>>> Plan.from_dict(d) == plan
+True
 """
 
 from __future__ import annotations
 
-from collections.abc import Hashable
+import itertools
+import json
+import os
+from collections.abc import Callable, Hashable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal, TypeVar, cast
 
-__all__ = ["NoPlan", "Plan", "PlanEdge", "format_rate"]
+from ltlcomm.errors import PlanError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.graphs import TransitionSystem
+
+__all__ = [
+    "PLAN_FORMAT",
+    "PLAN_VERSION",
+    "NoPlan",
+    "Plan",
+    "PlanEdge",
+    "format_rate",
+    "plan_from_dict",
+    "read_plan",
+    "write_plan",
+]
+
+#: The ``"format"`` of a plan document (``plan.json``).
+PLAN_FORMAT = "ltlcomm.plan"
+#: Its ``"version"``; readers refuse other versions.
+PLAN_VERSION = 1
 
 
 def format_rate(r: Fraction) -> str:
@@ -51,14 +77,8 @@ class PlanEdge:
     payload: Any = field(default=None, compare=False, repr=False)
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form (payload included as given)."""
-        return {
-            "src": _name(self.src),
-            "dst": _name(self.dst),
-            "w1": self.w1,
-            "w2": self.w2,
-            "payload": self.payload,
-        }
+        """JSON-ready form, without the payload (the trajectory is T's, in ``ts.json``)."""
+        return {"src": _name(self.src), "dst": _name(self.dst), "w1": self.w1, "w2": self.w2}
 
 
 @dataclass(frozen=True)
@@ -136,8 +156,16 @@ class Plan:
         return True
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form; Fractions as ``"p/q"`` strings."""
+        """The plan document, version :data:`PLAN_VERSION`; Fractions as exact ``"p/q"``.
+
+        Edges carry their weights, not their trajectories (those are T's, in ``ts.json``):
+        :meth:`from_dict` with ``ts=`` attaches them again. The sums ``prefix_steps`` ..
+        ``cycle_communications`` are stored for readers and checked on reading.
+        """
         return {
+            "format": PLAN_FORMAT,
+            "version": PLAN_VERSION,
+            "found": True,
             "objective": self.objective,
             "formula": self.formula,
             "rho_bar": _fraction_text(self.rho_bar),
@@ -155,7 +183,110 @@ class Plan:
             "cycle_communications": self.cycle_communications,
             "product_prefix": [[_name(s), q] for s, q in self.product_prefix],
             "product_cycle": [[_name(s), q] for s, q in self.product_cycle],
+            "prefix_labels": [sorted(x) for x in self.prefix_labels],
+            "cycle_labels": [sorted(x) for x in self.cycle_labels],
         }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any], *, ts: TransitionSystem | None = None) -> Plan:
+        """Read a plan document written by :meth:`to_dict`.
+
+        With ``ts``, every state and edge must be T's and carry T's weights; the edges get
+        T's trajectories as payloads (what the simulation executes).
+
+        Raises
+        ------
+        PlanError
+            Not a plan document of this version, a missing or mistyped key, a rate that is
+            not ``"p/q"``, edges that do not chain or disagree with the stored sums or rate,
+            or (with ``ts``) a state or edge that T does not have.
+        """
+        r = _Reader(data)
+        r.envelope()
+        if r.get("found", bool) is not True:
+            raise PlanError("plan document: 'found' is false, this document holds no plan")
+        prefix = tuple(r.states("prefix"))
+        cycle = tuple(r.states("cycle"))
+        if not cycle:
+            raise PlanError("plan document: 'cycle' is empty; a plan repeats a non-empty cycle")
+        prefix_edges = tuple(r.edges("prefix_edges"))
+        cycle_edges = tuple(r.edges("cycle_edges"))
+        _check_chain("prefix_edges", prefix_edges, [*prefix, cycle[0]] if prefix else [])
+        _check_chain("cycle_edges", cycle_edges, [*cycle, cycle[0]])
+        objective = r.get("objective", str)
+        if objective not in ("rate", "time"):
+            raise PlanError(
+                f"plan document: 'objective' must be 'rate' or 'time', got {objective!r}"
+            )
+        plan = cls(
+            prefix=prefix,
+            cycle=cycle,
+            prefix_edges=prefix_edges,
+            cycle_edges=cycle_edges,
+            rate=r.rate("rate"),
+            infimum=r.rate("infimum"),
+            attained=r.get("attained", bool),
+            objective=cast(Literal["rate", "time"], objective),
+            rho_bar=r.opt_rate("rho_bar"),
+            repetitions=r.get("repetitions", int),
+            product_prefix=tuple(r.product("product_prefix")),
+            product_cycle=tuple(r.product("product_cycle")),
+            prefix_labels=tuple(r.labels("prefix_labels")),
+            cycle_labels=tuple(r.labels("cycle_labels")),
+            formula=r.opt("formula", str),
+        )
+        steps = sum(e.w2 for e in cycle_edges)
+        if steps <= 0 or Fraction(sum(e.w1 for e in cycle_edges), steps) != plan.rate:
+            raise PlanError(
+                f"plan document: 'rate' {r.raw('rate')} is not the cycle's communications "
+                f"over its steps ({sum(e.w1 for e in cycle_edges)}/{steps})"
+            )
+        for key in ("prefix_steps", "prefix_communications", "cycle_steps", "cycle_communications"):
+            if key in data and r.get(key, int) != getattr(plan, key):
+                raise PlanError(
+                    f"plan document: '{key}' is {data[key]} but the edges sum to "
+                    f"{getattr(plan, key)}"
+                )
+        return plan if ts is None else plan.with_transition_system(ts)
+
+    def with_transition_system(self, ts: TransitionSystem) -> Plan:
+        """This plan with T's trajectories as edge payloads, after checking that every state
+        and edge is T's with the same weights.
+
+        Raises
+        ------
+        PlanError
+            A state or edge T does not have, or an edge whose weights differ from T's.
+        """
+        import dataclasses
+
+        known = set(ts.states)
+        for s in (*self.prefix, *self.cycle):
+            if s not in known:
+                raise PlanError(
+                    f"plan: state {s!r} is not a state of the transition system (its states: "
+                    f"{', '.join(map(str, ts.states))}); the plan was made for another T"
+                )
+
+        def attach(e: PlanEdge) -> PlanEdge:
+            if not ts.graph.has_edge(e.src, e.dst):
+                raise PlanError(
+                    f"plan: the edge {e.src} -> {e.dst} is not a transition of the transition "
+                    "system; the plan was made for another T (plan again on this ts.json)"
+                )
+            w1, w2, payload = ts.edge(e.src, e.dst)
+            if (w1, w2) != (e.w1, e.w2):
+                raise PlanError(
+                    f"plan: the edge {e.src} -> {e.dst} has w1 = {e.w1}, w2 = {e.w2} in the "
+                    f"plan but w1 = {w1}, w2 = {w2} in the transition system; plan again"
+                )
+            return PlanEdge(e.src, e.dst, w1, w2, payload)
+
+        return dataclasses.replace(
+            self,
+            prefix_edges=tuple(attach(e) for e in self.prefix_edges),
+            cycle_edges=tuple(attach(e) for e in self.cycle_edges),
+        )
 
     def summary(self) -> str:
         """A few lines for people: the run, the rate, the infimum, the time."""
@@ -184,10 +315,11 @@ class Plan:
 class NoPlan:
     """Why synthesis found no plan."""
 
-    kind: Literal["no-accepting-run", "rate-too-high"]
+    kind: Literal["no-accepting-run", "rate-too-high", "suffix-too-long"]
     """``"no-accepting-run"``: no run of T satisfies the formula at all;
     ``"rate-too-high"``: some do, but the least achievable rate is not below `rho_bar`
-    (Theorem 1 needs ``rate < rho_bar``)."""
+    (Theorem 1 needs ``rate < rho_bar``); ``"suffix-too-long"``: every suffix that meets the
+    bound is longer than the ``max_cycle_steps`` asked for."""
     reason: str
     """What is wrong and what to do about it, in words."""
     best_rate: Fraction | None = None
@@ -203,8 +335,11 @@ class NoPlan:
         return False
 
     def to_dict(self) -> dict[str, Any]:
-        """JSON-ready form; Fractions as ``"p/q"`` strings."""
+        """The plan document of "no plan" (``"found": false``); Fractions as ``"p/q"``."""
         return {
+            "format": PLAN_FORMAT,
+            "version": PLAN_VERSION,
+            "found": False,
             "kind": self.kind,
             "reason": self.reason,
             "best_rate": _fraction_text(self.best_rate),
@@ -212,3 +347,206 @@ class NoPlan:
             "rho_bar": _fraction_text(self.rho_bar),
             "formula": self.formula,
         }
+
+    @classmethod
+    def from_dict(cls, data: Mapping[str, Any]) -> NoPlan:
+        """Read a "no plan" document written by :meth:`to_dict`.
+
+        Raises
+        ------
+        PlanError
+            Not a plan document of this version, or a missing or mistyped key.
+        """
+        r = _Reader(data)
+        r.envelope()
+        if r.get("found", bool) is not False:
+            raise PlanError("plan document: 'found' is true, this document holds a plan")
+        kind = r.get("kind", str)
+        if kind not in ("no-accepting-run", "rate-too-high", "suffix-too-long"):
+            raise PlanError(
+                "plan document: 'kind' must be 'no-accepting-run', 'rate-too-high' or "
+                f"'suffix-too-long', got {kind!r}"
+            )
+        return cls(
+            kind=cast(Literal["no-accepting-run", "rate-too-high", "suffix-too-long"], kind),
+            reason=r.get("reason", str),
+            best_rate=r.opt_rate("best_rate"),
+            attained=r.opt("attained", bool),
+            rho_bar=r.opt_rate("rho_bar"),
+            formula=r.opt("formula", str),
+        )
+
+
+def plan_from_dict(data: Mapping[str, Any], *, ts: TransitionSystem | None = None) -> Plan | NoPlan:
+    """A :class:`Plan` or :class:`NoPlan` from a plan document (``"found"`` decides).
+
+    Examples
+    --------
+    >>> no = NoPlan("no-accepting-run", "T has no cycle through p")
+    >>> plan_from_dict(no.to_dict()) == no
+    True
+    """
+    if not isinstance(data, Mapping):
+        raise PlanError(f"plan document: expected a JSON object, got {type(data).__name__}")
+    _Reader(data).envelope()
+    if data.get("found") is False:
+        return NoPlan.from_dict(data)
+    return Plan.from_dict(data, ts=ts)
+
+
+def write_plan(plan: Plan | NoPlan, path: str | os.PathLike[str]) -> None:
+    """Write the plan document of ``plan`` to ``path`` (indented JSON)."""
+    with open(path, "w", encoding="utf-8") as fh:
+        fh.write(json.dumps(plan.to_dict(), indent=1) + "\n")
+
+
+def read_plan(path: str | os.PathLike[str], *, ts: TransitionSystem | None = None) -> Plan | NoPlan:
+    """Read a plan document from ``path`` (see :func:`plan_from_dict`).
+
+    Raises
+    ------
+    PlanError
+        The file is not JSON or not a valid plan document; the message names the file.
+    OSError
+        The file cannot be read.
+    """
+    with open(path, encoding="utf-8") as fh:
+        text = fh.read()
+    try:
+        data = json.loads(text)
+    except json.JSONDecodeError as exc:
+        raise PlanError(
+            f"{os.fspath(path)}: not JSON (line {exc.lineno}, column {exc.colno}: {exc.msg}); "
+            "write it with `ltlcomm plan --json` or `ltlcomm run`"
+        ) from None
+    try:
+        return plan_from_dict(data, ts=ts)
+    except PlanError as exc:
+        raise PlanError(f"{os.fspath(path)}: {exc}") from None
+
+
+# --- reading ---------------------------------------------------------------------------
+
+T = TypeVar("T")
+_MISSING = object()
+
+
+def _check_chain(key: str, edges: tuple[PlanEdge, ...], walk: list[Hashable]) -> None:
+    got = [(e.src, e.dst) for e in edges]
+    want = list(itertools.pairwise(walk))
+    if got != want:
+        raise PlanError(f"plan document: '{key}' are {got} but the states ask for the edges {want}")
+
+
+class _Reader:
+    """Typed access to a plan document; every failure is a PlanError naming the key."""
+
+    def __init__(self, data: Mapping[str, Any]):
+        if not isinstance(data, Mapping):
+            raise PlanError(f"plan document: expected a JSON object, got {type(data).__name__}")
+        self.data = data
+
+    def raw(self, key: str) -> Any:
+        return self.data.get(key)
+
+    def envelope(self) -> None:
+        fmt, version = self.data.get("format"), self.data.get("version")
+        if fmt != PLAN_FORMAT:
+            raise PlanError(
+                f"plan document: 'format' is {fmt!r}, expected {PLAN_FORMAT!r} (a file written "
+                "by `ltlcomm plan --json` or `ltlcomm run`)"
+            )
+        if version != PLAN_VERSION or isinstance(version, bool):
+            raise PlanError(
+                f"plan document: version {version!r} is not supported (this ltlcomm reads "
+                f"version {PLAN_VERSION}); write it again with this version"
+            )
+
+    def get(self, key: str, kind: type[T]) -> T:
+        value = self.data.get(key, _MISSING)
+        if value is _MISSING:
+            raise PlanError(f"plan document: missing key '{key}'")
+        if not isinstance(value, kind) or (kind is int and isinstance(value, bool)):
+            raise PlanError(
+                f"plan document: '{key}' must be {kind.__name__}, got {type(value).__name__} "
+                f"{value!r}"
+            )
+        return value
+
+    def opt(self, key: str, kind: type[T]) -> T | None:
+        """Like :meth:`get`, but a missing key or null is None."""
+        if self.data.get(key) is None:
+            return None
+        return self.get(key, kind)
+
+    def _list(self, key: str, item: Callable[[Any, str], T], *, optional: bool = False) -> list[T]:
+        if optional and self.data.get(key) is None:
+            return []
+        values = self.get(key, list)
+        return [item(v, f"{key}[{i}]") for i, v in enumerate(values)]
+
+    @staticmethod
+    def _state(value: Any, where: str) -> Hashable:
+        if isinstance(value, str) or (isinstance(value, int) and not isinstance(value, bool)):
+            return value
+        raise PlanError(f"plan document: {where} must be a state name, got {value!r}")
+
+    def states(self, key: str) -> list[Hashable]:
+        return self._list(key, self._state)
+
+    def edges(self, key: str) -> list[PlanEdge]:
+        def edge(value: Any, where: str) -> PlanEdge:
+            if not isinstance(value, Mapping):
+                raise PlanError(f"plan document: {where} must be an object, got {value!r}")
+            w = []
+            for name, least in (("w1", 0), ("w2", 1)):
+                x = value.get(name)
+                if not isinstance(x, int) or isinstance(x, bool) or x < least:
+                    raise PlanError(
+                        f"plan document: {where}.{name} must be an integer >= {least}, got {x!r}"
+                    )
+                w.append(x)
+            return PlanEdge(
+                self._state(value.get("src"), f"{where}.src"),
+                self._state(value.get("dst"), f"{where}.dst"),
+                w[0],
+                w[1],
+            )
+
+        return self._list(key, edge)
+
+    def product(self, key: str) -> list[tuple[Hashable, int]]:
+        def pair(value: Any, where: str) -> tuple[Hashable, int]:
+            if (
+                not isinstance(value, list)
+                or len(value) != 2
+                or not isinstance(value[1], int)
+                or isinstance(value[1], bool)
+            ):
+                raise PlanError(
+                    f"plan document: {where} must be [state, automaton state], got {value!r}"
+                )
+            return (self._state(value[0], f"{where}[0]"), value[1])
+
+        return self._list(key, pair, optional=True)
+
+    def labels(self, key: str) -> list[frozenset[str]]:
+        def label(value: Any, where: str) -> frozenset[str]:
+            if not isinstance(value, list) or not all(isinstance(a, str) for a in value):
+                raise PlanError(f"plan document: {where} must be a list of atoms, got {value!r}")
+            return frozenset(value)
+
+        return self._list(key, label, optional=True)
+
+    def opt_rate(self, key: str) -> Fraction | None:
+        """Like :meth:`rate`, but a missing key or null is None."""
+        return None if self.data.get(key) is None else self.rate(key)
+
+    def rate(self, key: str) -> Fraction:
+        text = self.get(key, str)
+        num, sep, den = (t.strip() for t in text.partition("/"))
+        if not (sep and num.lstrip("-").isdigit() and den.isdigit() and int(den) > 0):
+            raise PlanError(
+                f"plan document: '{key}' must be an exact fraction \"p/q\", got {text!r}"
+            )
+        return Fraction(int(num), int(den))

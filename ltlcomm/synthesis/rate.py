@@ -13,7 +13,11 @@ accepting state lies on a cycle of tight edges, decided exactly.
 When it is not attained, the suffix is the best cycle Z repeated k times plus the detour
 ``z -> f -> z`` (z on Z, f accepting) of least excess ``sum (w1 - lambda_C w2)`` (equal to
 the sum of reduced costs, so found by Dijkstra), with the least k that makes the rate
-``(k A_Z + A_D) / (k B_Z + B_D)`` fall below rho_bar.
+``(k A_Z + A_D) / (k B_Z + B_D)`` fall below rho_bar: the plan is then the *shortest* suffix
+of this form under the bound, not the one of least rate (more repetitions come closer to the
+infimum; none reaches it). Two options refine the choice: ``rate_tolerance`` asks for the
+least k whose rate is also within the tolerance of the infimum, ``max_cycle_steps`` refuses
+suffixes longer than that many time steps per period.
 
 Examples
 --------
@@ -41,7 +45,13 @@ import networkx as nx
 from ltlcomm.errors import ParameterError
 from ltlcomm.graphs import scc_cycle_ratios, walk_ratio
 
-__all__ = ["MAX_SUFFIX_STATES", "ComponentSuffix", "component_suffix", "least_repetitions"]
+__all__ = [
+    "MAX_SUFFIX_STATES",
+    "ComponentSuffix",
+    "component_suffix",
+    "least_repetitions",
+    "repetitions_within",
+]
 
 MAX_SUFFIX_STATES = 10**6
 """Longest suffix (states per period) built for an infimum that is not attained."""
@@ -94,6 +104,28 @@ def least_repetitions(a_z: int, b_z: int, a_d: int, b_d: int, rho_bar: Fraction)
     return math.floor(excess / slack) + 1
 
 
+def repetitions_within(a_z: int, b_z: int, a_d: int, b_d: int, tolerance: Fraction) -> int:
+    """The least k >= 0 with ``(k a_z + a_d) / (k b_z + b_d) <= a_z / b_z + tolerance``.
+
+    Examples: best cycle 1/10, detour 5/10, tolerance 1/100: k = 38 gives 43/390 (about
+    0.1103, more than 0.11), k = 39 gives 44/400 = 0.11.
+
+    >>> repetitions_within(1, 10, 5, 10, Fraction(1, 100))
+    39
+    """
+    if tolerance <= 0:
+        raise ParameterError(
+            f"rate_tolerance must be positive, got {tolerance}: an infimum that is not attained "
+            "is only approached"
+        )
+    bound = Fraction(a_z, b_z) + tolerance
+    # k (bound b_z - a_z) >= a_d - bound b_d, and bound b_z - a_z = tolerance b_z > 0
+    excess = a_d - bound * b_d
+    if excess <= 0:
+        return 0
+    return math.ceil(excess / (tolerance * b_z))
+
+
 def _tight_graph(C: nx.DiGraph, ratio: Fraction, x: Mapping[Node, Fraction]) -> nx.DiGraph:
     T = nx.DiGraph()
     T.add_nodes_from(C)
@@ -121,6 +153,8 @@ def component_suffix(
     accepting: frozenset[Node],
     rho_bar: Fraction | None,
     prefix_time: Mapping[Node, int | float],
+    *,
+    rate_tolerance: Fraction | None = None,
 ) -> ComponentSuffix:
     """Return the rate answer of one accepting component (see the module docstring).
 
@@ -136,6 +170,9 @@ def component_suffix(
         The rate bound; decides k when the infimum is not attained (k = 1 without it).
     prefix_time : mapping
         Least prefix time to each node, used to break ties between optimal cycles.
+    rate_tolerance : Fraction or None
+        When the infimum is not attained: repeat the best cycle until the rate is also at
+        most ``infimum + rate_tolerance`` (> 0). None: the least k under rho_bar.
     """
     C = G.subgraph(nodes)
     (res,) = scc_cycle_ratios(C, potentials=True)
@@ -186,6 +223,8 @@ def component_suffix(
     a_d = sum(C.edges[u, v]["w1"] for u, v in _pairs(detour))
     b_d = sum(C.edges[u, v]["w2"] for u, v in _pairs(detour))
     k = 1 if rho_bar is None else least_repetitions(a_z, b_z, a_d, b_d, rho_bar)
+    if rate_tolerance is not None:
+        k = max(k, repetitions_within(a_z, b_z, a_d, b_d, rate_tolerance))
     if k * len(z_cycle) + len(detour) > MAX_SUFFIX_STATES:
         return ComponentSuffix(nodes, lam, False, best, None, None, k)
     suffix = tuple(z_cycle * k + detour)

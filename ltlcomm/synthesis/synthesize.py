@@ -41,13 +41,14 @@ from typing import Any, Literal
 
 import networkx as nx
 
-from ltlcomm.errors import NotSupportedError, ParameterError, ParameterTypeError
+from ltlcomm.errors import NotSupportedError, ParameterError, ParameterTypeError, UnknownAtomError
 from ltlcomm.graphs import Product, TransitionSystem, accepting_components, product
+from ltlcomm.logic import Formula
 from ltlcomm.synthesis.plan import NoPlan, Plan, PlanEdge, format_rate
 from ltlcomm.synthesis.rate import MAX_SUFFIX_STATES, ComponentSuffix, component_suffix
 from ltlcomm.synthesis.time import least_time_lasso
 
-__all__ = ["as_rate_bound", "synthesize"]
+__all__ = ["as_rate_bound", "check_atoms", "synthesize"]
 
 # product states (T state, automaton state); typed loosely, networkx is untyped
 Node = Any
@@ -88,6 +89,51 @@ def as_rate_bound(rho_bar: Any) -> Fraction | None:
     return value
 
 
+def _positive_fraction(value: float | Fraction | str, name: str) -> Fraction:
+    try:
+        out = as_rate_bound(value)
+    except ParameterError:
+        raise ParameterError(
+            f"{name} must be a positive number (like 0.001 or '1/1000'), got {value!r}"
+        ) from None
+    assert out is not None
+    return out
+
+
+def check_atoms(ts: TransitionSystem, formula: str | Formula) -> None:
+    """Refuse a formula that names an atom no state of `ts` is labelled with.
+
+    Such an atom is always false along every run of `ts`: usually a typo or a formula written
+    for another system (``G F p9`` on regions p1..p4).
+
+    Raises
+    ------
+    UnknownAtomError
+        Naming the unknown atoms and the labels `ts` has.
+
+    Examples
+    --------
+    >>> ts = TransitionSystem(["a", "b"], "a", {"a": {"a"}, "b": {"b"}},
+    ...                       [("a", "b", 1, 10), ("b", "a", 1, 10)])
+    >>> check_atoms(ts, "G F a")
+    >>> try:
+    ...     check_atoms(ts, "G F c")
+    ... except UnknownAtomError as exc:
+    ...     print(str(exc).split("(")[1])
+    its labels: a, b)
+    """
+    from ltlcomm.logic import as_formula
+
+    unknown = sorted(set(as_formula(formula).atoms) - set(ts.atoms))
+    if unknown:
+        s = "s" if len(unknown) > 1 else ""
+        which = "which label" if len(unknown) > 1 else "which labels"
+        raise UnknownAtomError(
+            f"the formula names the atom{s} {', '.join(unknown)}, {which} no state of the "
+            f"transition system (its labels: {', '.join(sorted(ts.atoms)) or 'none'})"
+        )
+
+
 def _automaton(spec: Any, ts: TransitionSystem, backend: str) -> tuple[Any, str | None]:
     from ltlcomm.omega import BuchiAutomaton, GeneralizedBuchiAutomaton
 
@@ -125,6 +171,16 @@ def _prefix_search(P: Product) -> tuple[dict[Node, int], dict[Node, list[Node]]]
 def _why_no_run(ts: TransitionSystem, aut: Any, formula: str | None, P: Product) -> str:
     what = f"the formula {formula}" if formula else "the automaton"
     if aut.is_empty():
+        if ts.is_exclusive and formula is not None:
+            from ltlcomm.omega import translate
+
+            if not translate(formula, "auto", exclusive=False).is_empty():
+                return (
+                    f"{what} is satisfiable, but only by words in which two or more atoms "
+                    "hold at once; every state of T has at most one label (the regions are "
+                    "exclusive), so no run of T can satisfy it; rewrite it with one region "
+                    "at a time (e.g. F p1 & F p2 instead of F (p1 & p2))"
+                )
         return (
             f"{what} is unsatisfiable: its Büchi automaton accepts no word at all, so no "
             "system can satisfy it; check the formula for contradictions"
@@ -136,6 +192,7 @@ def _why_no_run(ts: TransitionSystem, aut: Any, formula: str | None, P: Product)
             ts.labels,
             [*ts.edges, *((s, s, 0, 1) for s in ts.states if not ts.graph.has_edge(s, s))],
             allow_self_loops=True,
+            allow_rate_above_one=ts.allow_rate_above_one,
         )
         PL = product(looped, aut)
         # Next-free formulas are stutter-invariant: a run of T-with-loops that moves
@@ -236,6 +293,9 @@ def synthesize(
     rho_bar: float | Fraction | str | None = None,
     objective: Literal["rate", "time"] = "rate",
     backend: str = "auto",
+    *,
+    rate_tolerance: float | Fraction | str | None = None,
+    max_cycle_steps: int | None = None,
 ) -> Plan | NoPlan:
     """Find an accepting run of `ts` for a formula, optimal for the rate or the time.
 
@@ -254,11 +314,20 @@ def synthesize(
         ``rate < rho_bar`` (37).
     backend : str
         The translator (see :func:`ltlcomm.omega.translate`).
+    rate_tolerance : float, Fraction, str or None
+        Objective "rate", infimum not attained: the suffix repeats the best cycle until its
+        rate is also within this (> 0) of the infimum. None (default): the least number of
+        repetitions that gets below `rho_bar` -- the shortest such suffix, whose rate may be
+        well above the infimum.
+    max_cycle_steps : int or None
+        Objective "rate": refuse suffixes of more time steps per period than this (a
+        :class:`NoPlan` of kind "suffix-too-long" when every candidate is longer).
 
     Returns
     -------
     Plan or NoPlan
-        Never None. ``NoPlan.kind`` is "no-accepting-run" or "rate-too-high".
+        Never None. ``NoPlan.kind`` is "no-accepting-run", "rate-too-high" or
+        "suffix-too-long".
 
     Raises
     ------
@@ -280,6 +349,18 @@ def synthesize(
         raise ParameterError(
             "objective='time' minimises time subject to rate < rho_bar: give rho_bar"
         )
+    tol = None if rate_tolerance is None else _positive_fraction(rate_tolerance, "rate_tolerance")
+    if max_cycle_steps is not None and (
+        isinstance(max_cycle_steps, bool)
+        or not isinstance(max_cycle_steps, int)
+        or max_cycle_steps < 1
+    ):
+        raise ParameterError(f"max_cycle_steps must be an integer >= 1, got {max_cycle_steps!r}")
+    if objective == "time" and (tol is not None or max_cycle_steps is not None):
+        raise ParameterError(
+            "rate_tolerance and max_cycle_steps refine objective 'rate' only; objective 'time' "
+            "already takes the suffix of least time"
+        )
     aut, formula = _automaton(formula_or_automaton, ts, backend)
     P = product(ts, aut)
     comps = accepting_components(P.graph, P.accepting)
@@ -288,7 +369,9 @@ def synthesize(
             "no-accepting-run", _why_no_run(ts, aut, formula, P), rho_bar=rho, formula=formula
         )
     dist, paths = _prefix_search(P)
-    answers = [component_suffix(P.graph, c, P.accepting, rho, dist) for c in comps]
+    answers = [
+        component_suffix(P.graph, c, P.accepting, rho, dist, rate_tolerance=tol) for c in comps
+    ]
     best_inf = min(a.infimum for a in answers)
     if rho is not None and best_inf >= rho:
         attained = any(a.attained for a in answers if a.infimum == best_inf)
@@ -306,6 +389,28 @@ def synthesize(
             rho_bar=rho,
             formula=formula,
         )
+    if max_cycle_steps is not None:
+        fits = [
+            a
+            for a in answers
+            if a.suffix is None or _walk_time(P.graph, a.suffix) <= max_cycle_steps
+        ]
+        if not any(a.suffix is not None for a in fits):
+            shortest = min(
+                (_walk_time(P.graph, a.suffix) for a in answers if a.suffix is not None),
+                default=None,
+            )
+            return NoPlan(
+                "suffix-too-long",
+                f"every suffix that meets rho_bar{' and the rate tolerance' if tol else ''} "
+                f"takes more than max_cycle_steps = {max_cycle_steps} time steps per period"
+                + (f" (the shortest takes {shortest})" if shortest is not None else "")
+                + "; raise the cap, or raise rho_bar (or the tolerance) so fewer repetitions "
+                "of the best cycle are needed",
+                rho_bar=rho,
+                formula=formula,
+            )
+        answers = fits
     if objective == "rate":
         plan = _rate_plan(P, answers, dist, paths, rho, formula)
     else:

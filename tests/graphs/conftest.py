@@ -36,12 +36,12 @@ def random_ts():
     ) -> TransitionSystem:
         states = [f"s{i}" for i in range(n)]
         labels = {s: {atoms[int(rng.integers(len(atoms)))]} for s in states}
-        edges = [
-            (a, b, int(rng.integers(0, w1_max + 1)), int(rng.integers(1, w2_max + 1)))
-            for a in states
-            for b in states
-            if a != b and rng.random() < p
-        ]
+        edges = []
+        for a in states:
+            for b in states:
+                if a != b and rng.random() < p:
+                    w1, w2 = int(rng.integers(0, w1_max + 1)), int(rng.integers(1, w2_max + 1))
+                    edges.append((a, b, min(w1, w2), w2))  # a T has w1 <= w2
         return TransitionSystem(states, states[0], labels, edges)
 
     return build

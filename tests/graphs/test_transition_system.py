@@ -148,16 +148,13 @@ def _systems(draw):
     labels = {s: draw(st.frozensets(st.sampled_from(["p", "q", "r"]), max_size=2)) for s in states}
     pairs = [(a, b) for a in states for b in states if a != b]
     chosen = draw(st.lists(st.sampled_from(pairs), unique=True)) if pairs else []
-    edges = [
-        (
-            a,
-            b,
-            draw(st.integers(0, 50)),
-            draw(st.integers(1, 200)),
-            draw(st.none() | st.just({"m": 1})),
+    edges = []
+    for a, b in chosen:
+        w2 = draw(st.integers(1, 200))
+        # a T communicates at most once per step: w1 <= w2
+        edges.append(
+            (a, b, draw(st.integers(0, min(50, w2))), w2, draw(st.none() | st.just({"m": 1})))
         )
-        for a, b in chosen
-    ]
     return TransitionSystem(states, draw(st.sampled_from(states)), labels, edges)
 
 
@@ -168,3 +165,19 @@ def test_json_round_trip_property(ts) -> None:
     assert back == ts
     assert nx.utils.graphs_equal(back.graph, ts.graph)
     assert back.is_exclusive == all(len(ts.label(s)) <= 1 for s in ts.states)
+
+
+def test_more_communications_than_steps_is_refused():
+    """At most one communication per time step: an edge with w1 > w2 is not a T's (a ts.json
+    with w1 = 500 over w2 = 81 gave the rate 547/430 > 1)."""
+    with pytest.raises(TransitionSystemError, match=r"w1 = 500 communications over w2 = 81"):
+        TransitionSystem(["a", "b"], "a", {"a": {"a"}, "b": {"b"}}, [("a", "b", 500, 81)])
+    ok = TransitionSystem(["a", "b"], "a", {"a": {"a"}, "b": {"b"}}, [("a", "b", 81, 81)])
+    data = ok.to_dict()
+    data["edges"][0]["w1"] = 500
+    with pytest.raises(TransitionSystemError, match="so w1 <= w2"):
+        TransitionSystem.from_json(json.dumps(data))
+    loose = TransitionSystem(
+        ["a", "b"], "a", {"a": set(), "b": set()}, [("a", "b", 3, 2)], allow_rate_above_one=True
+    )
+    assert loose.allow_rate_above_one and loose.edge("a", "b")[:2] == (3, 2)

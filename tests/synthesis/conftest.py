@@ -20,11 +20,12 @@ def _random_ts(
     labels = {
         s: ({atoms[int(rng.integers(len(atoms)))]} if rng.random() < 0.9 else set()) for s in states
     }
-    edges = [
-        (a, b, int(rng.integers(0, w1_max + 1)), int(rng.integers(1, w2_max + 1)), {"id": i})
-        for i, (a, b) in enumerate(itertools.permutations(states, 2))
-        if rng.random() < p
-    ]
+    edges = []
+    for i, (a, b) in enumerate(itertools.permutations(states, 2)):
+        if rng.random() < p:
+            w1, w2 = int(rng.integers(0, w1_max + 1)), int(rng.integers(1, w2_max + 1))
+            # at most one communication per time step: w1 <= w2 (a rule of T)
+            edges.append((a, b, min(w1, w2), w2, {"id": i}))
     return TransitionSystem(states, states[0], labels, edges)
 
 

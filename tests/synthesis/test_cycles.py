@@ -97,7 +97,7 @@ def test_against_brute_force(n, data, formula):
     states = [f"s{i}" for i in range(n)]
     pairs = [(u, v) for u in states for v in states if u != v]
     chosen = data.draw(st.lists(st.sampled_from(pairs), unique=True, min_size=1))
-    edges = [(u, v, data.draw(st.integers(0, 3)), data.draw(st.integers(1, 9))) for u, v in chosen]
+    edges = [(u, v, data.draw(st.integers(0, 3)), data.draw(st.integers(3, 9))) for u, v in chosen]
     ts = TransitionSystem(states, "s0", {s: {s} for s in states}, edges)
     opts = cycle_options(ts, formula)
     assert sorted(o.rate for o in opts) == _oracle(ts, formula)

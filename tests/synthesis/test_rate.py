@@ -18,7 +18,8 @@ from ltlcomm.synthesis import NoPlan, Plan, least_repetitions, synthesize
 def _ts(edges, initial="a", labels=None) -> TransitionSystem:
     states = sorted({e[0] for e in edges} | {e[1] for e in edges})
     labels = labels or {s: {s} for s in states}
-    return TransitionSystem(states, initial, labels, edges)
+    # abstract weighted graphs, some with more communications than steps on an edge
+    return TransitionSystem(states, initial, labels, edges, allow_rate_above_one=True)
 
 
 def test_rate_counts_the_closing_edge() -> None:
@@ -209,6 +210,7 @@ def test_too_long_suffix_falls_back_to_another_component() -> None:
             ("d", "e", 1, 10**6),
             ("e", "d", 0, 10**6),
         ],
+        allow_rate_above_one=True,
     )
     plan = synthesize(ts, "G F c", rho_bar="1/1000000")
     assert set(plan.cycle) == {"d", "e"} and plan.attained

@@ -66,6 +66,7 @@ def test_revisiting_the_entry_lowers_the_rate() -> None:
         "a",
         {"a": {"a"}, "b": {"b"}, "c": {"c"}},
         [("a", "b", 0, 1), ("b", "a", 0, 1), ("a", "c", 2, 1), ("c", "a", 0, 1)],
+        allow_rate_above_one=True,  # a c carries 2 communications in 1 step: abstract graph
     )
     aut = translate("G F c", exclusive=True)
     total, prefix, cycle, cost = least_time_lasso(ts, aut, Fraction(2, 5), 50)
