@@ -37,7 +37,7 @@ setup: system-packages $(STAMP)
 # The paper's Section 6 end to end (about a minute on 2 cores): T, plan, 20 closed-loop runs,
 # the figures and a report under out/paper/.
 demo: setup
-	$(BIN)/ltlcomm run examples/paper.toml --out out/paper --jobs $(JOBS)
+	$(BIN)/ltlcomm run examples/paper.toml --out out/paper --jobs $(JOBS) --force
 	@echo "figures: $$(ls out/paper/*.png | tr '\n' ' ')"
 	@echo "report:  out/paper/report.md"
 

@@ -31,7 +31,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from ltlcomm.abstraction import BuildProgress, BuildReport
-from ltlcomm.control.figures import FigureData
+from ltlcomm.control.figures import FigureData, FigureFormat
 from ltlcomm.control.highlevel import Schedule, Segment, segment_from_edge
 from ltlcomm.control.simulation import SimulationResult, simulate_runs
 from ltlcomm.errors import ProblemError
@@ -173,6 +173,9 @@ def run(
     checkpoint_dir: str | Path | None = None,
     progress: Callable[[BuildProgress], None] | None = None,
     figures: bool = True,
+    figure_format: FigureFormat = "png",
+    save_states: bool = False,
+    force: bool = False,
 ) -> RunResult:
     """Build T, synthesize a plan, simulate it; with ``out_dir``, write files and figures.
 
@@ -194,6 +197,13 @@ def run(
         Called with each :class:`~ltlcomm.abstraction.BuildProgress` of the build.
     figures
         Draw the figures (only with ``out_dir``).
+    figure_format
+        ``"png"`` (200 dpi), ``"pdf"`` or ``"svg"``.
+    save_states
+        Also store each simulated run's states and inputs in ``simulation.json``.
+    force
+        Replace the outputs of an earlier run in ``out_dir`` (otherwise refused, before the
+        build starts).
 
     Returns
     -------
@@ -203,6 +213,9 @@ def run(
     ------
     ProblemError
         The problem file is invalid.
+    OutputError
+        ``out_dir`` cannot be written, or holds earlier outputs and ``force`` is False
+        (checked before the build).
     """
     from ltlcomm.abstraction import build_transition_system
     from ltlcomm.synthesis import synthesize
@@ -214,6 +227,10 @@ def run(
             "`ltlcomm build` to build T alone)",
             path="specification.formula",
         )
+    if out_dir is not None:
+        from ltlcomm.outputs import prepare_out_dir
+
+        prepare_out_dir(out_dir, force=force)
     seconds: dict[str, float] = {}
     t0 = time.perf_counter()
     ts, build = build_transition_system(
@@ -238,7 +255,14 @@ def run(
         return result
     from ltlcomm.outputs import write_outputs
 
-    return write_outputs(result, Path(out_dir), figures=figures)
+    return write_outputs(
+        result,
+        Path(out_dir),
+        figures=figures,
+        figure_format=figure_format,
+        save_states=save_states,
+        force=force,
+    )
 
 
 # --- the extra computations behind the figures -------------------------------------------

@@ -50,8 +50,8 @@ def _transition_system(result: RunResult) -> list[str]:
         "## Transition system T",
         "",
         f"{result.ts.graph.number_of_nodes()} states, {result.ts.graph.number_of_edges()} "
-        f"transitions out of {len(build.pairs)} ordered pairs; built in "
-        f"{result.seconds['build']:.1f} s (paper: 4 states, 4398 s for its T).",
+        f"transitions out of {len(build.pairs)} ordered pairs; {_build_time(result)} "
+        "(paper: 4 states, 4398 s for its T).",
         "",
         "| pair | found | M | k_M | k_M / M | tree nodes | seconds |",
         "|---|---|---|---|---|---|---|",
@@ -68,6 +68,21 @@ def _transition_system(result: RunResult) -> list[str]:
     return lines
 
 
+def _build_time(result: RunResult) -> str:
+    """The build time, with pairs computed now and pairs reused from checkpoints apart."""
+    pairs = result.build.pairs
+    now = [p for p in pairs if not p.from_checkpoint]
+    reused = [p for p in pairs if p.from_checkpoint]
+    text = f"built in {result.seconds['build']:.1f} s"
+    if not reused:
+        return text
+    return (
+        f"{text}: {len(now)} pairs computed now ({sum(p.seconds for p in now):.1f} s of "
+        f"search), {len(reused)} reused from checkpoints (their search took "
+        f"{sum(p.seconds for p in reused):.1f} s when they were computed)"
+    )
+
+
 def _plan(result: RunResult) -> list[str]:
     prob, plan = result.problem, result.plan
     lines = ["", "## Plan", ""]
@@ -78,6 +93,16 @@ def _plan(result: RunResult) -> list[str]:
             f"- rate of the cycle M_suf / K_suf = {plan.cycle_communications} / "
             f"{plan.cycle_steps} = {_fmt_rate(plan.rate)} (rho_bar = {prob.rho_bar})",
             f"- infimum over suffixes: {_fmt_rate(plan.infimum)}; attained: {plan.attained}",
+            *(
+                []
+                if plan.attained or plan.objective != "rate"
+                else [
+                    f"- the infimum is not attained: the suffix repeats the best cycle "
+                    f"k = {plan.repetitions} times, then detours through an accepting state; "
+                    "k is the least that gets the rate below rho_bar (the shortest such "
+                    "suffix, not the least rate; more repetitions come closer to the infimum)"
+                ]
+            ),
             f"- prefix: {plan.prefix_communications} communications over {plan.prefix_steps} steps",
         ]
     else:

@@ -51,6 +51,27 @@ __all__ = [
     "main",
 ]
 
+EPILOG = """\
+examples:
+  ltlcomm run examples/paper.toml --out out/paper      # the paper's Section 6 end to end
+  ltlcomm build examples/small.toml --out out/small    # T alone: out/small/ts.json
+  ltlcomm plan out/small/ts.json "G F a & G F b" --rho-bar 0.2 --json out/small/plan.json
+  ltlcomm simulate examples/small.toml --from out/small --runs 5
+  ltlcomm check "G F p1" "!p1; cycle{p1; !p1}"         # evaluate a formula on a lasso word
+  ltlcomm translate "G F p1 & G F p2" --format dot     # the Büchi automaton
+
+exit codes:
+  0    success (check: the word satisfies the formula; plan: a plan exists; run, simulate:
+       a plan exists and every simulated run keeps Theorem 1)
+  1    a well-posed question whose answer is no: the word does not satisfy the formula, no
+       plan meets the rate bound, no transition was found, a run broke a promise
+  2    bad input: a syntax error, an invalid file, a missing backend, bad arguments (one
+       line on standard error, never a traceback)
+  130  interrupted (Ctrl-C)
+
+'ltlcomm COMMAND --help' describes each command.
+"""
+
 # Subcommands, in the order `ltlcomm --help` lists them. Each command family adds its own.
 _SUBCOMMANDS: list[Callable[[Subparsers], None]] = [
     logic._add_parse,
@@ -69,7 +90,11 @@ def build_parser() -> argparse.ArgumentParser:
 
     parser = _Parser(
         prog="ltlcomm",
-        description="Temporal-logic control over a communication network.",
+        description="Temporal-logic control over a communication network: LTL "
+        "specifications, Büchi automata, the abstraction T of a linear plant (Algorithm 1), "
+        "plans of least communication rate, closed-loop simulation (Algorithm 2).",
+        epilog=EPILOG,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     parser.add_argument("--version", action="version", version=f"ltlcomm {__version__}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)

@@ -12,7 +12,14 @@ from ltlcomm.cli._common import (
 
 
 def _add_parse(sub: Subparsers) -> None:
-    p = sub.add_parser("parse", help="parse a formula and print it normalised (Spot syntax)")
+    p = sub.add_parser(
+        "parse",
+        help="parse a formula and print it normalised (Spot syntax)",
+        description="Parse FORMULA (Spot's LTL syntax, without X) and print it with the "
+        "fewest parentheses Spot needs; --nnf pushes negations to the atoms, --simplify "
+        "applies the sound simplification rules. A syntax error names the line and column "
+        "(exit code 2).",
+    )
     p.add_argument("formula", help="an LTL formula in Spot syntax, e.g. 'G F p1 & F p2'")
     p.add_argument(
         "--simplify", action="store_true", help="also apply the sound simplification rules"
@@ -34,7 +41,14 @@ def _cmd_parse(args: argparse.Namespace) -> int:
 
 
 def _add_check(sub: Subparsers) -> None:
-    p = sub.add_parser("check", help="evaluate a formula on a lasso word")
+    p = sub.add_parser(
+        "check",
+        help="evaluate a formula on a lasso word",
+        description="Evaluate FORMULA on the infinite word WORD = prefix . cycle^omega, "
+        "written as in Spot: letters separated by ';', the repeated part in cycle{...}, "
+        "each letter a conjunction of literals or 'true'. Prints 'satisfied' (exit code 0) "
+        "or 'not satisfied' (exit code 1).",
+    )
     p.add_argument("formula", help="an LTL formula in Spot syntax")
     p.add_argument("word", help="a lasso word in Spot's syntax, e.g. 'a & !b; b; cycle{a; !a}'")
     p.set_defaults(handler=_cmd_check)
@@ -53,7 +67,15 @@ def _cmd_check(args: argparse.Namespace) -> int:
 def _add_translate(sub: Subparsers) -> None:
     from ltlcomm.omega.translate import BACKENDS
 
-    p = sub.add_parser("translate", help="translate a formula into a Büchi automaton")
+    p = sub.add_parser(
+        "translate",
+        help="translate a formula into a Büchi automaton",
+        description="Translate a next-free LTL FORMULA into a state-based Büchi automaton "
+        "with the chosen backend (the built-in tableau, Spot, or the external tools "
+        "ltl2tgba, ltl2ba, spin, lbt) and print it as HOA, DOT or text. --exclusive: at most "
+        "one atom holds per letter (as for the regions of a transition system), which gives "
+        "smaller guards.",
+    )
     p.add_argument("formula", help="a next-free LTL formula in Spot syntax")
     p.add_argument(
         "--backend",

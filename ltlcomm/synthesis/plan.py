@@ -209,6 +209,8 @@ class Plan:
         cycle = tuple(r.states("cycle"))
         if not cycle:
             raise PlanError("plan document: 'cycle' is empty; a plan repeats a non-empty cycle")
+        if ts is not None:
+            _check_states(ts, (*prefix, *cycle))
         prefix_edges = tuple(r.edges("prefix_edges"))
         cycle_edges = tuple(r.edges("cycle_edges"))
         _check_chain("prefix_edges", prefix_edges, [*prefix, cycle[0]] if prefix else [])
@@ -260,13 +262,7 @@ class Plan:
         """
         import dataclasses
 
-        known = set(ts.states)
-        for s in (*self.prefix, *self.cycle):
-            if s not in known:
-                raise PlanError(
-                    f"plan: state {s!r} is not a state of the transition system (its states: "
-                    f"{', '.join(map(str, ts.states))}); the plan was made for another T"
-                )
+        _check_states(ts, (*self.prefix, *self.cycle))
 
         def attach(e: PlanEdge) -> PlanEdge:
             if not ts.graph.has_edge(e.src, e.dst):
@@ -303,7 +299,9 @@ class Plan:
                 "(attained)"
                 if self.attained
                 else f"(not attained: best cycle repeated {self.repetitions} times, then a "
-                "detour through an accepting state)"
+                "detour through an accepting state; the least repetitions that get below "
+                "rho_bar, i.e. the shortest such suffix, not the least rate: more repetitions "
+                "come closer to the infimum)"
             ),
             f"time:   {self.prefix_steps} steps of prefix + {self.cycle_steps} steps per cycle"
             f" ({self.prefix_communications} + {self.cycle_communications} communications)",
@@ -429,6 +427,16 @@ def read_plan(path: str | os.PathLike[str], *, ts: TransitionSystem | None = Non
 
 T = TypeVar("T")
 _MISSING = object()
+
+
+def _check_states(ts: TransitionSystem, states: tuple[Hashable, ...]) -> None:
+    known = set(ts.states)
+    for s in states:
+        if s not in known:
+            raise PlanError(
+                f"plan: state {s!r} is not a state of the transition system (its states: "
+                f"{', '.join(map(str, ts.states))}); the plan was made for another T"
+            )
 
 
 def _check_chain(key: str, edges: tuple[PlanEdge, ...], walk: list[Hashable]) -> None:

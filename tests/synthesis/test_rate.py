@@ -220,3 +220,23 @@ def test_too_long_suffix_falls_back_to_another_component() -> None:
 
     with pytest.raises(NotSupportedError, match="k = "):
         synthesize(ts, "G F c", rho_bar="1/10000000")
+
+
+@given(
+    tol=st.fractions(min_value=Fraction(1, 10**4), max_value=Fraction(1, 2)),
+    rho=st.fractions(min_value=Fraction(1, 10**3), max_value=Fraction(1)),
+)
+def test_rate_tolerance_gives_the_least_k_within_it(tol, rho) -> None:
+    """Oracle: the definition, k by k (best cycle 0/10, detour 6/9, see _not_attained)."""
+    from ltlcomm.synthesis.rate import repetitions_within
+
+    plan = synthesize(_not_attained(), "G F c", rho_bar=rho, rate_tolerance=tol)
+    assert isinstance(plan, Plan) and not plan.attained
+
+    def rate(k: int) -> Fraction:
+        return Fraction(6, 10 * k + 9)
+
+    k = plan.repetitions
+    assert plan.rate == rate(k) < rho and plan.rate <= plan.infimum + tol
+    assert k == 0 or not (rate(k - 1) < rho and rate(k - 1) <= tol)
+    assert repetitions_within(0, 10, 6, 9, tol) == next(j for j in range(10**6) if rate(j) <= tol)
