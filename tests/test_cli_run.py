@@ -97,7 +97,13 @@ def test_manifest_lists_every_file_with_its_sha256(built):
 def test_save_states(built, tmp_path):
     out = _copy(built, tmp_path)
     assert main(["simulate", str(SMALL), "--from", str(out), "--runs", "2", "--save-states"]) == 0
-    run = json.loads((out / "simulation.json").read_text())["runs"][0]
+    import jsonschema
+
+    from ltlcomm.schemas import output_schemas
+
+    saved = json.loads((out / "simulation.json").read_text())
+    jsonschema.validate(saved, output_schemas()["simulation"])
+    run = saved["runs"][0]
     assert len(run["states"]) == run["steps"] + 1 and len(run["inputs"]) == run["steps"]
     assert len(run["comm_times"]) == run["communications"]
 
@@ -212,6 +218,13 @@ def test_simulate_reads_the_plan_of_plan_json(built, tmp_path, capsys):
     capsys.readouterr()
     assert main(["simulate", str(SMALL), "--from", str(out), "--runs", "2"]) == EXIT_OK
     assert "2 runs: 2 satisfy" in capsys.readouterr().out
+    # the manifest, after simulate refreshed it, and every other file still validate
+    import jsonschema
+
+    from ltlcomm.schemas import output_schemas
+
+    for path in out.glob("*.json"):
+        jsonschema.validate(json.loads(path.read_text()), output_schemas()[path.stem])
 
 
 def test_simulate_out_is_a_deprecated_alias_of_from(built, tmp_path, capsys):

@@ -249,3 +249,22 @@ def test_paper_runs_stay_in_the_uncertain_sets_of_lemma_1(paper):
         assert all(S.contains(x, tol=1e-7) for S, x in zip(sets, sim.states, strict=True))
     # the sets are small enough that the check can fail: a state 0.5 away is outside
     assert not sets[-1].contains(sims[0].states[-1] + 0.5)
+
+
+def test_every_json_file_written_validates_against_its_schema(result):
+    """docs/schemas/ describe the files: ts, build, plan, simulation, manifest."""
+    import jsonschema
+
+    from ltlcomm.schemas import output_schemas
+
+    checked = []
+    for path in sorted(result.out_dir.glob("*.json")):
+        jsonschema.validate(json.loads(path.read_text()), output_schemas()[path.stem])
+        checked.append(path.name)
+    assert checked == [
+        "build.json",
+        "manifest.json",
+        "plan.json",
+        "simulation.json",
+        "ts.json",
+    ]

@@ -5,12 +5,14 @@ from __future__ import annotations
 import json
 from fractions import Fraction
 
+import jsonschema
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlcomm.errors import PlanError
 from ltlcomm.graphs import TransitionSystem
+from ltlcomm.schemas import output_schemas
 from ltlcomm.synthesis import (
     NoPlan,
     Plan,
@@ -21,6 +23,8 @@ from ltlcomm.synthesis import (
     synthesize,
     write_plan,
 )
+
+PLAN_SCHEMA = output_schemas()["plan"]
 
 
 def _plan() -> Plan:
@@ -187,6 +191,7 @@ def test_round_trip_of_synthesized_plans(ts, formula, rho_bar, objective) -> Non
         return
     result = synthesize(ts, formula, rho_bar=rho_bar, objective=objective)
     d = json.loads(json.dumps(result.to_dict()))
+    jsonschema.validate(d, PLAN_SCHEMA)  # docs/schemas/plan.schema.json
     back = plan_from_dict(d, ts=ts)
     assert back == result
     if isinstance(result, Plan):
