@@ -96,7 +96,7 @@ class Plan:
     cycle_edges: tuple[PlanEdge, ...]
     """``cycle[0] -> cycle[1] -> ... -> cycle[-1] -> cycle[0]`` (closing edge included)."""
     rate: Fraction
-    """``sum w1 / sum w2`` over *all* cycle edges (PAPER_NOTES point 2): the average
+    """``sum w1 / sum w2`` over *all* cycle edges (docs/paper.md, erratum 2): the average
     communication rate (51) of the closed loop."""
     infimum: Fraction
     """For objective "rate": the least rate over all accepting runs in the strongly
@@ -112,7 +112,7 @@ class Plan:
     """The bound the plan was asked to meet (``rate < rho_bar``)."""
     repetitions: int = 1
     """Objective "rate": how many times the best cycle is repeated inside `cycle` (1 when
-    attained; the least k of PAPER_NOTES point 4 otherwise, possibly 0 when the detour alone
+    attained; the least k of docs/paper.md, erratum 4, otherwise, possibly 0 when the detour alone
     is below rho_bar). Objective "time": 0 (not applicable)."""
     product_prefix: tuple[tuple[Hashable, int], ...] = ()
     """Objective "rate": the prefix as states ``(state, automaton state)`` of T x B. Empty

@@ -1,4 +1,4 @@
-"""The rate objective (35), done right (PAPER_NOTES points 2 and 4).
+"""The rate objective (35), done right (docs/paper.md, errata 2 and 4).
 
 In an accepting strongly connected component C of T x B, the suffixes are the closed walks
 of C through an accepting state. Their rates (all edges counted, the closing one included)

@@ -7,7 +7,7 @@ or a :class:`~ltlcomm.synthesis.NoPlan`:
 - ``objective="rate"`` (35): the least suffix rate. Per component the infimum is its minimum
   cycle ratio; when no optimal cycle passes an accepting state the infimum is not attained
   and the suffix is the best cycle repeated k times plus a detour through an accepting
-  state, k the least that brings the rate below ``rho_bar`` (PAPER_NOTES point 4; k = 1
+  state, k the least that brings the rate below ``rho_bar`` (docs/paper.md, erratum 4; k = 1
   when no ``rho_bar`` is given). The prefix is a least-time path from an initial product
   state to the cycle, entered where that is quickest. Among components of equal infimum an
   attained one is preferred, then the least total time.
