@@ -141,7 +141,7 @@ def _plan() -> Schema:
     edge = _obj({"src": STATE, "dst": STATE, "w1": NAT, "w2": POS}, additionalProperties=False)
     pstate = {"type": "array", "prefixItems": [STATE, NAT], "minItems": 2, "maxItems": 2}
     labels = {"type": "array", "items": {"type": "array", "items": {"type": "string"}}}
-    head = {
+    head: dict[str, Schema] = {
         "format": {"const": "ltlcomm.plan"},
         "version": {"const": 1},
         "formula": {"type": ["string", "null"]},

@@ -267,3 +267,15 @@ def test_top_level_help_lists_exit_codes_and_examples(capsys):
     sub = build_parser()._subparsers._group_actions[0].choices  # type: ignore[union-attr]
     for name in ("parse", "check", "translate", "run", "simulate", "plan", "build"):
         assert sub[name].description, name
+
+
+def test_figure_format_svg(built, tmp_path, capsys):
+    out = tmp_path / "svg"
+    argv = ["run", str(SMALL), "--out", str(out), "--jobs", "1", "--checkpoint", str(built[1])]
+    assert main([*argv, "--figure-format", "svg"]) == EXIT_OK
+    assert "figures fig*.svg" in capsys.readouterr().out
+    figs = sorted(p.name for p in out.glob("fig*"))
+    assert figs and all(n.endswith(".svg") for n in figs)
+    assert "fig4a_run.svg" in (out / "report.md").read_text()
+    listed = {e["name"] for e in json.loads((out / "manifest.json").read_text())["files"]}
+    assert set(figs) <= listed

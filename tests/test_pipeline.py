@@ -268,3 +268,64 @@ def test_every_json_file_written_validates_against_its_schema(result):
         "simulation.json",
         "ts.json",
     ]
+
+
+def _kinds(ax) -> set[str]:
+    """The kinds of marks on an Axes: lines by style and colour, patches by colour."""
+    from matplotlib.colors import to_hex
+
+    kinds = set()
+    for ln in ax.get_lines():
+        if len(ln.get_xdata()) == 0:
+            continue
+        kinds.add(f"line {ln.get_linestyle()} {ln.get_marker()} {to_hex(ln.get_color())}")
+    for p in ax.patches:
+        kinds.add(f"patch {to_hex(p.get_facecolor())}")
+    return kinds
+
+
+def test_every_figure_has_labelled_axes_and_a_legend(result):
+    """Paper-quality figures: both axes labelled; a legend wherever there is more than one
+    kind of mark (the map's outline and region names aside), naming every labelled mark."""
+    import matplotlib.pyplot as plt
+
+    from ltlcomm.control.figures import paper_figures
+    from ltlcomm.pipeline import figure_data
+
+    figs = paper_figures(figure_data(result))
+    assert set(figs) >= {"fig3b_tree", "fig3c_runs", "fig4a_run", "fig4b_rate"}
+    try:
+        for name, fig in figs.items():
+            for ax in fig.axes:
+                assert ax.get_xlabel() and ax.get_ylabel(), (name, ax.get_title())
+                kinds = _kinds(ax) - {"line - None #000000"}  # the outline of the map
+                if len(kinds) > 1:
+                    legend = ax.get_legend()
+                    assert legend is not None, (name, kinds)
+                    shown = {t.get_text() for t in legend.get_texts()}
+                    _, labels = ax.get_legend_handles_labels()
+                    assert set(labels) <= shown, (name, set(labels) - shown)
+    finally:
+        for fig in figs.values():
+            plt.close(fig)
+
+
+def test_figure_formats_and_png_resolution(result, tmp_path):
+    from PIL import Image
+
+    from ltlcomm.control.figures import draw_paper_figures
+    from ltlcomm.pipeline import figure_data
+
+    data = figure_data(result)
+    png = draw_paper_figures(data, tmp_path, fmt="png", dpi=200)
+    with Image.open(png["fig4a_run"]) as im:
+        dpi = im.info["dpi"]
+    assert round(dpi[0]) >= 200
+    for fmt, magic in (("pdf", b"%PDF"), ("svg", b"<?xml")):
+        paths = draw_paper_figures(data, tmp_path, fmt=fmt)
+        assert all(
+            p.suffix == f".{fmt}" and p.read_bytes().startswith(magic) for p in paths.values()
+        )
+    # the run writes 200-dpi PNGs by default
+    with Image.open(result.out_dir / "fig3b_tree.png") as im:
+        assert round(im.info["dpi"][0]) >= 200

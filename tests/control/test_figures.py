@@ -54,6 +54,11 @@ def test_uncertain_sets_one_patch_per_step():
 def test_inputs_and_rates():
     sim = SimpleNamespace(inputs=np.ones((6, 2)), comm_times=(0, 4))
     ax = plot_inputs(sim)
-    assert [ln.get_label() for ln in ax.get_lines()] == ["u1", "u2", "comm"]
+    assert [ln.get_label() for ln in ax.get_lines()] == ["u1", "u2", "communication instants"]
+    assert ax.get_xlabel() and ax.get_ylabel()
+    # a window keeps the first steps only, and the communications in them
+    ax = plot_inputs(sim, window=3)
+    assert len(ax.get_lines()[0].get_xdata()) == 3
+    assert ax.get_lines()[-1].get_xdata().tolist() == [0]
     ax = plot_rate({"a": np.array([1.0, 0.5]), "b": np.array([0.2])}, rho_bar=0.1, limit=0.09)
     assert len(ax.get_lines()) == 4
