@@ -34,8 +34,8 @@ $(STAMP): pyproject.toml | system-packages
 
 setup: system-packages $(STAMP)
 
-# The paper's Section 6 end to end (about a minute on 2 cores): T, plan, 20 closed-loop runs,
-# the figures and a report under out/paper/.
+# The paper's Section 6 end to end (about 20 s on 2 cores): T, plan, 20 closed-loop runs,
+# the figures and a report under out/paper/ (--force: a re-run replaces the previous outputs).
 demo: setup
 	$(BIN)/ltlcomm run examples/paper.toml --out out/paper --jobs $(JOBS) --force
 	@echo "figures: $$(ls out/paper/*.png | tr '\n' ' ')"

@@ -295,7 +295,7 @@ class FigureData:
     rho_bar: float | None
     """The rate bound."""
     pair: tuple[str, str] | None = None
-    """The transition of Fig. 3(b)-(c) (None: T has no edge)."""
+    """The transition that Fig. 3 draws, as (source, target); None when T has no edge."""
     segment: Segment | None = None
     """Its nominal trajectory as the controller executes it."""
     trajectory: Trajectory | None = None
