@@ -9,8 +9,10 @@ Examples
 --------
 >>> sorted(output_schemas())
 ['build', 'manifest', 'plan', 'simulation', 'ts']
->>> output_schemas()["plan"]["properties"]["format"]
-{'const': 'ltlcomm.plan'}
+>>> output_schemas()["ts"]["properties"]["format"]
+{'const': 'ltlcomm.transition-system'}
+>>> [alt["properties"]["found"] for alt in output_schemas()["plan"]["oneOf"]]
+[{'const': True}, {'const': False}]
 """
 
 from __future__ import annotations
