@@ -33,12 +33,14 @@ __all__ = [
     "OutputError",
     "ParameterError",
     "ParameterTypeError",
+    "PlanError",
     "ProblemError",
     "SimulationError",
     "SolverError",
     "StabilityError",
     "TransitionSystemError",
     "UnboundedSetError",
+    "UnknownAtomError",
     "WordSyntaxError",
 ]
 
@@ -181,9 +183,21 @@ class ProblemError(LtlcommError, ValueError):
         self.path = path
 
 
-# --- output files ----------------------------------------------------------------------
+# --- plans and run outputs -------------------------------------------------------------
+
+
+class PlanError(LtlcommError, ValueError):
+    """A plan document (``plan.json``) is malformed, of another format or version, or does
+    not fit the transition system it is read with; the message names the key, the state or
+    the edge."""
+
+
+class UnknownAtomError(LtlcommError, ValueError):
+    """A formula names an atomic proposition that labels no state of the transition system;
+    the message names it and lists the known labels."""
 
 
 class OutputError(LtlcommError, OSError):
     """An output or checkpoint directory or file cannot be written (read-only, a file in
-    place of the directory, a pseudo file system); names the path and what to do."""
+    place of the directory, a pseudo file system), or holds outputs of an earlier run that
+    would be left stale; the message names the path and says what to do."""
