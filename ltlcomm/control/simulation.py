@@ -39,11 +39,12 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any, Protocol, Union
+from typing import TYPE_CHECKING, Protocol, Union
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ltlcomm._json import JSONDict
 from ltlcomm.control.disturbances import DisturbanceModel, disturbance_model
 from ltlcomm.control.highlevel import PlanLike, Schedule, Segment, schedule
 from ltlcomm.control.lowlevel import LowLevelController
@@ -195,7 +196,7 @@ class SimulationResult:
         k = np.asarray(self.comm_times[1:], dtype=float)
         return np.arange(1, k.size + 1) / k
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """JSON-ready summary (no state arrays): trace, satisfaction, rate, violations."""
         return {
             "trace": list(self.trace),

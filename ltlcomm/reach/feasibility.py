@@ -43,7 +43,7 @@ class FeasibilityChecker:
     cells: list[Halfspaces] = field(default_factory=list)  # inside one of these, if any
     lps: int = 0
     dirs: FloatArray = field(init=False)
-    slices: dict[str, slice] = field(init=False)
+    slices: dict[str, slice[int, int, None]] = field(init=False)
 
     def __post_init__(self) -> None:
         blocks: list[tuple[str, FloatArray]] = []

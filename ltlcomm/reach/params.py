@@ -15,8 +15,9 @@ ltlcomm.errors.ParameterError: RRTParams.L_max must be an integer >= 1, got 0
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import Any, Literal
+from typing import Literal
 
+from ltlcomm._json import JSONDict
 from ltlcomm.errors import ParameterError
 
 __all__ = ["RRTParams"]
@@ -136,6 +137,6 @@ class RRTParams:
         if not isinstance(self.lp_tol, int | float) or not 0 <= self.lp_tol < 1:
             raise ParameterError(f"RRTParams.lp_tol must be in [0, 1), got {self.lp_tol!r}")
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """The parameters as a JSON-ready dict (``RRTParams(**d)`` reads it back)."""
         return asdict(self)

@@ -47,11 +47,12 @@ from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ltlcomm._json import JSONDict
 from ltlcomm.dynamics.system import LinearSystem, as_matrix
 from ltlcomm.errors import DimensionError, GeometryError
 from ltlcomm.reach import uset as _uset
@@ -98,7 +99,7 @@ class RRTStats:
     lps: int
     seconds: float
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         return {
             "iterations": self.iterations,
             "nodes": self.nodes,
@@ -165,7 +166,7 @@ class TransitionResult:
     reason: str = ""
     certificate: CertificationReport | None = None  # of the trajectory (recheck=True)
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """A JSON-ready summary (the trajectory as :meth:`Trajectory.to_dict`)."""
         return {
             "source": self.source,
@@ -261,7 +262,7 @@ class _Pair:
     x_root: FloatArray
 
 
-def _region(workspace: Workspace, role: str, name: str) -> LazySet:
+def _region(workspace: Workspace, role: str, name: str) -> HPolytope:
     regions = workspace.regions
     if name not in regions:
         known = ", ".join(sorted(regions)) or "none"

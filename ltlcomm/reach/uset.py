@@ -30,15 +30,34 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.optimize import linprog
+from scipy.optimize import OptimizeResult, linprog
 
-__all__ = ["Halfspaces", "UncertainSet", "as_halfspaces"]
+from ltlcomm.errors import DimensionError, GeometryError, SolverError
+
+__all__ = ["HRep", "Halfspaces", "UncertainSet", "VRep", "as_halfspaces"]
 
 FloatArray = NDArray[np.float64]
+
+
+@runtime_checkable
+class HRep(Protocol):
+    """``{x : A x <= b}`` given by its arrays (an :class:`~ltlcomm.geometry.HPolytope`)."""
+
+    @property
+    def A(self) -> ArrayLike: ...
+    @property
+    def b(self) -> ArrayLike: ...
+
+
+@runtime_checkable
+class VRep(Protocol):
+    """A polytope that lists its vertices (an HPolytope or a VPolytope)."""
+
+    def vertices(self) -> ArrayLike: ...
 
 
 @dataclass(frozen=True, eq=False)
@@ -65,8 +84,8 @@ class Halfspaces:
         return bool(np.all(self.A @ np.asarray(x, dtype=float) <= self.b + tol))
 
 
-def _vertices_of(P: Any) -> FloatArray | None:
-    if hasattr(P, "vertices"):
+def _vertices_of(P: HRep | VRep) -> FloatArray | None:
+    if isinstance(P, VRep):
         try:
             V = np.asarray(P.vertices(), dtype=float)
         except Exception:  # unbounded or no backend: screening only loses a shortcut
@@ -75,7 +94,7 @@ def _vertices_of(P: Any) -> FloatArray | None:
     return None
 
 
-def as_halfspaces(P: Any, n: int, *, name: str = "") -> Halfspaces:
+def as_halfspaces(P: HRep, n: int, *, name: str = "") -> Halfspaces:
     """Return ``P`` (with ``.A`` and ``.b``, dimension ``p <= n``) as :class:`Halfspaces`.
 
     A polytope of dimension ``p < n`` constrains the first ``p`` state coordinates (a
@@ -94,12 +113,13 @@ def as_halfspaces(P: Any, n: int, *, name: str = "") -> Halfspaces:
     b = np.asarray(P.b, dtype=float).reshape(-1)
     Aeq = getattr(P, "Aeq", None)
     if Aeq is not None and np.asarray(Aeq).size:
-        beq = np.asarray(P.beq, dtype=float).reshape(-1)
-        A = np.vstack([A, np.asarray(Aeq, dtype=float), -np.asarray(Aeq, dtype=float)])
+        beq = np.asarray(getattr(P, "beq"), dtype=np.float64).reshape(-1)  # noqa: B009
+        Aeq_ = np.asarray(Aeq, dtype=np.float64)
+        A = np.vstack([A, Aeq_, -Aeq_])
         b = np.concatenate([b, beq, -beq])
     p = A.shape[1]
     if p > n:
-        raise ValueError(f"{name or 'a polytope'} has dimension {p} > state dimension {n}")
+        raise DimensionError(f"{name or 'a polytope'} has dimension {p} > state dimension {n}")
     norms = np.linalg.norm(A, axis=1)
     keep = norms > 0
     A = A[keep] / norms[keep, None]
@@ -182,12 +202,12 @@ class UncertainSet:
         return cls(c, np.zeros((c.size, 0)))
 
     @classmethod
-    def from_polytope(cls, P: Any) -> UncertainSet:
+    def from_polytope(cls, P: HRep | VRep) -> UncertainSet:
         """From an H-polytope (``A``, ``b``; a box is recognised) or a ``VPolytope``.
 
         A polytope that is not a box needs its vertices (``P.vertices()``).
         """
-        if hasattr(P, "A") and hasattr(P, "b"):
+        if isinstance(P, HRep):
             A = np.asarray(P.A, dtype=float)
             b = np.asarray(P.b, dtype=float).reshape(-1)
             Aeq = getattr(P, "Aeq", None)
@@ -196,6 +216,10 @@ class UncertainSet:
                 if bx is not None:
                     lo, hi = bx
                     return cls.box((lo + hi) / 2, (hi - lo) / 2)
+        if not isinstance(P, VRep):
+            raise GeometryError(
+                f"a {type(P).__name__} that is not a box needs its vertices (P.vertices())"
+            )
         V = np.asarray(P.vertices(), dtype=float)
         c = V.mean(axis=0)
         return cls(c, np.zeros((c.size, 0)), (V - c,))
@@ -261,7 +285,7 @@ class UncertainSet:
         extra: int,
         A_eq_x: FloatArray | None = None,
         b_eq_x: FloatArray | None = None,
-    ) -> Any:
+    ) -> OptimizeResult:
         Z, spans = self._lp_columns()
         nz = Z.shape[1]
         bounds: list[tuple[float | None, float | None]] = [(-1.0, 1.0)] * self.G.shape[1]
@@ -302,7 +326,7 @@ class UncertainSet:
         obj[-1] = -1.0
         res = self._lp(obj, A_ub, b_ub, 1)
         if res.status != 0:  # pragma: no cover - the LP is always feasible and bounded
-            raise RuntimeError(f"depth LP failed: {res.message}")
+            raise SolverError(f"depth LP failed: {res.message}")
         return float(-res.fun)
 
     def contains(self, x: ArrayLike, tol: float = 1e-9) -> bool:
@@ -371,7 +395,7 @@ def _planar_hull(pts: FloatArray) -> FloatArray:
     return np.array(lower[:-1] + upper[:-1])
 
 
-def disturbance_sums(A: FloatArray, W: Any, L_max: int) -> list[UncertainSet]:
+def disturbance_sums(A: FloatArray, W: HRep | VRep | None, L_max: int) -> list[UncertainSet]:
     """``[D_0, ..., D_{L_max}]`` with ``D_l = sum_{l'=0..l-1} A^{l'} W`` (``D_0 = {0}``).
 
     The disturbance term of (14) and (23). ``W = None`` means no disturbance.
@@ -423,7 +447,7 @@ def path_sets(
     A: FloatArray,
     B: FloatArray,
     K: FloatArray,
-    W: Any,
+    W: HRep | VRep | None,
     X0: UncertainSet,
     states: FloatArray,
     comm_times: Sequence[int],
@@ -489,7 +513,9 @@ def explicit_sum(S: UncertainSet, T: UncertainSet) -> UncertainSet:
     return explicit(S.minkowski_sum(T))
 
 
-def explicit_disturbance_sums(A: FloatArray, W: Any, L_max: int) -> list[UncertainSet]:
+def explicit_disturbance_sums(
+    A: FloatArray, W: HRep | VRep | None, L_max: int
+) -> list[UncertainSet]:
     """:func:`disturbance_sums` with every ``D_l`` an explicit V-polytope."""
     lazy = disturbance_sums(A, W, 1)
     Wset = explicit(lazy[1])
