@@ -85,6 +85,7 @@ from typing import Any
 
 import numpy as np
 
+LOAD_START = round(os.getloadavg()[0], 2)
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "bench" / "results"
 sys.path.insert(0, str(ROOT))
@@ -262,6 +263,33 @@ SAMPLE_RADIUS = 2.0  # RRTParams.sample_radius ("near" sampling)
 GOAL_BIAS_MAX_N = 5  # goal_bias = GOAL_BIAS for n <= this, else 0 (see the docstring)
 GOAL_BIAS = 0.2
 W_RADIUS = 0.01  # W = {||w||_inf <= W_RADIUS}
+LITERAL_SIDE = 6.0  # the literal generator: vertices uniform in a random box of this side
+
+#: RRT settings of the sweep (problem-file [rrt] keys). "direct" (default): goal-biased
+#: samples drawn directly in the target simplex (Dirichlet weights over its vertices) at
+#: every n, extensions that already fail IfReachable (24) pruned, and each pair stops at
+#: its first certified trajectory. "baseline": the previous sweep's settings (rejection
+#: sampling of the target's bounding box, so goal bias only at n <= 5; every pair runs
+#: the full N_max; nothing pruned).
+RRT_CONFIGS: dict[str, dict[str, Any]] = {
+    "direct": {
+        "sampling": "near",
+        "sample_radius": SAMPLE_RADIUS,
+        "goal_bias": GOAL_BIAS,
+        "goal_sampling": "direct",
+        "prune_unreachable": True,
+        "stop_when_found": True,
+    },
+    "baseline": {
+        "sampling": "near",
+        "sample_radius": SAMPLE_RADIUS,
+        "goal_sampling": "box",
+        "prune_unreachable": False,
+        "stop_when_found": False,
+    },
+}
+#: RRTParams fields added after the problem loader's key list was written.
+NEW_RRT_KEYS = ("goal_sampling", "prune_unreachable")
 
 
 def inradius(n: int) -> float:
@@ -269,7 +297,9 @@ def inradius(n: int) -> float:
     return min(MAX_INRADIUS, 15.0 / n)
 
 
-def goal_bias(n: int) -> float:
+def goal_bias(n: int, config: str = "baseline") -> float:
+    if "goal_bias" in RRT_CONFIGS[config]:
+        return float(RRT_CONFIGS[config]["goal_bias"])
     return GOAL_BIAS if n <= GOAL_BIAS_MAX_N else 0.0
 
 
@@ -364,14 +394,63 @@ def simplex_layout(
     raise RuntimeError(f"no layout of {n_regions} disjoint simplices found for n = {n}")
 
 
+def literal_simplices(n: int, n_regions: int, rng: np.random.Generator) -> list[np.ndarray]:
+    """The paper's words taken literally: random full-dimensional simplices in X.
+
+    Each simplex has n + 1 vertices drawn uniformly in a box of side LITERAL_SIDE placed
+    uniformly at random in X = [-15, 15]^n; it is kept when it is full-dimensional
+    (inradius > 1e-6) and meets no earlier region (one LP per pair).
+    """
+    regions: list[np.ndarray] = []
+    for _ in range(10000):
+        if len(regions) == n_regions:
+            return regions
+        lo = rng.uniform(-15.0, 15.0 - LITERAL_SIDE, n)
+        V = lo + rng.uniform(0.0, LITERAL_SIDE, (n + 1, n))
+        if abs(np.linalg.det(V[1:] - V[0])) < 1e-9:
+            continue
+        if not any(intersect(V, P) for P in regions):
+            regions.append(V)
+    raise RuntimeError(f"no {n_regions} disjoint random simplices found for n = {n}")
+
+
+def simplex_inradius(V: np.ndarray) -> float:
+    """The inradius of the simplex with vertex rows V (n + 1 facets, Chebyshev radius)."""
+    from scipy.optimize import linprog
+
+    A, b = facets(V)
+    n = V.shape[1]
+    c = np.zeros(n + 1)
+    c[-1] = -1.0
+    res = linprog(
+        c,
+        A_ub=np.hstack([A, np.ones((n + 1, 1))]),
+        b_ub=b,
+        bounds=[(None, None)] * n + [(0, None)],
+        method="highs",
+    )
+    return float(res.x[-1])
+
+
 def random_problem_data(
-    n: int, n_regions: int, rng: np.random.Generator, *, m: int = 5, n_max: int, l_max: int
+    n: int,
+    n_regions: int,
+    rng: np.random.Generator,
+    *,
+    m: int = 5,
+    n_max: int,
+    l_max: int,
+    regions_kind: str = "layout",
+    config: str = "baseline",
 ) -> dict[str, Any]:
     """The Fig. 6 setting for one (n, N_I), as problem-file data."""
     A0 = rng.uniform(0, 1, size=(n, n))
     A = A0 / max(abs(np.linalg.eigvals(A0)))
     B = rng.uniform(0, 1, size=(n, m))
-    vertices = simplex_layout(n, n_regions, A, B, rng)
+    if regions_kind == "literal":
+        vertices = literal_simplices(n, n_regions, rng)
+    else:
+        vertices = simplex_layout(n, n_regions, A, B, rng)
     regions = [{"name": f"r{i + 1}", "vertices": V.tolist()} for i, V in enumerate(vertices)]
     return {
         "name": f"fig6-n{n}-N{n_regions}",
@@ -384,49 +463,126 @@ def random_problem_data(
         "rrt": {
             "L_max": l_max,
             "N_max": n_max,
-            "sampling": "near",
-            "sample_radius": SAMPLE_RADIUS,
-            "goal_bias": goal_bias(n),
+            **RRT_CONFIGS[config],
+            "goal_bias": goal_bias(n, config),
             "seed": 0,
         },
     }
 
 
+def load_problem(data: dict[str, Any]) -> Problem:
+    """``Problem.from_dict(data)``; [rrt] keys the loader does not list yet (RRTParams
+    fields newer than its key table) go to RRTParams directly."""
+    import dataclasses
+
+    from ltlcomm.errors import ProblemError
+
+    try:
+        return Problem.from_dict(data)
+    except ProblemError as exc:
+        if not any(f"rrt.{k}" in str(exc) for k in NEW_RRT_KEYS):
+            raise
+    d = copy.deepcopy(data)
+    extra = {k: d["rrt"].pop(k) for k in NEW_RRT_KEYS if k in d["rrt"]}
+    problem = Problem.from_dict(d)
+    return dataclasses.replace(problem, rrt_options={**problem.rrt_options, **extra})
+
+
+def miss_category(pair: Any, inradii: dict[str, float]) -> str:
+    """Why a pair found no transition, from its statistics (and the target's size: a
+    target whose inradius is below W's cannot hold any uncertain set, FindTraj (18))."""
+    st = pair.stats
+    if not st.get("iterations"):
+        return "initial set infeasible"
+    if inradii[pair.target] <= W_RADIUS:
+        return "target inradius <= W's (FindTraj (18) impossible)"
+    if not st.get("candidates"):
+        return "no node reached the target set"
+    return "candidates failed IfReachable (24) or the re-check"
+
+
 def sweep(
-    jobs: int, seed: int, dims: list[int], counts: list[int], n_max: int, l_max: int
+    jobs: int,
+    seed: int,
+    dims: list[int],
+    counts: list[int],
+    n_max: int,
+    l_max: int,
+    *,
+    regions_kind: str = "layout",
+    config: str = "direct",
+    limit: float = 600.0,
 ) -> dict[str, Any]:
+    rrt = RRT_CONFIGS[config]
+    if regions_kind == "literal":
+        layout = (
+            "regions LITERAL: random simplices, vertices uniform in a random box of side "
+            f"{LITERAL_SIDE} in X, disjoint"
+        )
+    else:
+        layout = (
+            f"regions regular simplices of inradius min({MAX_INRADIUS}, 15/n), randomly "
+            "rotated, centred in U = range(Gamma_3) and w^perp (the states one 3-step hold "
+            f"steers between), laid out as mirror images across facets with normals in U, gap {GAP}"
+        )
+    if "goal_bias" in rrt:
+        bias = f"goal_bias {rrt['goal_bias']:g} at every n"
+    else:
+        bias = f"goal_bias {GOAL_BIAS:g} for n <= {GOAL_BIAS_MAX_N} else 0"
+    options = ", ".join(f"{k} = {v}" for k, v in rrt.items() if k != "goal_bias")
     print(
         "Part 2: the Fig. 6 setting (m = 5, A, B entries in [0, 1], X = {||x||_inf <= 15}, "
         "regions full-dimensional simplices).\n"
-        "Deviations, chosen so that transitions exist (see the module docstring): A scaled "
-        "to spectral radius 1; K = held_dlqr(A, B, 3, I, I); regions regular simplices of "
-        f"inradius min({MAX_INRADIUS}, 15/n), randomly rotated, centred in U = range(Gamma_3) "
-        "and w^perp (the states one 3-step hold steers between), laid out as mirror images "
-        f"across facets with normals in U, gap {GAP}; X_0 = the whole source region; "
-        f"W = {{||w||_inf <= {W_RADIUS}}}; RRT: L_max = {l_max}, N_max = {n_max}, "
-        f'sampling "near", sample_radius {SAMPLE_RADIUS}, goal_bias {GOAL_BIAS} for '
-        f"n <= {GOAL_BIAS_MAX_N} else 0, stop_when_found False (the full N_max per pair).",
+        "Deviations (see the module docstring): A scaled to spectral radius 1; "
+        f"K = held_dlqr(A, B, 3, I, I); {layout}; X_0 = the whole source region; "
+        f"W = {{||w||_inf <= {W_RADIUS}}}; RRT ({config!r}): L_max = {l_max}, "
+        f"N_max = {n_max}, {options}, {bias}; no new setting starts after {limit:.0f} s.",
         flush=True,
     )
-    rows = []
+    rows: list[dict[str, Any]] = []
+    misses: dict[str, dict[str, int]] = {}
+    miss_pairs: dict[str, int] = {}
     total_start = time.perf_counter()
     for n in dims:
         for n_regions in counts:
+            if time.perf_counter() - total_start > limit:
+                print(f"time limit {limit:.0f} s reached: n = {n}, N_I = {n_regions} not run")
+                continue
             rng = np.random.default_rng([seed, n, n_regions])
-            problem = Problem.from_dict(
-                random_problem_data(n, n_regions, rng, n_max=n_max, l_max=l_max)
+            data = random_problem_data(
+                n,
+                n_regions,
+                rng,
+                n_max=n_max,
+                l_max=l_max,
+                regions_kind=regions_kind,
+                config=config,
             )
+            problem = load_problem(data)
             t, _, rep = timed_build(problem, jobs, seed)
             radii = held_spectral_radii(problem.system.A, problem.system.B, problem.K, l_max)
+            inradii = {
+                r["name"]: simplex_inradius(np.array(r["vertices"])) for r in data["regions"]
+            }
+            radius = min(inradii.values())
+            for pr in rep.pairs:
+                if pr.found:
+                    continue
+                cat = miss_category(pr, inradii)
+                miss_pairs[cat] = miss_pairs.get(cat, 0) + 1
+                counts_ = misses.setdefault(cat, {})
+                for reason, k in pr.stats.get("rejections", {}).items():
+                    counts_[reason] = counts_.get(reason, 0) + int(k)
             rows.append(
                 {
                     "n": n,
                     "N_I": n_regions,
-                    "r": round(inradius(n), 3),
-                    "goal_bias": goal_bias(n),
+                    "min inradius": round(radius, 3),
+                    "goal_bias": goal_bias(n, config),
                     "max held radius": round(float(radii.max()), 3),
                     "pairs": len(rep.pairs),
                     "found": len(rep.found),
+                    "found [%]": round(100.0 * len(rep.found) / len(rep.pairs), 1),
                     "nodes": rep.nodes,
                     "time [s]": round(t, 2),
                 }
@@ -439,33 +595,56 @@ def sweep(
             )
     total = time.perf_counter() - total_start
     print(table(rows, list(rows[0])))
+    per_n = {
+        n: (
+            sum(r["found"] for r in rows if r["n"] == n),
+            sum(r["pairs"] for r in rows if r["n"] == n),
+        )
+        for n in dims
+    }
+    print(
+        "found per n: "
+        + ", ".join(
+            f"n = {n}: {f}/{p} ({100.0 * f / max(p, 1):.0f} %)" for n, (f, p) in per_n.items()
+        )
+    )
     print(
         f"whole sweep: {total:.1f} s (target < 600 s), N_max = {n_max}, L_max = {l_max}, "
-        f"{jobs} workers, seed {seed}"
+        f"{jobs} workers, seed {seed}, load average before/after: {LOAD_START} / "
+        f"{os.getloadavg()[0]:.1f}"
     )
+    for cat, reasons in misses.items():
+        top = ", ".join(f"{k}: {v}" for k, v in sorted(reasons.items(), key=lambda kv: -kv[1]))
+        print(f"missed pairs, {cat}: {miss_pairs[cat]} pairs; rejections summed: {top or 'none'}")
+    tag = "" if (regions_kind, config) == ("layout", "direct") else f"_{regions_kind}_{config}"
     RESULTS.mkdir(parents=True, exist_ok=True)
-    with (RESULTS / "abstraction_sweep.csv").open("w", newline="") as fh:
+    with (RESULTS / f"abstraction_sweep{tag}.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
         w.writeheader()
         w.writerows(rows)
-    plot(rows, RESULTS / "abstraction_fig6.png", n_max)
+    if not tag:
+        plot(rows, RESULTS / "abstraction_fig6.png", n_max)
     return {
         "rows": rows,
         "seconds": total,
+        "misses": {c: {"pairs": miss_pairs[c], "rejections": r} for c, r in misses.items()},
+        "regions": regions_kind,
+        "config": config,
+        "rrt": rrt,
         "N_max": n_max,
         "L_max": l_max,
         "jobs": jobs,
         "seed": seed,
+        "load_average_start": LOAD_START,
+        "load_average_end": round(os.getloadavg()[0], 2),
         "W_radius": W_RADIUS,
         "A_spectral_radius": 1.0,
         "m": 5,
         "hold": HOLD,
         "inradius": {str(n): inradius(n) for n in dims},
-        "goal_bias": {str(n): goal_bias(n) for n in dims},
-        "stop_when_found": False,
+        "goal_bias": {str(n): goal_bias(n, config) for n in dims},
         "gap": GAP,
-        "sample_radius": SAMPLE_RADIUS,
-        "sampling": "near",
+        "literal_side": LITERAL_SIDE,
     }
 
 
@@ -501,6 +680,16 @@ def main() -> None:
     ap.add_argument("--n-max", type=int, default=500, help="N_max of the sweep")
     ap.add_argument("--l-max", type=int, default=5, help="L_max of the sweep")
     ap.add_argument(
+        "--regions-kind",
+        choices=["layout", "literal", "both"],
+        default="layout",
+        help="the sweep's regions: the steerable layout, the literal random simplices, or both",
+    )
+    ap.add_argument("--rrt", choices=sorted(RRT_CONFIGS), default="direct", help="RRT settings")
+    ap.add_argument(
+        "--limit", type=float, default=600.0, help="start no new sweep setting after this [s]"
+    )
+    ap.add_argument(
         "--baseline-limit",
         type=float,
         default=300.0,
@@ -522,9 +711,23 @@ def main() -> None:
         )
         print()
     if args.part in ("sweep", "all"):
-        results["sweep"] = sweep(
-            args.jobs, args.seed, args.dims, args.regions, args.n_max, args.l_max
-        )
+        kinds = ["layout", "literal"] if args.regions_kind == "both" else [args.regions_kind]
+        for kind in kinds:
+            key = (
+                "sweep" if (kind, args.rrt) == ("layout", "direct") else f"sweep_{kind}_{args.rrt}"
+            )
+            results[key] = sweep(
+                args.jobs,
+                args.seed,
+                args.dims,
+                args.regions,
+                args.n_max,
+                args.l_max,
+                regions_kind=kind,
+                config=args.rrt,
+                limit=args.limit,
+            )
+            print()
     RESULTS.mkdir(parents=True, exist_ok=True)
     out_path.write_text(json.dumps(results, indent=1) + "\n")
     print(f"saved {out_path.relative_to(ROOT)}")

@@ -74,6 +74,13 @@ class RRTParams:
         transition (its state and set lie in the target, and the root path passes (24)).
         ``False`` (the paper): always run ``N_max`` iterations and then pick the path with
         the least ``M / k_M``.
+    prune_unreachable : bool
+        Reject an extension whose root path already fails IfReachable (24) (a set that
+        meets ``R_i`` at or after a set that met ``R_j``): no descendant of such a node
+        can pass (24), so it only takes iterations and attracts FindNearest. ``False``
+        (the paper): such nodes join the tree and fail (24) later as candidates. With a
+        large initial set (``X_0 = R_i``) close to ``R_j`` most early candidates fail (24),
+        and pruning lets the tree grow past them.
     sets : {"lazy", "explicit"}
         How the uncertain sets are represented. ``"lazy"`` (default): a centre, zonotope
         generators and vertex summands with closed-form support functions (no vertex
@@ -102,6 +109,7 @@ class RRTParams:
     goal_sampling: GoalSampling = "box"
     max_sample_tries: int = 1000
     stop_when_found: bool = False
+    prune_unreachable: bool = False
     sets: Literal["lazy", "explicit"] = "lazy"
     lp_tol: float = 1e-9
 
@@ -128,6 +136,11 @@ class RRTParams:
             raise ParameterError(
                 f"RRTParams.sampling must be 'uniform' or 'near', got {self.sampling!r}"
             )
+        for name in ("stop_when_found", "prune_unreachable"):
+            if not isinstance(getattr(self, name), bool):
+                raise ParameterError(
+                    f"RRTParams.{name} must be true or false, got {getattr(self, name)!r}"
+                )
         if self.goal_sampling not in ("box", "direct"):
             raise ParameterError(
                 f"RRTParams.goal_sampling must be 'box' or 'direct', got {self.goal_sampling!r}"

@@ -407,6 +407,7 @@ class _Tree:
         self.times = np.zeros(capacity, dtype=np.int64)
         self.comms = np.zeros(capacity, dtype=np.int64)
         self.goal = np.zeros(capacity, dtype=bool)
+        self.met = np.zeros(capacity, dtype=bool)  # a set on the root path met R_j
         self.states[0] = x_root
         self.devs: list[UncertainSet] = [dev_root]
         self.size = 1
@@ -620,11 +621,29 @@ class _Search:
         if why is not None:
             self.rejections[why] += 1
             return None
+        met = self.met_target(tree.met[p], sets, xs[1:])
+        if met is None:
+            self.rejections["meets the source after the target (24)"] += 1
+            return None
         i = tree.add(p, xs[-1], u, L, devs[-1])
+        tree.met[i] = met
         if self.in_target(E, xs[-1], L):
             tree.goal[i] = True
             self.candidates += 1
         return i
+
+    def met_target(self, met: bool, sets: list[UncertainSet], xs: FloatArray) -> bool | None:
+        """With ``prune_unreachable``, IfReachable (24) along the new sets: whether a set
+        on the path has met ``R_j``, or None when a set meets ``R_i`` after that."""
+        if not self.params.prune_unreachable:
+            return False
+        checker, R_i, R_j = self.pair.checker, self.pair.R_i, self.pair.R_j
+        for S, x in zip(sets, xs, strict=True):
+            if not met:
+                met = checker.meets(S, R_j, S.support_many(-R_j.A), x, closed=True)
+            if met and checker.meets(S, R_i, S.support_many(-R_i.A), x, closed=True):
+                return None
+        return met
 
     def gen_all_traj(self, node: int) -> Trajectory:
         """UpdateTimes (19) and GenAllTraj (20)-(23) along the root path to ``node``."""

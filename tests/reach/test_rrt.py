@@ -309,3 +309,81 @@ def test_results_pickle_for_worker_processes(plane_ab):
     assert r.found and r.trajectory.to_dict() == plane_ab.trajectory.to_dict()
     np.testing.assert_array_equal(r.tree.states, plane_ab.tree.states)
     assert r.certificate.ok
+
+
+def test_progress_reports_every_iteration_and_changes_nothing(plane):
+    seen = []
+    res = find_transition(
+        plane.system,
+        plane.workspace,
+        "a",
+        "c",
+        plane.K,
+        plane.params,
+        seed=0,
+        progress=seen.append,
+    )
+    plain = find_transition(plane.system, plane.workspace, "a", "c", plane.K, plane.params, seed=0)
+    assert [p.iteration for p in seen] == list(range(1, res.stats.iterations + 1))
+    assert all(p.N_max == plane.params.N_max and (p.source, p.target) == ("a", "c") for p in seen)
+    nodes = [p.nodes for p in seen]
+    assert nodes == sorted(nodes) and nodes[-1] == res.stats.nodes
+    assert seen[-1].candidates == res.stats.candidates
+    np.testing.assert_array_equal(res.tree.states, plain.tree.states)
+    assert res.trajectory.states.tolist() == plain.trajectory.states.tolist()
+
+
+def _path_trajectory(res, i, system, K, X0):
+    """The root path to node i of a result's tree, as a Trajectory (from the tree alone)."""
+    tree = res.tree
+    xs, us, times = [tree.states[0][None, :]], [], [0]
+    for j in tree.path(i)[1:]:
+        xs.append(tree.segment(j, system)[1:])
+        us.append(np.repeat(tree.inputs[j][None, :], int(tree.holds[j]), axis=0))
+        times.append(times[-1] + int(tree.holds[j]))
+    return Trajectory("a", "b", np.vstack(xs), np.vstack(us), tuple(times), K, X0, system)
+
+
+def test_pruning_keeps_only_nodes_whose_paths_pass_if_reachable():
+    """A large source next to the target and a slow gain: without pruning many root paths
+    fail (24) and no transition is found; with prune_unreachable every node's root path
+    passes (24), checked by the certificate's own (C.3) test on sets rebuilt by the
+    geometry layer, and the transition is found."""
+    from ltlcomm.dynamics import LinearSystem
+    from ltlcomm.geometry import Workspace
+    from ltlcomm.reach import RRTParams
+
+    system = LinearSystem(np.eye(2), np.eye(2), W=box([-0.01, -0.01], [0.01, 0.01]))
+    regions = {"a": box([0, 0], [2, 2]), "b": box([2.4, 0], [4.4, 2])}
+    ws = Workspace(box([-1, -1], [6, 4]), [], regions)
+    K = -0.05 * np.eye(2)
+    name = "(C.3) no return to the source after meeting the target (24)"
+    bad = {}
+    for prune in (False, True):
+        params = RRTParams(
+            L_max=3,
+            N_max=60,
+            epsilon=0.25,
+            sampling="near",
+            sample_radius=1.0,
+            goal_bias=0.3,
+            prune_unreachable=prune,
+        )
+        res = find_transition(system, ws, "a", "b", K, params, seed=0)
+        bad[prune] = [
+            i
+            for i in range(1, res.tree.size)
+            if not next(
+                c
+                for c in certify(
+                    _path_trajectory(res, i, system, K, regions["a"]), workspace=ws
+                ).checks
+                if c.name == name
+            ).ok
+        ]
+        if prune:
+            assert res.found and res.certificate.ok and res.stats.unreachable == 0
+            assert res.stats.rejections["meets the source after the target (24)"] > 0
+        else:
+            assert not res.found and res.stats.unreachable == res.stats.candidates > 0
+    assert bad[False] and not bad[True]
