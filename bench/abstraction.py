@@ -58,15 +58,34 @@ The choices that make the sweep meaningful (all deviations from the paper's word
   kept when it lies in X and meets no earlier region (one LP per pair). Regular simplices
   drawn independently must be ~0.8 n r apart to be disjoint (measured), which put the
   targets out of the trees' reach; mirror images are 2 r + gap apart.
-- W = {||w||_inf <= 0.01}; RRT: L_max = 5, N_max = 500, sampling "near" (PAPER_NOTES point
-  8) with sample_radius 2, goal_bias 0.2 at n = 5 only (where rejection sampling of the
-  target works; at n = 5, N_I = 6, r = 2: 26 of 30 found with it, 1 of 30 without) and 0 above,
-  stop_when_found False (every pair runs the full N_max iterations, as in the paper, so the
-  times are comparable across settings).
+- W = {||w||_inf <= 0.01}; RRT: L_max = 5, N_max = 500, sampling "near" with sample_radius
+  2 (uniform far samples make IfClose pick L_max, and such long holds are mostly
+  infeasible).
+- RRT settings "direct" (--rrt direct, the default since issue 12): goal_bias 0.2 at
+  every n with goal_sampling "direct" (the goal samples drawn uniformly in the target
+  simplex by Dirichlet weights over its vertices, so goal bias works at any n);
+  prune_unreachable (an extension whose root path already fails IfReachable (24) is
+  rejected: with X_0 = R_i as large as the target and only a gap of 2 between them,
+  early sets meet both regions, and without pruning those dead nodes attracted
+  FindNearest until every candidate failed (24) — measured at n = 10, N_I = 2: 80 of 80
+  candidates failed (24) for r1 -> r2 without pruning, found with it); stop_when_found
+  (each pair stops at its first certified trajectory, instead of the paper's full N_max
+  run and least-M/k_M choice).
+- RRT settings "baseline" (--rrt baseline, the previous sweep): goal_bias 0.2 at n = 5
+  only (rejection sampling of the target's bounding box works there; at n = 5, N_I = 6,
+  r = 2: 26 of 30 found with it, 1 of 30 without) and 0 above, stop_when_found False,
+  no pruning: 74 of 176 pairs found, 338 s.
+
+The literal generator (--regions-kind literal or both): random simplices, n + 1 vertices
+uniform in a box of side 6 placed at random in X, kept when full-dimensional and disjoint
+from the earlier ones; the misses are reported per category (initial set infeasible;
+target inradius below W's, so FindTraj (18) cannot hold; no node reached the target set;
+candidates failed (24) or the re-check) with the rejection counts summed over the pairs.
 
 Run:  .venv/bin/python bench/abstraction.py [--part paper|sweep|all] [--jobs 2] [--seed 0]
-Results: bench/results/abstraction.json, bench/results/abstraction_sweep.csv,
-bench/results/abstraction_fig6.png.
+      [--rrt direct|baseline] [--regions-kind layout|literal|both] [--limit 600]
+Results: bench/results/abstraction.json, bench/results/abstraction_sweep.csv (layout,
+direct), abstraction_sweep_<regions>_<rrt>.csv (the others), abstraction_fig6.png.
 """
 
 from __future__ import annotations

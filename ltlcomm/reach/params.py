@@ -49,7 +49,7 @@ class RRTParams:
         the paper. ``"near"``: draw a uniform point, then pull it to within
         ``sample_radius`` of its nearest tree node (the classic RRT step size). With
         uniform samples far away, IfClose picks ``L = L_max`` most of the time and such
-        long holds are then infeasible (PAPER_NOTES point 8); ``"near"`` gives a useful
+        long holds are then often infeasible; ``"near"`` gives a useful
         mix of hold lengths.
     sample_radius : float or tuple of float
         The distance limit of ``sampling="near"``: one radius (Euclidean ball in the full
