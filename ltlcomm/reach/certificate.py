@@ -33,7 +33,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from ltlcomm.dynamics.system import LinearSystem
-from ltlcomm.errors import CertificationError, ParameterTypeError
+from ltlcomm.errors import CertificationError, ParameterTypeError, SolverError
 from ltlcomm.reach.trajectory import Trajectory
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -127,14 +127,23 @@ class _Certifier:
         )
 
     def subset(self, S: LazySet, H: HPolytope) -> bool:
-        if self.exact:
-            return bool(S.subset_of(H, exact=True))
-        return bool(S.subset_of(H, tol=self.tol))
+        """``S`` inside ``H``; False (not certified) when a linear program fails."""
+        try:
+            if self.exact:
+                return bool(S.subset_of(H, exact=True))
+            return bool(S.subset_of(H, tol=self.tol))
+        except SolverError:
+            return False
 
     def disjoint(self, S: LazySet, H: HPolytope, *, interior: bool) -> bool:
-        if self.exact:
-            return bool(S.disjoint_from(H, interior=interior, exact=True))
-        return bool(S.disjoint_from(H, interior=interior, tol=self.tol))
+        """``S`` and ``H`` (or its interior) disjoint; False (not certified) when a linear
+        program fails."""
+        try:
+            if self.exact:
+                return bool(S.disjoint_from(H, interior=interior, exact=True))
+            return bool(S.disjoint_from(H, interior=interior, tol=self.tol))
+        except SolverError:
+            return False
 
     # --- the data ------------------------------------------------------------------
     def check_data(self) -> bool:

@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.optimize import linprog
 
+from ltlcomm.errors import SolverError
 from ltlcomm.reach.uset import Halfspaces, UncertainSet, as_halfspaces
 
 __all__ = ["FeasibilityChecker", "bounding_box_by_lp", "drop_implied"]
@@ -97,7 +98,10 @@ class FeasibilityChecker:
         if sep is not None:
             return not sep
         self.lps += 1
-        depth = S.depth_into(H)
+        try:
+            depth = S.depth_into(H)
+        except SolverError:  # undecided: count it as meeting (conservative)
+            return True
         return depth >= -self.tol if closed else depth > self.tol
 
     def feasible(self, sets: list[UncertainSet], x_hats: FloatArray, H: FloatArray) -> str | None:

@@ -30,17 +30,22 @@ True
 from __future__ import annotations
 
 import itertools
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from fractions import Fraction
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ltlcomm._json import JSONDict
 from ltlcomm.dynamics.system import LinearSystem
-from ltlcomm.errors import LinearSystemError
+from ltlcomm.errors import LinearSystemError, ParameterError, ParameterTypeError
 from ltlcomm.reach import uset as _uset
-from ltlcomm.reach.uset import UncertainSet
+from ltlcomm.reach.uset import HRep, UncertainSet
+
+if TYPE_CHECKING:  # pragma: no cover
+    from ltlcomm.geometry import HPolytope, LazySet
 
 __all__ = ["TRAJECTORY_FORMAT", "Trajectory"]
 
@@ -48,16 +53,20 @@ TRAJECTORY_FORMAT = "ltlcomm.trajectory"
 FloatArray = NDArray[np.float64]
 
 
-def _poly_to_dict(P: Any) -> dict[str, Any] | None:
+def _poly_to_dict(P: object) -> JSONDict | None:
     if P is None:
         return None
+    if not isinstance(P, HRep):
+        raise ParameterTypeError(
+            f"a trajectory's sets are written as H-polytopes (A, b); got a {type(P).__name__}"
+        )
     return {
         "A": np.asarray(P.A, dtype=float).tolist(),
         "b": np.asarray(P.b, dtype=float).reshape(-1).tolist(),
     }
 
 
-def _poly_from_dict(d: dict[str, Any] | None) -> Any:
+def _poly_from_dict(d: Mapping[str, Any] | None) -> HPolytope | None:
     if d is None:
         return None
     from ltlcomm.geometry import HPolytope
@@ -103,9 +112,9 @@ class Trajectory:
     inputs: FloatArray
     comm_times: tuple[int, ...]
     K: FloatArray
-    initial_set: Any
+    initial_set: LazySet
     system: LinearSystem
-    _cache: dict[str, Any] = field(default_factory=dict, repr=False, compare=False)
+    _cache: dict[str, list[UncertainSet]] = field(default_factory=dict, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         states = _readonly(self.states, "states", 2)
@@ -174,7 +183,7 @@ class Trajectory:
         return tuple(self.uncertain_sets())
 
     # --- JSON ----------------------------------------------------------------------
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """A JSON-ready dict: the edge payload of the transition system.
 
         Floats are written as Python floats, whose JSON form reads back bit for bit.
@@ -206,16 +215,16 @@ class Trajectory:
 
         Raises
         ------
-        ValueError
-            If ``d`` is not a trajectory payload of a known version.
+        ParameterError
+            If ``d`` is not a trajectory payload of a known version (a ``ValueError``).
         """
         if not isinstance(d, dict) or d.get("format") != TRAJECTORY_FORMAT:
-            raise ValueError(
+            raise ParameterError(
                 f"not a trajectory payload: expected format {TRAJECTORY_FORMAT!r}, got "
                 f"{d.get('format') if isinstance(d, dict) else type(d).__name__!r}"
             )
         if d.get("version") != 1:
-            raise ValueError(f"unknown trajectory payload version {d.get('version')!r}")
+            raise ParameterError(f"unknown trajectory payload version {d.get('version')!r}")
         sd = d["system"]
         system = LinearSystem(
             sd["A"],
@@ -224,6 +233,9 @@ class Trajectory:
             dt=sd.get("dt"),
             require_controllable=False,
         )
+        initial_set = _poly_from_dict(d["initial_set"])
+        if initial_set is None:
+            raise ParameterError("trajectory payload: initial_set is missing")
         traj = cls(
             source=d["source"],
             target=d["target"],
@@ -231,11 +243,11 @@ class Trajectory:
             inputs=d["inputs"],
             comm_times=tuple(d["comm_times"]),
             K=d["K"],
-            initial_set=_poly_from_dict(d["initial_set"]),
+            initial_set=initial_set,
             system=system,
         )
         if d.get("M", traj.M) != traj.M or traj.k_M != d.get("k_M", traj.k_M):
-            raise ValueError("trajectory payload: M or k_M disagree with comm_times")
+            raise ParameterError("trajectory payload: M or k_M disagree with comm_times")
         return traj
 
     def summary(self) -> str:

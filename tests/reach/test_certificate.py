@@ -143,3 +143,43 @@ def test_a_set_straddling_two_free_cells_fails_c2():
         box([-4], [8]), [], dict(WS.regions), free_cells=[box([-4], [2.8]), box([2.2], [8])]
     )
     assert certify(traj(**GOOD), workspace=wide).ok
+
+
+def test_a_failing_linear_program_is_not_a_certificate(monkeypatch):
+    """A solver failure inside a check makes the check fail (never pass by accident)."""
+    from ltlcomm.errors import SolverError
+    from ltlcomm.geometry import ReachSet
+
+    def broken(*args, **kwargs):
+        raise SolverError("HiGHS stopped with status 4")
+
+    assert certify(traj(**GOOD), workspace=WS).ok
+    monkeypatch.setattr(ReachSet, "disjoint_from", broken)
+    report = certify(traj(**GOOD), workspace=WS)
+    assert not report.ok
+    assert "(C.2) avoids region c" in names(report)
+    assert "(C.2) avoids obstacle 0" in names(report)
+
+
+def test_a_failing_depth_lp_counts_as_meeting(monkeypatch):
+    import numpy as np
+
+    from ltlcomm.errors import SolverError
+    from ltlcomm.reach.feasibility import FeasibilityChecker
+    from ltlcomm.reach.uset import UncertainSet, as_halfspaces
+
+    H = as_halfspaces(box([0, 0, 0], [1, 1, 1]), 3)
+    # the segment from (2, 0.2, 0.5) to (0.2, 2, 0.5): x1 + x2 = 2.2 > 2, disjoint from
+    # the cube, but no facet and no centre direction separates them: one LP decides
+    S = UncertainSet(np.array([1.1, 1.1, 0.5]), np.array([[0.9], [-0.9], [0.0]]))
+    checker = FeasibilityChecker(n=3, tol=1e-9, contain=[], avoid=[], obstacles=[])
+    x_hat = np.array([2.0, 0.2, 0.5])
+    h = S.support_many(-H.A)
+    assert checker._separated(S, H, h, x_hat, True) is None
+    assert not checker.meets(S, H, h, x_hat, closed=True)
+
+    def broken(self, H):
+        raise SolverError("HiGHS stopped with status 4")
+
+    monkeypatch.setattr(UncertainSet, "depth_into", broken)
+    assert checker.meets(S, H, h, x_hat, closed=True)
