@@ -636,6 +636,8 @@ def sweep(
         top = ", ".join(f"{k}: {v}" for k, v in sorted(reasons.items(), key=lambda kv: -kv[1]))
         print(f"missed pairs, {cat}: {miss_pairs[cat]} pairs; rejections summed: {top or 'none'}")
     tag = "" if (regions_kind, config) == ("layout", "direct") else f"_{regions_kind}_{config}"
+    if n_max != 500 or dims != [5, 10, 15, 20]:
+        tag += f"_nmax{n_max}_n{'-'.join(map(str, dims))}"
     RESULTS.mkdir(parents=True, exist_ok=True)
     with (RESULTS / f"abstraction_sweep{tag}.csv").open("w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0]))
