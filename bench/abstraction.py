@@ -737,6 +737,8 @@ def main() -> None:
             key = (
                 "sweep" if (kind, args.rrt) == ("layout", "direct") else f"sweep_{kind}_{args.rrt}"
             )
+            if args.n_max != 500 or args.dims != [5, 10, 15, 20]:
+                key += f"_nmax{args.n_max}_n{'-'.join(map(str, args.dims))}"
             results[key] = sweep(
                 args.jobs,
                 args.seed,
