@@ -307,8 +307,6 @@ RRT_CONFIGS: dict[str, dict[str, Any]] = {
         "stop_when_found": False,
     },
 }
-#: RRTParams fields added after the problem loader's key list was written.
-NEW_RRT_KEYS = ("goal_sampling", "prune_unreachable")
 
 
 def inradius(n: int) -> float:
@@ -490,21 +488,8 @@ def random_problem_data(
 
 
 def load_problem(data: dict[str, Any]) -> Problem:
-    """``Problem.from_dict(data)``; [rrt] keys the loader does not list yet (RRTParams
-    fields newer than its key table) go to RRTParams directly."""
-    import dataclasses
-
-    from ltlcomm.errors import ProblemError
-
-    try:
-        return Problem.from_dict(data)
-    except ProblemError as exc:
-        if not any(f"rrt.{k}" in str(exc) for k in NEW_RRT_KEYS):
-            raise
-    d = copy.deepcopy(data)
-    extra = {k: d["rrt"].pop(k) for k in NEW_RRT_KEYS if k in d["rrt"]}
-    problem = Problem.from_dict(d)
-    return dataclasses.replace(problem, rrt_options={**problem.rrt_options, **extra})
+    """``Problem.from_dict(data)`` (its [rrt] keys are RRTParams' fields)."""
+    return Problem.from_dict(data)
 
 
 def miss_category(pair: Any, inradii: dict[str, float]) -> str:
