@@ -15,8 +15,9 @@ ltlcomm.errors.ParameterError: RRTParams.L_max must be an integer >= 1, got 0
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass
-from typing import Any, Literal
+from typing import Literal
 
+from ltlcomm._json import JSONDict
 from ltlcomm.errors import ParameterError
 
 __all__ = ["RRTParams"]
@@ -48,7 +49,7 @@ class RRTParams:
         the paper. ``"near"``: draw a uniform point, then pull it to within
         ``sample_radius`` of its nearest tree node (the classic RRT step size). With
         uniform samples far away, IfClose picks ``L = L_max`` most of the time and such
-        long holds are then infeasible (PAPER_NOTES point 8); ``"near"`` gives a useful
+        long holds are then often infeasible; ``"near"`` gives a useful
         mix of hold lengths.
     sample_radius : float or tuple of float
         The distance limit of ``sampling="near"``: one radius (Euclidean ball in the full
@@ -73,6 +74,13 @@ class RRTParams:
         transition (its state and set lie in the target, and the root path passes (24)).
         ``False`` (the paper): always run ``N_max`` iterations and then pick the path with
         the least ``M / k_M``.
+    prune_unreachable : bool
+        Reject an extension whose root path already fails IfReachable (24) (a set that
+        meets ``R_i`` at or after a set that met ``R_j``): no descendant of such a node
+        can pass (24), so it only takes iterations and attracts FindNearest. ``False``
+        (the paper): such nodes join the tree and fail (24) later as candidates. With a
+        large initial set (``X_0 = R_i``) close to ``R_j`` most early candidates fail (24),
+        and pruning lets the tree grow past them.
     sets : {"lazy", "explicit"}
         How the uncertain sets are represented. ``"lazy"`` (default): a centre, zonotope
         generators and vertex summands with closed-form support functions (no vertex
@@ -101,6 +109,7 @@ class RRTParams:
     goal_sampling: GoalSampling = "box"
     max_sample_tries: int = 1000
     stop_when_found: bool = False
+    prune_unreachable: bool = False
     sets: Literal["lazy", "explicit"] = "lazy"
     lp_tol: float = 1e-9
 
@@ -127,6 +136,11 @@ class RRTParams:
             raise ParameterError(
                 f"RRTParams.sampling must be 'uniform' or 'near', got {self.sampling!r}"
             )
+        for name in ("stop_when_found", "prune_unreachable"):
+            if not isinstance(getattr(self, name), bool):
+                raise ParameterError(
+                    f"RRTParams.{name} must be true or false, got {getattr(self, name)!r}"
+                )
         if self.goal_sampling not in ("box", "direct"):
             raise ParameterError(
                 f"RRTParams.goal_sampling must be 'box' or 'direct', got {self.goal_sampling!r}"
@@ -136,6 +150,6 @@ class RRTParams:
         if not isinstance(self.lp_tol, int | float) or not 0 <= self.lp_tol < 1:
             raise ParameterError(f"RRTParams.lp_tol must be in [0, 1), got {self.lp_tol!r}")
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """The parameters as a JSON-ready dict (``RRTParams(**d)`` reads it back)."""
         return asdict(self)

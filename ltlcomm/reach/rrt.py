@@ -47,11 +47,12 @@ from collections import Counter
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from fractions import Fraction
-from typing import TYPE_CHECKING, Any
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from ltlcomm._json import JSONDict
 from ltlcomm.dynamics.system import LinearSystem, as_matrix
 from ltlcomm.errors import DimensionError, GeometryError
 from ltlcomm.reach import uset as _uset
@@ -98,7 +99,7 @@ class RRTStats:
     lps: int
     seconds: float
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         return {
             "iterations": self.iterations,
             "nodes": self.nodes,
@@ -165,7 +166,7 @@ class TransitionResult:
     reason: str = ""
     certificate: CertificationReport | None = None  # of the trajectory (recheck=True)
 
-    def to_dict(self) -> dict[str, Any]:
+    def to_dict(self) -> JSONDict:
         """A JSON-ready summary (the trajectory as :meth:`Trajectory.to_dict`)."""
         return {
             "source": self.source,
@@ -261,7 +262,7 @@ class _Pair:
     x_root: FloatArray
 
 
-def _region(workspace: Workspace, role: str, name: str) -> LazySet:
+def _region(workspace: Workspace, role: str, name: str) -> HPolytope:
     regions = workspace.regions
     if name not in regions:
         known = ", ".join(sorted(regions)) or "none"
@@ -406,6 +407,7 @@ class _Tree:
         self.times = np.zeros(capacity, dtype=np.int64)
         self.comms = np.zeros(capacity, dtype=np.int64)
         self.goal = np.zeros(capacity, dtype=bool)
+        self.met = np.zeros(capacity, dtype=bool)  # a set on the root path met R_j
         self.states[0] = x_root
         self.devs: list[UncertainSet] = [dev_root]
         self.size = 1
@@ -619,11 +621,29 @@ class _Search:
         if why is not None:
             self.rejections[why] += 1
             return None
+        met = self.met_target(tree.met[p], sets, xs[1:])
+        if met is None:
+            self.rejections["meets the source after the target (24)"] += 1
+            return None
         i = tree.add(p, xs[-1], u, L, devs[-1])
+        tree.met[i] = met
         if self.in_target(E, xs[-1], L):
             tree.goal[i] = True
             self.candidates += 1
         return i
+
+    def met_target(self, met: bool, sets: list[UncertainSet], xs: FloatArray) -> bool | None:
+        """With ``prune_unreachable``, IfReachable (24) along the new sets: whether a set
+        on the path has met ``R_j``, or None when a set meets ``R_i`` after that."""
+        if not self.params.prune_unreachable:
+            return False
+        checker, R_i, R_j = self.pair.checker, self.pair.R_i, self.pair.R_j
+        for S, x in zip(sets, xs, strict=True):
+            if not met:
+                met = checker.meets(S, R_j, S.support_many(-R_j.A), x, closed=True)
+            if met and checker.meets(S, R_i, S.support_many(-R_i.A), x, closed=True):
+                return None
+        return met
 
     def gen_all_traj(self, node: int) -> Trajectory:
         """UpdateTimes (19) and GenAllTraj (20)-(23) along the root path to ``node``."""
