@@ -23,7 +23,9 @@ True
 from __future__ import annotations
 
 import json
+import math
 import os
+import reprlib
 from collections.abc import Hashable, Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
@@ -374,14 +376,17 @@ class TransitionSystem:
             raise TransitionSystemError("'states' must be a list of {name, label} objects")
         names: list[Any] = []
         labels: dict[Any, Any] = {}
+        _check_name(data["initial"], "'initial'")
         for i, entry in enumerate(raw_states):
             if not isinstance(entry, Mapping) or "name" not in entry or "label" not in entry:
                 raise TransitionSystemError(
-                    f"states[{i}] must be an object with 'name' and 'label', got {entry!r}"
+                    f"states[{i}] must be an object with 'name' and 'label', got {_short(entry)}"
                 )
+            _check_name(entry["name"], f"states[{i}].name")
             if not isinstance(entry["label"], list):
                 raise TransitionSystemError(
-                    f"states[{i}].label must be a list of proposition names, got {entry['label']!r}"
+                    f"states[{i}].label must be a list of proposition names, got "
+                    f"{_short(entry['label'])}"
                 )
             names.append(entry["name"])
             if entry["name"] in labels:
@@ -395,8 +400,19 @@ class TransitionSystem:
             if not isinstance(entry, Mapping) or not {"src", "dst", "w1", "w2"} <= set(entry):
                 raise TransitionSystemError(
                     f"edges[{i}] must be an object with 'src', 'dst', 'w1', 'w2' "
-                    f"(and optionally 'payload'), got {entry!r}"
+                    f"(and optionally 'payload'), got {_short(entry)}"
                 )
+            _check_name(entry["src"], f"edges[{i}].src")
+            _check_name(entry["dst"], f"edges[{i}].dst")
+            for key in ("w1", "w2"):
+                w = entry[key]
+                if isinstance(w, int) and not isinstance(w, bool) and abs(w) > _MAX_WEIGHT:
+                    raise TransitionSystemError(
+                        f"edges[{i}].{key} has {len(str(abs(w)))} digits; a count of "
+                        f"{'communications' if key == 'w1' else 'time steps'} above 2^53 "
+                        "is not plausible (the file is corrupt)"
+                    )
+            _check_payload(entry.get("payload"), f"edges[{i}].payload")
             edges.append(
                 (entry["src"], entry["dst"], entry["w1"], entry["w2"], entry.get("payload"))
             )
@@ -415,13 +431,10 @@ class TransitionSystem:
             If the text is not JSON, has the wrong ``format``/``version``, or describes an
             invalid system (the message names the bad state or edge).
         """
-        try:
-            data = json.loads(text)
-        except json.JSONDecodeError as exc:
-            raise TransitionSystemError(
-                f"not valid JSON at line {exc.lineno}, column {exc.colno}: {exc.msg}"
-            ) from None
-        return cls.from_dict(data)
+        from ltlcomm._files import load_json
+
+        data = load_json(text, error=TransitionSystemError, source="the text")
+        return cls.from_dict(data)  # type: ignore[arg-type]  # from_dict checks the type
 
     def write(self, path: str | os.PathLike[str]) -> None:
         """Write the system as JSON to `path` (atomically: a temporary file, then rename)."""
@@ -433,12 +446,84 @@ class TransitionSystem:
 
     @classmethod
     def read(cls, path: str | os.PathLike[str]) -> TransitionSystem:
-        """Read a system from a JSON file written by :meth:`write`."""
-        text = Path(path).read_text(encoding="utf-8")
+        """Read a system from a JSON file written by :meth:`write`.
+
+        Only a regular file is read (a FIFO or a directory is refused, never waited on).
+
+        Raises
+        ------
+        TransitionSystemError
+            Naming the file and what is wrong: not a regular file, bytes that are not
+            UTF-8 (with the byte offset and line), malformed or too deeply nested JSON,
+            or an invalid system.
+        OSError
+            When the file is missing or unreadable.
+        """
+        from ltlcomm._files import load_json, read_bytes
+
+        data = load_json(
+            read_bytes(path, error=TransitionSystemError),
+            error=TransitionSystemError,
+            source=str(path),
+        )
         try:
-            return cls.from_json(text)
+            return cls.from_dict(data)  # type: ignore[arg-type]  # from_dict checks the type
         except TransitionSystemError as exc:
             raise TransitionSystemError(f"{path}: {exc}") from None
+
+
+_MAX_WEIGHT = 1 << 53
+
+
+def _short(value: object, limit: int = 80) -> str:
+    text = reprlib.repr(value)
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
+def _check_name(value: object, where: str) -> None:
+    # state names in a document are JSON strings or integers (what to_dict writes)
+    if isinstance(value, bool) or not isinstance(value, str | int):
+        raise TransitionSystemError(
+            f"{where} must be a state name (a string or an integer), got {_short(value)}"
+        )
+
+
+def _finite(x: object) -> bool:
+    if isinstance(x, float):
+        return math.isfinite(x)
+    return isinstance(x, int) and not isinstance(x, bool) and abs(x) < _MAX_NUMBER
+
+
+_MAX_NUMBER = 10**300
+
+
+def _check_payload(payload: object, where: str) -> None:
+    """The shape of a payload's arrays: ``states``/``inputs``/``K`` are lists of rows of
+    finite numbers, ``comm_times`` a list of integers (what a trajectory writes)."""
+    if not isinstance(payload, Mapping):
+        return  # None, or a non-dict that the constructor reports
+    for key in ("states", "inputs", "K"):
+        if key not in payload:
+            continue
+        rows = payload[key]
+        ok = isinstance(rows, list) and all(
+            isinstance(r, list) and all(_finite(x) for x in r) for r in rows
+        )
+        if ok and rows and len({len(r) for r in rows}) != 1:
+            ok = False
+        if not ok:
+            raise TransitionSystemError(
+                f"{where}.{key} must be a list of rows of equal length holding finite "
+                f"numbers, got {_short(rows)}"
+            )
+    if "comm_times" in payload:
+        times = payload["comm_times"]
+        if not isinstance(times, list) or not all(
+            isinstance(t, int) and not isinstance(t, bool) for t in times
+        ):
+            raise TransitionSystemError(
+                f"{where}.comm_times must be a list of integers, got {_short(times)}"
+            )
 
 
 def _preview(items: Sequence[Any], limit: int = 6) -> str:

@@ -30,7 +30,7 @@ import re
 from collections import deque
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
-from typing import NoReturn
+from typing import NamedTuple, NoReturn
 
 from ltlcomm.errors import AutomatonError
 from ltlcomm.omega.guard import Guard
@@ -59,7 +59,7 @@ __all__ = [
     "tokenize",
 ]
 
-MAX_CUBES = 1 << 16
+MAX_CUBES = 1 << 14
 """The largest guard (in cubes) :func:`to_guard` builds before refusing the expression."""
 
 
@@ -232,8 +232,7 @@ def show(expr: Expr, limit: int = 200) -> str:
 # --- tokens and the cursor ---------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class Token:
+class Token(NamedTuple):
     """One token: its kind (reader-specific: ``"op"``, ``"int"``, ...), text and line."""
 
     kind: str
@@ -310,9 +309,6 @@ class Cursor:
         return t
 
 
-_WS = re.compile(r"[^\S\n]+")
-
-
 def tokenize(text: str, pattern: re.Pattern[str], fail: Fail | None = None) -> list[Token]:
     """Split ``text`` with ``pattern`` (named groups give the kinds) in one linear pass.
 
@@ -325,28 +321,37 @@ def tokenize(text: str, pattern: re.Pattern[str], fail: Fail | None = None) -> l
     >>> [(t.kind, t.value) for t in tokenize("a&&!b", ATOM_PATTERN)]
     [('atom', 'a'), ('op', '&&'), ('op', '!'), ('atom', 'b')]
     """
+    full = _with_space(pattern)
     toks: list[Token] = []
     pos, line, n = 0, 1, len(text)
+    match = full.match
     while pos < n:
-        c = text[pos]
-        if c == "\n":
-            line += 1
-            pos += 1
-            continue
-        ws = _WS.match(text, pos)
-        if ws is not None:
-            pos = ws.end()
-            continue
-        m = pattern.match(text, pos)
+        m = match(text, pos)
         if m is None or m.end() == pos:
-            raise (fail or _fail_plain)(f"unexpected character {c!r}", line)
-        kind = m.lastgroup or ""
-        value = m.group()
-        if kind != "comment":
-            toks.append(Token(kind, value, line))
-        line += value.count("\n")
+            raise (fail or _fail_plain)(f"unexpected character {text[pos]!r}", line)
+        kind = m.lastgroup
+        if kind == "_nl":
+            line += 1
+        elif kind != "_ws":
+            value = m.group()
+            if kind != "comment":
+                toks.append(Token(kind or "", value, line))
+            line += value.count("\n")
         pos = m.end()
     return toks
+
+
+_SPACED: dict[re.Pattern[str], re.Pattern[str]] = {}
+
+
+def _with_space(pattern: re.Pattern[str]) -> re.Pattern[str]:
+    # the caller's pattern behind white space and newline alternatives: one match a token
+    full = _SPACED.get(pattern)
+    if full is None:
+        full = _SPACED[pattern] = re.compile(
+            r"(?P<_ws>[^\S\n]+)|(?P<_nl>\n)|(?:" + pattern.pattern + ")", pattern.flags
+        )
+    return full
 
 
 ATOM_PATTERN = re.compile(
@@ -439,6 +444,7 @@ def parse_infix(
             operands.append(_join(And if op == _AND else Or, left, right))
 
     want_operand = True
+    depth = 0  # open parentheses on ops
     while True:
         tok = cur.peek()
         is_op = tok is not None and tok.kind == op_kind
@@ -451,6 +457,7 @@ def parse_infix(
             elif is_op and tok.value == "(":
                 cur.i += 1
                 ops.append((_OPEN, tok))
+                depth += 1
             elif is_op:
                 raise cur.fail(f"unexpected {tok.value!r} in {what}", tok.line)
             else:
@@ -464,11 +471,12 @@ def parse_infix(
             cur.i += 1
             ops.append((op, tok))
             want_operand = True
-        elif is_op and tok is not None and tok.value == ")" and any(o == _OPEN for o, _ in ops):
+        elif is_op and tok is not None and tok.value == ")" and depth:
             cur.i += 1
             while ops[-1][0] != _OPEN:
                 reduce_top()
             ops.pop()
+            depth -= 1
         else:
             break
     while ops:
@@ -562,17 +570,26 @@ def to_guard(
     in_progress: set[str] = set()
     line = 0
 
-    def literal(v: Var) -> Guard:
+    literals: dict[tuple[str | int, bool], Guard] = {}
+
+    def literal(v: Var, positive: bool = True) -> Guard:
+        g = literals.get((v.name, positive))
+        if g is not None:
+            return g
         if isinstance(v.name, int):
             if not 0 <= v.name < len(atoms_t):
                 raise error(
                     f"atomic proposition {v.name} is not declared (AP: lists {len(atoms_t)})",
                     v.line,
                 )
-            return Guard(((1 << v.name, 0),), atoms_t)
-        if v.name not in index:
+            bit = 1 << v.name
+        elif v.name in index:
+            bit = 1 << index[v.name]
+        else:
             raise error(f"unknown atom {v.name!r}; atoms: {atoms_t}", v.line)
-        return Guard(((1 << index[v.name], 0),), atoms_t)
+        # ~literal is the single negative cube: no complement to compute
+        g = literals[v.name, positive] = Guard(((bit, 0) if positive else (0, bit),), atoms_t)
+        return g
 
     def too_big(n: int) -> NoReturn:
         raise error(
@@ -582,6 +599,13 @@ def to_guard(
         )
 
     def conj(gs: Sequence[Guard]) -> Guard:
+        if all(len(g.cubes) == 1 for g in gs):
+            # a conjunction of cubes (Spot's labels are sums of these) is one cube
+            p = n = 0
+            for g in gs:
+                p |= g.cubes[0][0]
+                n |= g.cubes[0][1]
+            return Guard(((p, n),), atoms_t)
         out = gs[0]
         for g in gs[1:]:
             if len(out.cubes) * len(g.cubes) > max_cubes:
@@ -606,6 +630,9 @@ def to_guard(
         elif isinstance(node, Var):
             line = node.line
             done[key] = literal(node)
+        elif isinstance(node, Not) and isinstance(node.arg, Var):
+            line = node.arg.line
+            done[key] = literal(node.arg, positive=False)
         elif isinstance(node, AccSet):
             raise error(f"acceptance atom {node.kind}({node.index}) in a label", line)
         elif isinstance(node, Alias):

@@ -63,7 +63,9 @@ states is corrupt, and reading it would allocate them all."""
 
 _TOKEN = re.compile(
     r"""
-    (?P<comment>/\*)
+    (?P<ws>[ \t\r\f\v]+)
+  | (?P<nl>\n)
+  | (?P<comment>/\*)
   | (?P<sep>--(?:BODY|END|ABORT)--)
   | (?P<header>[A-Za-z_][A-Za-z0-9_.-]*:)
   | (?P<string>"(?:[^"\\]|\\.)*")
@@ -74,7 +76,6 @@ _TOKEN = re.compile(
     """,
     re.VERBOSE,
 )
-_SPACE = re.compile(r"[ \t\r\f\v]+")
 _COMMENT_MARK = re.compile(r"/\*|\*/|\n")
 _VERSION = re.compile(r"v1(\.[0-9]+)*")
 _INT_LIMIT = 1 << 31  # an HOA INT is below 2^31
@@ -89,19 +90,19 @@ def _tokenize(text: str) -> list[bx.Token]:
     pos = 0
     line = 1
     n = len(text)
+    match = _TOKEN.match
     while pos < n:
-        if text[pos] == "\n":
-            line += 1
-            pos += 1
-            continue
-        ws = _SPACE.match(text, pos)
-        if ws is not None:
-            pos = ws.end()
-            continue
-        m = _TOKEN.match(text, pos)
+        m = match(text, pos)
         if m is None:
             raise _fail(f"unexpected character {text[pos]!r}", line)
         kind = m.lastgroup
+        if kind == "ws":
+            pos = m.end()
+            continue
+        if kind == "nl":
+            line += 1
+            pos += 1
+            continue
         assert kind is not None
         value = m.group()
         if kind == "comment":
@@ -414,11 +415,15 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             line=raw.first_line,
         )
     named = f" (acc-name: {raw.acc_name})" if raw.acc_name else ""
-    unsupported = NotSupportedError(
-        f"HOA line {raw.acceptance_line}: acceptance {bx.show(acc)}{named} is not "
-        "(generalized) Büchi; only conjunctions of Inf(...) are supported. Convert the "
-        "automaton to Büchi first, e.g. with 'autfilt --ba'."
-    )
+
+    def unsupported(part: bx.Expr) -> NotSupportedError:
+        whole = bx.show(acc)
+        culprit = "" if len(whole) < 200 else f" ({bx.show(part)} cannot be represented)"
+        return NotSupportedError(
+            f"HOA line {raw.acceptance_line}: acceptance {whole}{named} is not "
+            f"(generalized) Büchi{culprit}; only conjunctions of Inf(...) are supported. "
+            "Convert the automaton to Büchi first, e.g. with 'autfilt --ba'."
+        )
 
     def flat(x: bx.Expr, kind: type[bx.And] | type[bx.Or]) -> list[bx.Expr]:
         # the operands of nested x's of this kind, left to right, without recursion
@@ -440,7 +445,7 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             elif isinstance(y, bx.Const):
                 always = always or y.value  # a true disjunct: the conjunct holds always
             else:
-                raise unsupported
+                raise unsupported(y)
         return None if always else frozenset(sets)
 
     sets: list[frozenset[int]] = []

@@ -158,7 +158,7 @@ def read_lbt(
             edge_marks = marks() if transition_based else frozenset()
             raw_edges.append((q, index(dst), r.guard(), edge_marks, line))
     if r.peek() is not None:
-        raise r.fail(f"text after the {n} states: {r.value()!r}")
+        raise r.fail(f"text after the {n} states: {(r.value() or '')[:40]!r}")
     undefined = set(ids) - defined
     if undefined:
         raise AutomatonFormatError(
