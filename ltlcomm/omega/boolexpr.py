@@ -54,6 +54,7 @@ __all__ = [
     "iter_vars",
     "parse_infix",
     "parse_prefix",
+    "resolve_atoms",
     "show",
     "to_guard",
     "tokenize",
@@ -227,6 +228,32 @@ def show(expr: Expr, limit: int = 200) -> str:
         size += len(piece)
     text = "".join(out)
     return text if not stack else text[:limit] + " ..."
+
+
+def resolve_atoms(
+    exprs: Iterable[Expr], atoms: Sequence[str] | None, fail: Callable[[str, int], Exception]
+) -> tuple[str, ...]:
+    """The atom order of a reader's result: ``atoms`` if given (it must hold every name of
+    ``exprs``; else ``fail(message, 1)`` is raised), the names in order of first
+    appearance otherwise.
+
+    Examples
+    --------
+    >>> resolve_atoms([Var("b"), Var("a")], None, _fail_plain)
+    ('b', 'a')
+    >>> resolve_atoms([Var("b")], ("a",), _fail_plain)
+    Traceback (most recent call last):
+    ...
+    ltlcomm.errors.AutomatonError: atoms ['b'] are not among ('a',)
+    """
+    found = first_names(exprs)
+    if atoms is None:
+        return tuple(found)
+    atoms_t = tuple(atoms)
+    unknown = [a for a in found if a not in atoms_t]
+    if unknown:
+        raise fail(f"atoms {unknown} are not among {atoms_t}", 1)
+    return atoms_t
 
 
 # --- tokens and the cursor ---------------------------------------------------------------

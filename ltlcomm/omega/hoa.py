@@ -44,7 +44,7 @@ True
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from ltlcomm.errors import AutomatonError, AutomatonFormatError, NotSupportedError
@@ -79,6 +79,7 @@ _TOKEN = re.compile(
 _COMMENT_MARK = re.compile(r"/\*|\*/|\n")
 _VERSION = re.compile(r"v1(\.[0-9]+)*")
 _INT_LIMIT = 1 << 31  # an HOA INT is below 2^31
+_AND, _OR, _NOT = frozenset({"&"}), frozenset({"|"}), frozenset({"!"})
 
 
 def _fail(message: str, line: int) -> AutomatonFormatError:
@@ -188,14 +189,19 @@ class _Parser(bx.Cursor):
 
     # --- label expressions and the acceptance condition ---
     def label(self) -> bx.Expr:
+        return self._infix(self._label_atom, _NOT, "a label expression")
+
+    def _infix(
+        self, primary: Callable[[bx.Cursor], bx.Expr], nots: frozenset[str], what: str
+    ) -> bx.Expr:
         return bx.parse_infix(
             self,
-            primary=self._label_atom,
+            primary=primary,
             op_kind="punct",
-            and_ops=frozenset({"&"}),
-            or_ops=frozenset({"|"}),
-            not_ops=frozenset({"!"}),
-            what="a label expression",
+            and_ops=_AND,
+            or_ops=_OR,
+            not_ops=nots,
+            what=what,
         )
 
     def _label_atom(self, cur: bx.Cursor) -> bx.Expr:
@@ -210,15 +216,8 @@ class _Parser(bx.Cursor):
         raise self.fail(f"unexpected {t.value!r} in a label expression", t.line)
 
     def acceptance(self) -> bx.Expr:
-        return bx.parse_infix(
-            self,
-            primary=self._acc_atom,
-            op_kind="punct",
-            and_ops=frozenset({"&"}),
-            or_ops=frozenset({"|"}),
-            not_ops=frozenset(),
-            what="an acceptance condition",
-        )
+        # positive Boolean combinations only: no '!' outside Inf(!k) / Fin(!k)
+        return self._infix(self._acc_atom, frozenset(), "an acceptance condition")
 
     def _acc_atom(self, cur: bx.Cursor) -> bx.Expr:
         t = self.next("an acceptance condition")
@@ -457,11 +456,8 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             continue
         for k in s:
             if k >= raw.acc_sets:
-                raise AutomatonFormatError(
-                    f"HOA line {raw.acceptance_line}: acceptance uses set {k} but "
-                    f"Acceptance: declares {raw.acc_sets} sets",
-                    line=raw.acceptance_line,
-                )
+                msg = f"acceptance uses set {k} but Acceptance: declares {raw.acc_sets} sets"
+                raise _fail(msg, raw.acceptance_line)
         if not s:
             return None
         sets.append(s)
@@ -484,11 +480,8 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
     for marks in [m for *_, m, _ in raw.edges] + list(raw.state_marks.values()):
         for k in marks:
             if k >= raw.acc_sets:
-                raise AutomatonFormatError(
-                    f"HOA line {raw.first_line}: acceptance set {k} is used but Acceptance: "
-                    f"declares {raw.acc_sets} sets",
-                    line=raw.first_line,
-                )
+                msg = f"acceptance set {k} is used but Acceptance: declares {raw.acc_sets} sets"
+                raise _fail(msg, raw.first_line)
     sets = _acceptance_sets(raw)
     edges = []
     raw_marks = []

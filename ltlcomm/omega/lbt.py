@@ -165,16 +165,7 @@ def read_lbt(
             f"LBT line {r.line()}: transitions to undefined states {sorted(undefined)}",
             line=r.line(),
         )
-    found = bx.first_names(g for _, _, g, _, _ in raw_edges)
-    if atoms is None:
-        atoms_t = tuple(found)
-    else:
-        atoms_t = tuple(atoms)
-        unknown = [a for a in found if a not in atoms_t]
-        if unknown:
-            raise AutomatonFormatError(
-                f"LBT line 1: atoms {unknown} are not among {atoms_t}", line=1
-            )
+    atoms_t = bx.resolve_atoms((g for _, _, g, _, _ in raw_edges), atoms, _fail)
     names = [str(sid) for sid in ids]
     edges = [Edge(q, bx.to_guard(g, atoms_t, fail=_fail), d) for q, d, g, _, _ in raw_edges]
     metadata = {"backend": "lbt", "formula": ""}

@@ -186,16 +186,8 @@ def read_never(text: str, atoms: Sequence[str] | None = None) -> BuchiAutomaton:
     states = _Parser(text).claim()
     if not states:
         raise AutomatonFormatError("never claim line 1: the claim has no state", line=1)
-    found = bx.first_names(guard for _, edges, _ in states for guard, _, _ in edges)
-    if atoms is None:
-        atoms_t = tuple(found)
-    else:
-        atoms_t = tuple(atoms)
-        unknown = [a for a in found if a not in atoms_t]
-        if unknown:
-            raise AutomatonFormatError(
-                f"never claim line 1: atoms {unknown} are not among {atoms_t}", line=1
-            )
+    guards = (guard for _, edges, _ in states for guard, _, _ in edges)
+    atoms_t = bx.resolve_atoms(guards, atoms, _fail)
     index: dict[str, int] = {}
     for q, (labels, _, _) in enumerate(states):
         for label in labels:
