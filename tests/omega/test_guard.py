@@ -88,3 +88,49 @@ def test_with_atoms_keeps_the_function(g, order):
     for m in range(16):
         letter = mask_letter(m, order)
         assert h.evaluate(letter) == g.evaluate(letter)
+
+
+def naive_absorb(cubes):
+    # the definition: drop contradictions, then every cube some other cube implies
+    uniq = {(p, n) for p, n in cubes if p & n == 0}
+    if (0, 0) in uniq:
+        return ((0, 0),)
+    kept = [
+        (p, n)
+        for p, n in uniq
+        if not any((q, m) != (p, n) and q & p == q and m & n == m for q, m in uniq)
+    ]
+    return tuple(sorted(kept))
+
+
+ATOMS8 = tuple("abcdefgh")
+cube8 = st.tuples(st.integers(0, 255), st.integers(0, 255)).map(lambda c: (c[0], c[1] & ~c[0]))
+
+
+@given(st.lists(cube8, max_size=60))
+def test_absorption_matches_its_definition(cubes):
+    # many small cubes make the subset look-up path run, few the scan path
+    assert Guard(tuple(cubes), ATOMS8).cubes == naive_absorb(cubes)
+
+
+def test_absorption_of_a_large_disjunction_is_one_pass():
+    # was: cubic (the whole guard re-absorbed at every '|'); the 12-way xor: 2,048 cubes
+    atoms = tuple(f"p{i}" for i in range(13))
+    full = (1 << 12) - 1
+    odd = [(m, full & ~m) for m in range(1 << 12) if m.bit_count() % 2]
+    g = Guard(tuple(odd), atoms)
+    assert len(g.cubes) == 2048 and not g.is_true and g.evaluate_mask(1) and not g.evaluate_mask(3)
+    with_p12 = g | Guard.literal("p12", atoms)
+    assert len(with_p12.cubes) == 2049 and with_p12.evaluate_mask(1 << 12)
+
+
+@given(st.lists(cube8, max_size=6))
+def test_invert_with_a_limit_is_exact_or_refuses(cubes):
+    g = Guard(tuple(cubes), ATOMS8)
+    try:
+        h = g.invert(max_cubes=8)
+    except AutomatonError:
+        return
+    assert h == ~g
+    for m in range(256):
+        assert h.evaluate_mask(m) != g.evaluate_mask(m)

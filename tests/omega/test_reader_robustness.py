@@ -411,6 +411,12 @@ def test_fuzz_guard_parse(text):
         assert Guard.parse(str(result), ("a", "b", "c")) == result
 
 
+LBT_GUARD = "| | | & & p0 ! p1 p2 & & ! p0 p1 ! p2 & p3 ! p4 & ! p3 p4"
+LBT_ONE_LINE = "512 1 " + " ".join(
+    f"{i} {int(i == 0)} 0 -1 {(i + 1) % 512} {LBT_GUARD} {i} ! {LBT_GUARD} -1" for i in range(512)
+)
+
+
 def seeds():
     """Fixed fuzz inputs: the defects above, each under 100 kB, through the same bound."""
     out = [
@@ -427,11 +433,7 @@ def seeds():
             ),
         ),
         ("hoa", "HOA: v1\nStates: 100000000\nStart: 0\nAcceptance: 1 Inf(0)\n--BODY--\n--END--\n"),
-        (
-            "lbt",
-            "512 1 "
-            + " ".join(f"{i} {int(i == 0)} 0 -1 {(i + 1) % 512} & p0 ! p1 -1" for i in range(512)),
-        ),
+        ("lbt", LBT_ONE_LINE),  # 71 kB on one line: was 10 s and more (quadratic)
         ("lbt", "1 99999999999 0 1 -1 0 t -1"),
         ("never", never_text("!(" * 10_000 + "p" + ")" * 10_000)),
     ]
