@@ -12,6 +12,7 @@ Run: ``.venv/bin/python bench/readers.py`` (writes bench/results/readers.json).
 from __future__ import annotations
 
 import json
+import os
 import platform
 import sys
 import time
@@ -72,8 +73,9 @@ def main() -> int:
         "processor": platform.processor(),
         "python": sys.version.split()[0],
         "spot": spot.version(),
-        "seed": None,
+        "seed": None,  # deterministic inputs: no randomness
         "repeat": REPEAT,
+        "load_average_1min": os.getloadavg()[0],  # a shared machine inflates wall times
     }
     out.write_text(json.dumps({"meta": meta, "rows": rows}, indent=1) + "\n")
     print(f"saved {out}")
