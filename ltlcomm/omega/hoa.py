@@ -44,7 +44,7 @@ True
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 
 from ltlcomm.errors import AutomatonError, AutomatonFormatError, NotSupportedError
@@ -63,7 +63,9 @@ states is corrupt, and reading it would allocate them all."""
 
 _TOKEN = re.compile(
     r"""
-    (?P<comment>/\*)
+    (?P<ws>[ \t\r\f\v]+)
+  | (?P<nl>\n)
+  | (?P<comment>/\*)
   | (?P<sep>--(?:BODY|END|ABORT)--)
   | (?P<header>[A-Za-z_][A-Za-z0-9_.-]*:)
   | (?P<string>"(?:[^"\\]|\\.)*")
@@ -74,10 +76,10 @@ _TOKEN = re.compile(
     """,
     re.VERBOSE,
 )
-_SPACE = re.compile(r"[ \t\r\f\v]+")
 _COMMENT_MARK = re.compile(r"/\*|\*/|\n")
 _VERSION = re.compile(r"v1(\.[0-9]+)*")
 _INT_LIMIT = 1 << 31  # an HOA INT is below 2^31
+_AND, _OR, _NOT = frozenset({"&"}), frozenset({"|"}), frozenset({"!"})
 
 
 def _fail(message: str, line: int) -> AutomatonFormatError:
@@ -89,19 +91,19 @@ def _tokenize(text: str) -> list[bx.Token]:
     pos = 0
     line = 1
     n = len(text)
+    match = _TOKEN.match
     while pos < n:
-        if text[pos] == "\n":
-            line += 1
-            pos += 1
-            continue
-        ws = _SPACE.match(text, pos)
-        if ws is not None:
-            pos = ws.end()
-            continue
-        m = _TOKEN.match(text, pos)
+        m = match(text, pos)
         if m is None:
             raise _fail(f"unexpected character {text[pos]!r}", line)
         kind = m.lastgroup
+        if kind == "ws":
+            pos = m.end()
+            continue
+        if kind == "nl":
+            line += 1
+            pos += 1
+            continue
         assert kind is not None
         value = m.group()
         if kind == "comment":
@@ -187,14 +189,19 @@ class _Parser(bx.Cursor):
 
     # --- label expressions and the acceptance condition ---
     def label(self) -> bx.Expr:
+        return self._infix(self._label_atom, _NOT, "a label expression")
+
+    def _infix(
+        self, primary: Callable[[bx.Cursor], bx.Expr], nots: frozenset[str], what: str
+    ) -> bx.Expr:
         return bx.parse_infix(
             self,
-            primary=self._label_atom,
+            primary=primary,
             op_kind="punct",
-            and_ops=frozenset({"&"}),
-            or_ops=frozenset({"|"}),
-            not_ops=frozenset({"!"}),
-            what="a label expression",
+            and_ops=_AND,
+            or_ops=_OR,
+            not_ops=nots,
+            what=what,
         )
 
     def _label_atom(self, cur: bx.Cursor) -> bx.Expr:
@@ -209,15 +216,8 @@ class _Parser(bx.Cursor):
         raise self.fail(f"unexpected {t.value!r} in a label expression", t.line)
 
     def acceptance(self) -> bx.Expr:
-        return bx.parse_infix(
-            self,
-            primary=self._acc_atom,
-            op_kind="punct",
-            and_ops=frozenset({"&"}),
-            or_ops=frozenset({"|"}),
-            not_ops=frozenset(),
-            what="an acceptance condition",
-        )
+        # positive Boolean combinations only: no '!' outside Inf(!k) / Fin(!k)
+        return self._infix(self._acc_atom, frozenset(), "an acceptance condition")
 
     def _acc_atom(self, cur: bx.Cursor) -> bx.Expr:
         t = self.next("an acceptance condition")
@@ -414,11 +414,15 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             line=raw.first_line,
         )
     named = f" (acc-name: {raw.acc_name})" if raw.acc_name else ""
-    unsupported = NotSupportedError(
-        f"HOA line {raw.acceptance_line}: acceptance {bx.show(acc)}{named} is not "
-        "(generalized) Büchi; only conjunctions of Inf(...) are supported. Convert the "
-        "automaton to Büchi first, e.g. with 'autfilt --ba'."
-    )
+
+    def unsupported(part: bx.Expr) -> NotSupportedError:
+        whole = bx.show(acc)
+        culprit = "" if len(whole) < 200 else f" ({bx.show(part)} cannot be represented)"
+        return NotSupportedError(
+            f"HOA line {raw.acceptance_line}: acceptance {whole}{named} is not "
+            f"(generalized) Büchi{culprit}; only conjunctions of Inf(...) are supported. "
+            "Convert the automaton to Büchi first, e.g. with 'autfilt --ba'."
+        )
 
     def flat(x: bx.Expr, kind: type[bx.And] | type[bx.Or]) -> list[bx.Expr]:
         # the operands of nested x's of this kind, left to right, without recursion
@@ -440,7 +444,7 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             elif isinstance(y, bx.Const):
                 always = always or y.value  # a true disjunct: the conjunct holds always
             else:
-                raise unsupported
+                raise unsupported(y)
         return None if always else frozenset(sets)
 
     sets: list[frozenset[int]] = []
@@ -452,11 +456,8 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
             continue
         for k in s:
             if k >= raw.acc_sets:
-                raise AutomatonFormatError(
-                    f"HOA line {raw.acceptance_line}: acceptance uses set {k} but "
-                    f"Acceptance: declares {raw.acc_sets} sets",
-                    line=raw.acceptance_line,
-                )
+                msg = f"acceptance uses set {k} but Acceptance: declares {raw.acc_sets} sets"
+                raise _fail(msg, raw.acceptance_line)
         if not s:
             return None
         sets.append(s)
@@ -479,11 +480,8 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
     for marks in [m for *_, m, _ in raw.edges] + list(raw.state_marks.values()):
         for k in marks:
             if k >= raw.acc_sets:
-                raise AutomatonFormatError(
-                    f"HOA line {raw.first_line}: acceptance set {k} is used but Acceptance: "
-                    f"declares {raw.acc_sets} sets",
-                    line=raw.first_line,
-                )
+                msg = f"acceptance set {k} is used but Acceptance: declares {raw.acc_sets} sets"
+                raise _fail(msg, raw.first_line)
     sets = _acceptance_sets(raw)
     edges = []
     raw_marks = []
