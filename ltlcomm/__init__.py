@@ -48,6 +48,8 @@ _EXPORTS: dict[str, str] = {
     "CheckpointError": "ltlcomm.errors",
     "ProblemError": "ltlcomm.errors",
     "SimulationError": "ltlcomm.errors",
+    "ModelCheckError": "ltlcomm.errors",
+    "DeadlockError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",
@@ -92,6 +94,16 @@ _EXPORTS: dict[str, str] = {
     "run": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
     "SimulationResult": "ltlcomm.control",
+    # model checking and formula checks
+    "model_check": "ltlcomm.checking",
+    "CheckResult": "ltlcomm.checking",
+    "Word": "ltlcomm.checking",
+    "is_satisfiable": "ltlcomm.checking",
+    "example_word": "ltlcomm.checking",
+    "is_valid": "ltlcomm.checking",
+    "implies": "ltlcomm.checking",
+    "equivalent": "ltlcomm.checking",
+    "difference_word": "ltlcomm.checking",
 }
 
 __all__ = ["__version__", *sorted(_EXPORTS)]
@@ -111,6 +123,7 @@ _SUBMODULES = {
     "plot",
     "cli",
     "pipeline",
+    "checking",
 }
 
 

@@ -21,6 +21,7 @@ __all__ = [
     "BackendUnavailable",
     "CertificationError",
     "CheckpointError",
+    "DeadlockError",
     "DimensionError",
     "EmptySetError",
     "GeometryError",
@@ -28,6 +29,7 @@ __all__ = [
     "LinearSystemError",
     "LtlSyntaxError",
     "LtlcommError",
+    "ModelCheckError",
     "NonFiniteError",
     "NotSupportedError",
     "ProblemError",
@@ -160,3 +162,20 @@ class ProblemError(LtlcommError, ValueError):
     def __init__(self, message: str, *, path: str | None = None):
         super().__init__(message)
         self.path = path
+
+
+# --- model checking --------------------------------------------------------------------
+
+
+class ModelCheckError(LtlcommError, ValueError):
+    """Bad input to model checking or a formula check: an unknown backend or deadlock mode,
+    an initial state that is not a state of the system; the message names it."""
+
+
+class DeadlockError(ModelCheckError):
+    """Reachable states without successors where ``deadlocks="error"`` forbids them;
+    :attr:`states` lists them."""
+
+    def __init__(self, message: str, *, states: tuple[object, ...] = ()):
+        super().__init__(message)
+        self.states = states
