@@ -17,7 +17,7 @@ Examples
 >>> implies("G a", "F a"), implies("F a", "G a")
 (True, False)
 >>> str(difference_word("F a", "G a"))
-'true; cycle{a}'
+'true; a; cycle{true}'
 >>> equivalent("!(a U b)", "!b W (!a & !b)")
 True
 """
