@@ -102,9 +102,7 @@ def is_valid(formula: Formula | str, *, backend: str = "tableau") -> bool:
     return not is_satisfiable(Not(as_formula(formula)), backend=backend)
 
 
-def difference_word(
-    f: Formula | str, g: Formula | str, *, backend: str = "tableau"
-) -> Word | None:
+def difference_word(f: Formula | str, g: Formula | str, *, backend: str = "tableau") -> Word | None:
     """A word that satisfies ``f`` and not ``g``, or None when ``f`` implies ``g``.
 
     Examples

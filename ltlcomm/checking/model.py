@@ -30,7 +30,7 @@ from __future__ import annotations
 import functools
 import time
 from collections.abc import Hashable
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ltlcomm.checking.product import Product
 from ltlcomm.checking.system import Kripke, System, kripke
@@ -77,7 +77,8 @@ class CheckStats:
     product_edges: int
     """Product edges it followed."""
     system_states: int
-    """The system's states reachable from the initial ones."""
+    """The system's states whose successors the search read (the system too is explored
+    on the fly)."""
     system_edges: int
     """Their edges (stutter loops included)."""
     automaton_states: int
@@ -123,7 +124,7 @@ class Counterexample:
         return head + f"cycle:  {part(self.cycle, self.cycle_labels)}"
 
 
-@dataclass(frozen=True, slots=True)
+@dataclass(frozen=True)
 class CheckResult:
     """The answer of :func:`model_check`; ``bool(result)`` is :attr:`holds`."""
 
@@ -131,14 +132,19 @@ class CheckResult:
     """Whether every infinite path from an initial state satisfies the formula."""
     counterexample: Counterexample | None
     """None when the formula holds, else a violating lasso (see :func:`model_check`)."""
-    deadlocks: tuple[State, ...]
-    """The reachable states without successors."""
     stats: CheckStats
     """Sizes and times."""
     automaton: BuchiAutomaton
     """The automaton of the bad behaviours that was used."""
     formula: Formula | None
     """The formula checked (None when an automaton was given)."""
+    _system: Kripke = field(repr=False, compare=False)
+
+    @functools.cached_property
+    def deadlocks(self) -> tuple[State, ...]:
+        """The reachable states without successors. The search may have stopped early,
+        so the first access explores the rest of the system (once)."""
+        return self._system.deadlocks
 
     def __bool__(self) -> bool:
         return self.holds
@@ -157,13 +163,13 @@ def _bad_automaton(
         formula = formula.degeneralize()
     if isinstance(formula, BuchiAutomaton):
         if formula.metadata.get("exclusive"):
-            atoms = set(formula.atoms)
-            for s, label in zip(K.states, K.labels, strict=True):
-                both = sorted(label & atoms)
+            alphabet = frozenset(formula.atoms)
+            for label in K.all_labels():
+                both = sorted(label & alphabet)
                 if len(both) > 1:
                     raise NotSupportedError(
-                        f"the automaton was built for exclusive propositions, but state "
-                        f"{s!r} satisfies {both}; build it with exclusive=False"
+                        "the automaton was built for exclusive propositions, but a state "
+                        f"satisfies {both}; build it with exclusive=False"
                     )
         return formula, None
     if not isinstance(formula, str | Formula):
@@ -175,7 +181,7 @@ def _bad_automaton(
     atoms = f.atoms
     # each state carries at most one of the formula's atoms: the automaton only ever reads
     # the empty letter and singletons, and the exclusive-letter automaton is smaller
-    exclusive = all(len(label & atoms) <= 1 for label in K.labels)
+    exclusive = all(len(label & atoms) <= 1 for label in K.all_labels())
     return negation_automaton(f, backend, exclusive), f
 
 
@@ -278,7 +284,7 @@ def model_check(
     stats = CheckStats(
         product_states=P.explored_states,
         product_edges=P.explored_edges,
-        system_states=len(K.states),
+        system_states=K.num_expanded,
         system_edges=K.num_edges,
         automaton_states=aut.num_states,
         counterexample_states=P.lasso_states,
@@ -288,8 +294,8 @@ def model_check(
     return CheckResult(
         holds=cex is None,
         counterexample=cex,
-        deadlocks=K.deadlocks,
         stats=stats,
         automaton=aut,
         formula=f,
+        _system=K,
     )

@@ -33,7 +33,7 @@ often; the only state labelled ``p`` is ``b``:
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 
 from ltlcomm.checking.system import Kripke
 from ltlcomm.omega.automaton import BuchiAutomaton
@@ -57,20 +57,16 @@ class Product:
         self.K = K
         self.automaton = automaton
         nq = self.nq = automaton.num_states
-        class_of: dict[int, int] = {}
-        cls: list[int] = []
-        for label in K.labels:
-            m = automaton.letter_mask(label)
-            c = class_of.get(m)
-            if c is None:
-                c = class_of[m] = len(class_of)
-            cls.append(c)
-        masks = list(class_of)  # class id -> letter mask
-        self.cls = cls
-        self.delta: list[list[tuple[int, ...]]] = [
-            [tuple(sorted(automaton.successors_mask(q, m))) for m in masks] for q in range(nq)
-        ]
+        self._class_of: dict[int, int] = {}  # letter mask -> class id
+        self._masks: list[int] = []  # class id -> letter mask
+        self._class_of_label: dict[frozenset[str], int] = {}
+        self.cls: list[int] = []
+        """``cls[i]``: the letter class of system state ``i``."""
+        self.delta: list[list[tuple[int, ...]]] = [[] for _ in range(nq)]
+        """``delta[q][c]``: the automaton's successors of ``q`` on letter class ``c``."""
         self.accepting = [q in automaton.accepting for q in range(nq)]
+        self._classify()
+        cls = self.cls
         self.initial: list[int] = sorted(
             {
                 i * nq + q1
@@ -82,6 +78,32 @@ class Product:
         self.explored_states = 0
         self.explored_edges = 0
         self.lasso_states = 0
+
+    def _classify(self) -> None:
+        # give the newly discovered system states their letter class
+        cls = self.cls
+        labels = self.K.labels
+        aut = self.automaton
+        of_label = self._class_of_label
+        for k in range(len(cls), len(labels)):
+            label = labels[k]
+            c = of_label.get(label)
+            if c is None:
+                m = aut.letter_mask(label)
+                c = self._class_of.get(m)
+                if c is None:
+                    c = self._class_of[m] = len(self._masks)
+                    self._masks.append(m)
+                    for q, row in enumerate(self.delta):
+                        row.append(tuple(sorted(aut.successors_mask(q, m))))
+                of_label[label] = c
+            cls.append(c)
+
+    def _expand(self, i: int) -> tuple[int, ...]:
+        out = self.K.expand(i)
+        if len(self.cls) < len(self.K.labels):
+            self._classify()
+        return out
 
     def system_state(self, v: int) -> int:
         """The system state's number of product state ``v``."""
@@ -95,9 +117,12 @@ class Product:
         """The successors of product state ``v``."""
         nq = self.nq
         i, q = divmod(v, nq)
+        out = self.K.succ[i]
+        if out is None:
+            out = self._expand(i)
         row = self.delta[q]
         cls = self.cls
-        return [t * nq + q2 for t in self.K.succ[i] for q2 in row[cls[t]]]
+        return [t * nq + q2 for t in out for q2 in row[cls[t]]]
 
     def find_accepting_component(self) -> list[int] | None:
         """Search for a reachable cycle through an accepting state (Couvreur, 1999).
@@ -118,9 +143,11 @@ class Product:
         nq = self.nq
         delta = self.delta
         cls = self.cls
-        succ = self.K.succ
+        succ = self.K.succ  # grows as states are discovered: same list object
+        expand = self._expand
         acc = self.accepting
         num: dict[int, int] = {}  # dfs number; 0 once its component is finished
+        num_get = num.get
         arrival: list[int] = []  # states of unfinished components, in dfs order
         roots_num: list[int] = []
         roots_pos: list[int] = []  # position of the root in `arrival`
@@ -131,51 +158,61 @@ class Product:
         for v0 in self.initial:
             if v0 in num:
                 continue
-            count += 1
-            num[v0] = count
-            arrival.append(v0)
-            roots_num.append(count)
-            roots_pos.append(len(arrival) - 1)
-            roots_acc.append(acc[v0 % nq])
-            i, q = divmod(v0, nq)
-            row = delta[q]
-            vstack = [v0]
-            itstack = [iter([t * nq + q2 for t in succ[i] for q2 in row[cls[t]]])]
-            while itstack:
-                w = next(itstack[-1], -1)
-                if w < 0:
+            # the dfs stack: the states and the iterators over their successor lists
+            vstack: list[int] = []
+            itstack: list[Iterator[int]] = []
+            w = v0
+            while True:
+                # enter w: number it, make it a root, push its successors
+                count += 1
+                num[w] = count
+                arrival.append(w)
+                roots_num.append(count)
+                roots_pos.append(len(arrival) - 1)
+                i = w // nq
+                roots_acc.append(acc[w - i * nq])
+                out = succ[i]
+                if out is None:
+                    out = expand(i)
+                row = delta[w - i * nq]
+                nxt = [t * nq + q2 for t in out for q2 in row[cls[t]]]
+                edges += len(nxt)
+                vstack.append(w)
+                it = iter(nxt)
+                itstack.append(it)
+                descend = False
+                while True:
+                    for w in it:
+                        n = num_get(w)
+                        if n is None:
+                            descend = True
+                            break
+                        if n:  # an edge back into an unfinished component: merge
+                            merged = False
+                            while roots_num[-1] > n:
+                                roots_num.pop()
+                                roots_pos.pop()
+                                merged |= roots_acc.pop()
+                            if merged or roots_acc[-1]:
+                                found = [x for x in arrival[roots_pos[-1] :] if acc[x % nq]]
+                                break
+                    if descend or found is not None:
+                        break
+                    # the successors of the top state are done: leave it
                     itstack.pop()
                     v = vstack.pop()
-                    if roots_num[-1] == num[v]:
+                    if roots_num[-1] == num[v]:  # v is a root: its component is finished
                         roots_num.pop()
                         roots_acc.pop()
                         pos = roots_pos.pop()
                         for x in arrival[pos:]:
                             num[x] = 0
                         del arrival[pos:]
-                    continue
-                edges += 1
-                n = num.get(w)
-                if n is None:
-                    count += 1
-                    num[w] = count
-                    arrival.append(w)
-                    roots_num.append(count)
-                    roots_pos.append(len(arrival) - 1)
-                    roots_acc.append(acc[w % nq])
-                    i, q = divmod(w, nq)
-                    row = delta[q]
-                    vstack.append(w)
-                    itstack.append(iter([t * nq + q2 for t in succ[i] for q2 in row[cls[t]]]))
-                elif n:
-                    merged = False
-                    while roots_num[-1] > n:
-                        roots_num.pop()
-                        roots_pos.pop()
-                        merged |= roots_acc.pop()
-                    if merged or roots_acc[-1]:
-                        found = [x for x in arrival[roots_pos[-1] :] if acc[x % nq]]
+                    if not itstack:
                         break
+                    it = itstack[-1]
+                if not descend:
+                    break
             if found is not None:
                 break
         self.explored_states += len(num)

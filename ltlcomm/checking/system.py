@@ -1,29 +1,33 @@
 """The system side of model checking: a Kripke structure read from a transition system.
 
 :func:`kripke` accepts a :class:`~ltlcomm.graphs.TransitionSystem` (weights ignored) or a
-:class:`networkx.DiGraph` whose nodes carry a ``labels`` attribute, explores the states
-reachable from the initial ones once, and numbers them ``0 .. n-1`` in breadth-first order.
-The model checker then works on integers only. A state without successors is a deadlock;
-``deadlocks="stutter"`` gives it a self-loop (the last state repeats forever),
-``"ignore"`` leaves it without successors (its finite paths are not behaviours) and
-``"error"`` refuses the system.
+:class:`networkx.DiGraph` whose nodes carry a ``labels`` attribute. It validates the labels
+of every node once, and numbers the states in the order they are discovered from the
+initial ones. Successors are read from the graph only when a state is expanded
+(:meth:`Kripke.expand`), so a search that stops early never reads the rest of a large
+graph. A state without successors is a deadlock: ``deadlocks="stutter"`` gives it a
+self-loop (the last state repeats forever), ``"ignore"`` leaves it without successors (its
+finite paths are not behaviours) and ``"error"`` explores the whole reachable part first and
+refuses the system if it finds one.
 
 Examples
 --------
 >>> import networkx as nx
 >>> G = nx.DiGraph([("a", "b"), ("b", "a"), ("b", "c")])
 >>> G.nodes["a"]["labels"] = ["p"]
->>> K = kripke(G, initial="a", deadlocks="ignore")
->>> K.states, K.succ, [sorted(x) for x in K.labels], K.deadlocks
-(('a', 'b', 'c'), ((1,), (0, 2), ()), [['p'], [], []], ('c',))
->>> kripke(G, initial="a", deadlocks="stutter").succ
-((1,), (0, 2), (2,))
+>>> K = kripke(G, initial="a")
+>>> K.expand(0), K.states
+((1,), ['a', 'b'])
+>>> K.deadlocks, K.states, K.succ
+(('c',), ['a', 'b', 'c'], [(1,), (0, 2), ()])
+>>> kripke(G, initial="a", deadlocks="stutter").explore().succ
+[(1,), (0, 2), (2,)]
 """
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterable
-from dataclasses import dataclass
+from collections.abc import Hashable, Iterable, Mapping
+from typing import TypeAlias
 
 import networkx as nx
 
@@ -33,52 +37,138 @@ from ltlcomm.graphs.transition_system import TransitionSystem
 __all__ = ["DEADLOCK_MODES", "Kripke", "System", "kripke"]
 
 State = Hashable
-System = TransitionSystem | nx.DiGraph
+System: TypeAlias = TransitionSystem | nx.DiGraph
 
 #: the values of ``deadlocks=``
 DEADLOCK_MODES = ("ignore", "stutter", "error")
 
 
-@dataclass(frozen=True, slots=True)
 class Kripke:
-    """The reachable part of a system, its states numbered in breadth-first order."""
+    """The part of a system reachable from its initial states, discovered on demand.
 
-    states: tuple[State, ...]
-    """``states[i]`` is the system's state numbered ``i``."""
-    succ: tuple[tuple[int, ...], ...]
-    """``succ[i]``: the successors of state ``i`` (a deadlock's own number under
-    ``"stutter"``)."""
-    labels: tuple[frozenset[str], ...]
-    """``labels[i]``: the atoms true in state ``i``."""
-    initial: tuple[int, ...]
-    """The initial states' numbers."""
-    deadlocks: tuple[State, ...]
-    """The reachable states without successors (in the system, before stuttering)."""
+    Use :func:`kripke` to build one. State ``i`` is ``states[i]``, with label
+    ``labels[i]``; ``succ[i]`` is None until :meth:`expand` reads its successors.
+    """
+
+    __slots__ = ("_adj", "_label_of", "_stutter", "index", "initial", "labels", "states", "succ")
+
+    def __init__(
+        self,
+        adjacency: Mapping[State, Iterable[State]],
+        label_of: Mapping[State, frozenset[str]],
+        initial: Iterable[State],
+        *,
+        stutter: bool,
+    ) -> None:
+        self._adj = adjacency
+        self._label_of = label_of
+        self._stutter = stutter
+        self.states: list[State] = []
+        """``states[i]``: the system's state numbered ``i``."""
+        self.labels: list[frozenset[str]] = []
+        """``labels[i]``: the atoms true in state ``i``."""
+        self.succ: list[tuple[int, ...] | None] = []
+        """``succ[i]``: the successors of state ``i`` once expanded (a deadlock's own
+        number under ``"stutter"``), else None."""
+        self.index: dict[State, int] = {}
+        self.initial: tuple[int, ...] = tuple(dict.fromkeys(self._number(s) for s in initial))
+        """The initial states' numbers."""
+
+    def _number(self, s: State) -> int:
+        i = self.index.get(s)
+        if i is None:
+            i = self.index[s] = len(self.states)
+            self.states.append(s)
+            self.labels.append(self._label_of[s])
+            self.succ.append(None)
+        return i
+
+    def expand(self, i: int) -> tuple[int, ...]:
+        """The successors of state ``i`` (read from the graph on the first call)."""
+        out = self.succ[i]
+        if out is None:
+            index = self.index
+            numbered = []
+            for t in self._adj[self.states[i]]:
+                j = index.get(t)
+                if j is None:
+                    j = self._number(t)
+                numbered.append(j)
+            out = tuple(numbered)
+            if not out and self._stutter:
+                out = (i,)
+            self.succ[i] = out
+        return out
+
+    def explore(self) -> Kripke:
+        """Expand every reachable state; returns ``self``."""
+        k = 0
+        while k < len(self.states):
+            if self.succ[k] is None:
+                self.expand(k)
+            k += 1
+        return self
+
+    @property
+    def deadlocks(self) -> tuple[State, ...]:
+        """The reachable states without successors in the system (explores it all)."""
+        self.explore()
+        adj = self._adj
+        return tuple(s for s in self.states if not adj[s])
+
+    def all_labels(self) -> Iterable[frozenset[str]]:
+        """The labels of every state of the system, reachable or not."""
+        return self._label_of.values()
+
+    @property
+    def num_expanded(self) -> int:
+        """How many states have been expanded so far."""
+        return sum(1 for x in self.succ if x is not None)
 
     @property
     def num_edges(self) -> int:
-        """The number of edges (a stutter loop counts as one)."""
-        return sum(len(s) for s in self.succ)
+        """The edges of the expanded states (a stutter loop counts as one)."""
+        return sum(len(x) for x in self.succ if x is not None)
 
 
-def _label(G: nx.DiGraph, s: State) -> frozenset[str]:
-    data = G.nodes[s]
-    raw = data.get("labels")
-    if raw is None:
-        if "label" in data:
-            raise TransitionSystemError(
-                f"node {s!r} has a 'label' attribute but no 'labels': the model checker reads "
-                "the atoms true in a state from 'labels' (an iterable of atom names); set "
-                f"G.nodes[{s!r}]['labels'], or pass the TransitionSystem itself"
-            )
-        return frozenset()
-    if isinstance(raw, str):
+def _digraph_labels(G: nx.DiGraph) -> dict[State, frozenset[str]]:
+    out: dict[State, frozenset[str]] = {}
+    empty: frozenset[str] = frozenset()
+    shared: dict[object, frozenset[str]] = {}  # equal labels validated once, stored once
+    for s, data in G.nodes(data=True):
+        raw = data.get("labels")
+        if raw is None:
+            if "label" in data:
+                raise TransitionSystemError(
+                    f"node {s!r} has a 'label' attribute but no 'labels': the model checker "
+                    "reads the atoms true in a state from 'labels' (an iterable of atom "
+                    f"names); set G.nodes[{s!r}]['labels'], or pass the TransitionSystem itself"
+                )
+            out[s] = empty
+            continue
+        label = None
+        if type(raw) is tuple or type(raw) is frozenset:
+            try:
+                label = shared.get(raw)
+            except TypeError:  # a tuple holding something unhashable
+                label = _coerce_label(s, raw)
+        if label is None:
+            label = _coerce_label(s, raw)
+            label = shared.setdefault(label, label)
+            if type(raw) is tuple:
+                shared[raw] = label
+        out[s] = label
+    return out
+
+
+def _coerce_label(s: State, raw: object) -> frozenset[str]:
+    if isinstance(raw, str | bytes):
         raise TransitionSystemError(
             f"node {s!r} has labels {raw!r}, a string; labels is an iterable of atom "
             f"names: write [{raw!r}]"
         )
     try:
-        atoms = frozenset(raw)
+        atoms = frozenset(raw)  # type: ignore[call-overload]
     except TypeError:
         raise TransitionSystemError(
             f"node {s!r} has labels {raw!r}, which is not an iterable of atom names"
@@ -91,7 +181,7 @@ def _label(G: nx.DiGraph, s: State) -> frozenset[str]:
     return atoms
 
 
-def _initial_states(system: System, initial: object) -> list[State]:
+def _initial_states(system: System, graph: nx.DiGraph, initial: object) -> list[State]:
     if initial is None:
         if isinstance(system, TransitionSystem):
             return [system.initial]
@@ -99,7 +189,6 @@ def _initial_states(system: System, initial: object) -> list[State]:
             "model checking a networkx graph needs its initial states: pass initial=<a "
             "state> or initial=[<states>]"
         )
-    graph = system.graph if isinstance(system, TransitionSystem) else system
     try:
         single = initial in graph
     except TypeError:  # unhashable: a list of states
@@ -122,7 +211,7 @@ def _initial_states(system: System, initial: object) -> list[State]:
 
 
 def kripke(system: System, initial: object = None, *, deadlocks: str = "ignore") -> Kripke:
-    """Explore the states of ``system`` reachable from its initial states.
+    """The Kripke structure of ``system`` from its initial states, explored on demand.
 
     Parameters
     ----------
@@ -150,55 +239,27 @@ def kripke(system: System, initial: object = None, *, deadlocks: str = "ignore")
         )
     if isinstance(system, TransitionSystem):
         G = system.graph
-        label_of = system.label
+        labels: Mapping[State, frozenset[str]] = system.labels
     elif isinstance(system, nx.DiGraph):
         G = system
-
-        def label_of(s: State) -> frozenset[str]:
-            return _label(G, s)
-
+        labels = _digraph_labels(G)
     else:
         kind = "an undirected graph" if isinstance(system, nx.Graph) else type(system).__name__
         raise ModelCheckError(
             f"the system must be a TransitionSystem or a networkx.DiGraph, got {kind}"
         )
-    roots = _initial_states(system, initial)
-    index: dict[State, int] = {}
-    states: list[State] = []
-    for s in roots:
-        if s not in index:
-            index[s] = len(states)
-            states.append(s)
-    succ: list[tuple[int, ...]] = []
-    adj = G.adj
-    k = 0
-    while k < len(states):
-        out = []
-        for t in adj[states[k]]:
-            i = index.get(t)
-            if i is None:
-                i = index[t] = len(states)
-                states.append(t)
-            out.append(i)
-        succ.append(tuple(out))
-        k += 1
-    dead = [i for i, s in enumerate(succ) if not s]
-    if dead and deadlocks == "error":
-        names = tuple(states[i] for i in dead)
-        shown = ", ".join(repr(s) for s in names[:10]) + (", ..." if len(names) > 10 else "")
-        raise DeadlockError(
-            f"{len(names)} reachable state{'s' if len(names) > 1 else ''} without "
-            f"successors: {shown}; add their outgoing edges, or choose deadlocks='ignore' "
-            "(finite paths are not behaviours) or 'stutter' (the last state repeats)",
-            states=names,
-        )
-    if deadlocks == "stutter":
-        for i in dead:
-            succ[i] = (i,)
-    return Kripke(
-        states=tuple(states),
-        succ=tuple(succ),
-        labels=tuple(label_of(s) for s in states),
-        initial=tuple(dict.fromkeys(index[s] for s in roots)),
-        deadlocks=tuple(states[i] for i in dead),
-    )
+    roots = _initial_states(system, G, initial)
+    # networkx's successor dicts (G.succ without the view layer: this is the hot path)
+    K = Kripke(G._succ, labels, roots, stutter=deadlocks == "stutter")
+    if deadlocks == "error":
+        names = K.deadlocks
+        if names:
+            shown = ", ".join(repr(s) for s in names[:10]) + (", ..." if len(names) > 10 else "")
+            raise DeadlockError(
+                f"{len(names)} reachable state{'s' if len(names) > 1 else ''} without "
+                f"successors: {shown}; add their outgoing edges, or choose "
+                "deadlocks='ignore' (finite paths are not behaviours) or 'stutter' (the "
+                "last state repeats forever)",
+                states=names,
+            )
+    return K
