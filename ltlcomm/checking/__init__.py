@@ -34,8 +34,14 @@ from ltlcomm.checking.formulas import (
     is_satisfiable,
     is_valid,
 )
-from ltlcomm.checking.model import CheckResult, CheckStats, Counterexample, model_check
-from ltlcomm.checking.system import DEADLOCK_MODES, Kripke, kripke
+from ltlcomm.checking.model import (
+    CheckResult,
+    CheckStats,
+    Counterexample,
+    check_backend,
+    model_check,
+)
+from ltlcomm.checking.system import DEADLOCK_MODES, Kripke, graph_from_dict, kripke
 from ltlcomm.checking.word import Word
 
 __all__ = [
@@ -45,9 +51,11 @@ __all__ = [
     "Counterexample",
     "Kripke",
     "Word",
+    "check_backend",
     "difference_word",
     "equivalent",
     "example_word",
+    "graph_from_dict",
     "implies",
     "is_satisfiable",
     "is_valid",

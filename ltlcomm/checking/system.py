@@ -34,7 +34,7 @@ import networkx as nx
 from ltlcomm.errors import DeadlockError, ModelCheckError, TransitionSystemError
 from ltlcomm.graphs.transition_system import TransitionSystem
 
-__all__ = ["DEADLOCK_MODES", "Kripke", "System", "kripke"]
+__all__ = ["DEADLOCK_MODES", "Kripke", "System", "graph_from_dict", "kripke"]
 
 State = Hashable
 System: TypeAlias = TransitionSystem | nx.DiGraph
@@ -263,3 +263,92 @@ def kripke(system: System, initial: object = None, *, deadlocks: str = "ignore")
                 states=names,
             )
     return K
+
+
+def graph_from_dict(data: Mapping[str, object]) -> tuple[nx.DiGraph, list[State]]:
+    """A plain JSON graph ``{"states", "initial", "labels", "edges"}`` as a DiGraph.
+
+    ``states`` lists the state names (str or int); ``initial`` is one of them or a list of
+    them; ``labels`` (optional) maps a state to the list of atoms true there (missing: none;
+    JSON object keys are strings, so a state is found by its name written as text);
+    ``edges`` is a list of ``[source, target]`` pairs.
+
+    Returns
+    -------
+    (graph, initial)
+        The graph with a ``labels`` attribute on every node, and the initial states.
+
+    Raises
+    ------
+    TransitionSystemError
+        Naming the entry that is wrong.
+
+    Examples
+    --------
+    >>> G, init = graph_from_dict({"states": ["a", "b"], "initial": "a",
+    ...     "labels": {"b": ["p"]}, "edges": [["a", "b"], ["b", "a"]]})
+    >>> init, sorted(G.edges), G.nodes["b"]["labels"]
+    (['a'], [('a', 'b'), ('b', 'a')], ('p',))
+    """
+    if not isinstance(data, Mapping):
+        raise TransitionSystemError(
+            f"a system must be a JSON object with 'states', 'initial', 'labels' and 'edges', "
+            f"got {type(data).__name__}"
+        )
+    for key in ("states", "initial", "edges"):
+        if key not in data:
+            raise TransitionSystemError(
+                f"the system has no {key!r} entry; a plain graph is {{'states': [...], "
+                "'initial': ..., 'labels': {state: [atoms]}, 'edges': [[s, t], ...]}"
+            )
+    unknown = sorted(set(data) - {"states", "initial", "labels", "edges"})
+    if unknown:
+        raise TransitionSystemError(
+            f"unknown entr{'ies' if len(unknown) > 1 else 'y'} {', '.join(map(repr, unknown))}; "
+            "a plain graph has only 'states', 'initial', 'labels' and 'edges'"
+        )
+    states = data["states"]
+    if not isinstance(states, list) or not states:
+        raise TransitionSystemError("'states' must be a non-empty list of state names")
+    by_name: dict[str, State] = {}
+    for k, s in enumerate(states):
+        if isinstance(s, bool) or not isinstance(s, str | int):
+            raise TransitionSystemError(f"states[{k}] = {s!r}: a state name is a string or int")
+        if str(s) in by_name:
+            raise TransitionSystemError(f"states[{k}]: the state {s!r} is listed twice")
+        by_name[str(s)] = s
+
+    def state(value: object, where: str) -> State:
+        if isinstance(value, bool) or not isinstance(value, str | int) or str(value) not in by_name:
+            raise TransitionSystemError(f"{where} = {value!r} is not one of the states")
+        return by_name[str(value)]
+
+    raw_init = data["initial"]
+    if isinstance(raw_init, list):
+        if not raw_init:
+            raise TransitionSystemError("'initial' is an empty list: give at least one state")
+        initial = [state(s, f"initial[{k}]") for k, s in enumerate(raw_init)]
+    else:
+        initial = [state(raw_init, "initial")]
+    G = nx.DiGraph()
+    for s in states:
+        G.add_node(s, labels=())
+    labels = data.get("labels", {})
+    if not isinstance(labels, Mapping):
+        raise TransitionSystemError("'labels' must be an object: state -> list of atoms")
+    for name, atoms in labels.items():
+        s = state(name, "a key of 'labels'")
+        if not isinstance(atoms, list) or not all(isinstance(a, str) and a for a in atoms):
+            raise TransitionSystemError(
+                f"labels[{name!r}] = {atoms!r}: the atoms true in a state are a list of "
+                "non-empty strings"
+            )
+        G.nodes[s]["labels"] = tuple(atoms)
+    edges = data["edges"]
+    if not isinstance(edges, list):
+        raise TransitionSystemError("'edges' must be a list of [source, target] pairs")
+    for k, e in enumerate(edges):
+        if not isinstance(e, list) or len(e) != 2:
+            raise TransitionSystemError(f"edges[{k}] = {e!r}: an edge is a [source, target] pair")
+        G.add_edge(state(e[0], f"edges[{k}][0]"), state(e[1], f"edges[{k}][1]"))
+    return G, initial

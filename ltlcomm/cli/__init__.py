@@ -29,7 +29,7 @@ import argparse
 import sys
 from collections.abc import Callable, Sequence
 
-from ltlcomm.cli import abstraction, logic, pipeline
+from ltlcomm.cli import abstraction, checking, logic, pipeline
 from ltlcomm.cli._common import (
     EXIT_INPUT,
     EXIT_INTERRUPTED,
@@ -60,6 +60,7 @@ _SUBCOMMANDS: list[Callable[[Subparsers], None]] = [
     pipeline._add_simulate,
     logic._add_translate,
     pipeline._add_plan,
+    checking._add_commands,
 ]
 
 

@@ -1,0 +1,173 @@
+"""ltlcomm verify, sat, equiv, implies: verdicts, witnesses ``ltlcomm check`` accepts, exit
+codes, one-line errors."""
+
+from __future__ import annotations
+
+import io
+import json
+
+import pytest
+
+from ltlcomm.cli import main
+from ltlcomm.graphs import TransitionSystem
+from ltlcomm.omega import translate
+
+GRAPH = {
+    "states": ["a", "b", "c"],
+    "initial": "a",
+    "labels": {"b": ["p"], "c": ["q", "r"]},
+    "edges": [["a", "b"], ["b", "a"], ["b", "c"], ["c", "c"]],
+}
+
+
+@pytest.fixture
+def graph_file(tmp_path):
+    path = tmp_path / "g.json"
+    path.write_text(json.dumps(GRAPH))
+    return path
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def witness_checks(capsys, formula: str, word: str) -> bool:
+    code, _, _ = run(capsys, "check", formula, word)
+    assert code in (0, 1)
+    return code == 0
+
+
+def test_verify(capsys, graph_file):
+    code, out, err = run(capsys, "verify", str(graph_file), "G (q -> G q)")
+    assert (code, out) == (0, "holds\n") and "product states" in err
+    code, out, _ = run(capsys, "verify", str(graph_file), "G F p")
+    lines = out.splitlines()
+    assert code == 1 and lines[0] == "violated"
+    assert lines[2] == "  prefix: a {}, b {p}" and lines[3] == "  cycle:  c {q, r}"
+    trace = lines[4].removeprefix("trace: ")
+    assert trace == "true; p; cycle{true}"  # over the formula's atoms: 'ltlcomm check' reads it
+    assert not witness_checks(capsys, "G F p", trace)
+
+
+def test_verify_initial_and_deadlocks(capsys, tmp_path):
+    g = {"states": [1, 2, 3], "initial": [1], "edges": [[1, 2], [1, 1]], "labels": {"2": ["p"]}}
+    path = tmp_path / "d.json"
+    path.write_text(json.dumps(g))
+    code, out, _ = run(capsys, "verify", str(path), "G !p")
+    assert code == 0 and out.splitlines() == ["holds", "deadlocks (their finite paths are "
+                                              "ignored): 2"]  # fmt: skip
+    code, out, _ = run(capsys, "verify", str(path), "G !p", "--deadlocks", "stutter")
+    assert code == 1 and "cycle:  2 {p}" in out
+    code, _, err = run(capsys, "verify", str(path), "G !p", "--deadlocks", "error")
+    assert code == 2 and "without successors: 2" in err and "\n" not in err.strip()
+    code, out, _ = run(capsys, "verify", str(path), "F p", "--initial", "2", "--deadlocks",
+                       "stutter")  # fmt: skip
+    assert code == 0
+    code, _, err = run(capsys, "verify", str(path), "F p", "--initial", "9")
+    assert code == 2 and "'9' is not a state" in err
+
+
+def test_verify_transition_system(capsys, tmp_path):
+    regions = ["p1", "p2", "p3"]
+    ts = TransitionSystem(
+        regions, "p1", {r: {r} for r in regions},
+        [("p1", "p2", 1, 2), ("p2", "p3", 1, 2), ("p3", "p1", 1, 2), ("p2", "p1", 1, 1)],
+    )  # fmt: skip
+    ts.write(tmp_path / "ts.json")
+    code, out, _ = run(capsys, "verify", str(tmp_path / "ts.json"), "G F p1 & G F p2")
+    assert (code, out) == (0, "holds\n")
+    code, out, _ = run(capsys, "verify", str(tmp_path / "ts.json"), "G F p3")
+    assert code == 1 and "cycle:  p1 {p1}, p2 {p2}" in out
+
+
+def test_verify_with_a_never_claim(capsys, graph_file, tmp_path, monkeypatch):
+    bad = tmp_path / "bad.hoa"
+    bad.write_text(translate("F G q", "tableau").to_hoa())  # bad: ending in c forever
+    code, out, _ = run(capsys, "verify", str(graph_file), str(bad))
+    assert (
+        code == 1 and "cycle:  c {q, r}" in out and "trace: true; true; cycle{q}" in out
+    )  # its atoms
+    monkeypatch.setattr("sys.stdin", io.StringIO(translate("F G r & p", "tableau").to_hoa()))
+    code, out, _ = run(capsys, "verify", str(graph_file), "-")
+    assert (code, out) == (0, "holds\n")  # a is not labelled p: no bad run starts there
+
+
+def test_formula_from_file_and_stdin(capsys, graph_file, tmp_path, monkeypatch):
+    spec = tmp_path / "spec.ltl"
+    spec.write_text("G F p\n")
+    assert run(capsys, "verify", str(graph_file), str(spec))[0] == 1
+    monkeypatch.setattr("sys.stdin", io.StringIO(json.dumps(GRAPH)))
+    assert run(capsys, "verify", "-", "F p")[0] == 0
+    monkeypatch.setattr("sys.stdin", io.StringIO("F p"))
+    code, _, err = run(capsys, "verify", "-", "-")
+    assert code == 2 and "only once" in err
+
+
+@pytest.mark.parametrize(
+    ("doc", "message"),
+    [
+        ("[1, 2]", "JSON object"),
+        ('{"states": ["a"], "initial": "a"}', "no 'edges' entry"),
+        ('{"states": ["a"], "initial": "b", "edges": []}', "initial = 'b' is not one of"),
+        ('{"states": ["a", "a"], "initial": "a", "edges": []}', "listed twice"),
+        ('{"states": ["a"], "initial": "a", "edges": [["a"]]}', "edges[0]"),
+        ('{"states": ["a"], "initial": "a", "edges": [["a", "z"]]}', "edges[0][1] = 'z'"),
+        ('{"states": ["a"], "initial": "a", "edges": [], "labels": {"a": "p"}}', "labels['a']"),
+        ('{"states": ["a"], "initial": "a", "edges": [], "labels": {"z": []}}', "'z'"),
+        ('{"states": ["a"], "initial": "a", "edges": [], "colour": 1}', "unknown entry"),
+        ('{"states": [], "initial": "a", "edges": []}', "non-empty list"),
+        ('{"states": [["a"]], "initial": "a", "edges": []}', "string or int"),
+        ('{"states": ["a"], "initial": [], "edges": []}', "empty list"),
+        ('{"format": "ltlcomm.transition-system", "version": 9}', "version"),
+        ("{oops", "not valid JSON at line 1"),
+    ],
+)
+def test_bad_systems(capsys, tmp_path, doc, message):
+    path = tmp_path / "s.json"
+    path.write_text(doc)
+    code, out, err = run(capsys, "verify", str(path), "F p")
+    assert code == 2 and out == ""
+    assert err.startswith("ltlcomm: error: ") and message in err and str(path) in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_missing_system_file(capsys, tmp_path):
+    code, _, err = run(capsys, "verify", str(tmp_path / "none.json"), "F p")
+    assert code == 2 and err.startswith("ltlcomm: error:")
+
+
+def test_sat(capsys, tmp_path):
+    code, out, _ = run(capsys, "sat", "a U b & G F !b")
+    assert code == 0 and out.startswith("satisfiable\nwitness: ")
+    assert witness_checks(capsys, "a U b & G F !b", out.splitlines()[1].removeprefix("witness: "))
+    assert run(capsys, "sat", "F a & G !a")[:2] == (1, "unsatisfiable\n")
+    hoa = tmp_path / "a.hoa"
+    hoa.write_text(translate("G F a", "tableau").to_hoa())
+    code, out, _ = run(capsys, "sat", str(hoa))
+    assert code == 0 and witness_checks(capsys, "G F a", out.splitlines()[1][9:])
+    with pytest.raises(SystemExit) as exit_info:
+        main(["sat", "a", "--backend", "nope"])
+    assert exit_info.value.code == 2 and "invalid choice" in capsys.readouterr().err
+
+
+def test_equiv_and_implies(capsys, tmp_path):
+    assert run(capsys, "equiv", "G F a", "G F F a")[:2] == (0, "equivalent\n")
+    code, out, _ = run(capsys, "equiv", "a W b", "a U b")
+    assert code == 1 and out.splitlines()[0] == "not equivalent"
+    word = out.splitlines()[1].removeprefix("witness (F and not G): ")
+    assert witness_checks(capsys, "a W b", word) and not witness_checks(capsys, "a U b", word)
+    code, out, _ = run(capsys, "equiv", "a U b", "a W b")
+    assert code == 1 and "(G and not F)" in out
+    assert run(capsys, "implies", "G a", "F a")[:2] == (0, "implies\n")
+    code, out, _ = run(capsys, "implies", "F a", "G a", "--backend", "spot")
+    assert code == 1 and out.splitlines()[0] == "does not imply"
+    word = out.splitlines()[1].removeprefix("witness (F and not G): ")
+    assert witness_checks(capsys, "F a", word) and not witness_checks(capsys, "G a", word)
+    hoa = tmp_path / "a.hoa"
+    hoa.write_text(translate("G F a", "tableau").to_hoa())
+    code, _, err = run(capsys, "implies", str(hoa), "F a")
+    assert code == 2 and "HOA automaton" in err
+    code, _, err = run(capsys, "equiv", "a U", "a")
+    assert code == 2 and "\n" not in err.strip()
