@@ -185,7 +185,7 @@ class ProblemError(LtlcommError, ValueError):
 # --- model checking --------------------------------------------------------------------
 
 
-class ModelCheckError(LtlcommError, ValueError):
+class ModelCheckError(ParameterError):
     """Bad input to model checking or a formula check: an unknown backend or deadlock mode,
     an initial state that is not a state of the system; the message names it."""
 

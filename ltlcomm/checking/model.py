@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 from ltlcomm.checking.product import Product
 from ltlcomm.checking.system import Kripke, System, kripke
 from ltlcomm.checking.word import Word
-from ltlcomm.errors import ModelCheckError, NotSupportedError
+from ltlcomm.errors import ModelCheckError, NotSupportedError, ParameterTypeError
 from ltlcomm.logic import Formula, Not, as_formula
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.translate import BACKENDS, translate
@@ -173,7 +173,7 @@ def _bad_automaton(
                     )
         return formula, None
     if not isinstance(formula, str | Formula):
-        raise ModelCheckError(
+        raise ParameterTypeError(
             "the formula must be its text, a Formula, or a BuchiAutomaton of the bad "
             f"behaviours, got {type(formula).__name__}"
         )
@@ -236,8 +236,9 @@ def model_check(
     Raises
     ------
     ModelCheckError
-        Unknown backend or deadlock mode, missing or unknown initial state, a formula or
-        system of the wrong type.
+        Unknown backend or deadlock mode, missing or unknown initial state.
+    ParameterTypeError
+        A formula or system of the wrong type.
     DeadlockError
         ``deadlocks="error"`` and some reachable state has no successor.
     TransitionSystemError

@@ -31,7 +31,12 @@ from typing import TypeAlias
 
 import networkx as nx
 
-from ltlcomm.errors import DeadlockError, ModelCheckError, TransitionSystemError
+from ltlcomm.errors import (
+    DeadlockError,
+    ModelCheckError,
+    ParameterTypeError,
+    TransitionSystemError,
+)
 from ltlcomm.graphs.transition_system import TransitionSystem
 
 __all__ = ["DEADLOCK_MODES", "Kripke", "System", "graph_from_dict", "kripke"]
@@ -227,7 +232,9 @@ def kripke(system: System, initial: object = None, *, deadlocks: str = "ignore")
     Raises
     ------
     ModelCheckError
-        No or unknown initial state, an unknown deadlock mode, a system of another type.
+        No or unknown initial state, an unknown deadlock mode.
+    ParameterTypeError
+        A system of another type.
     DeadlockError
         ``deadlocks="error"`` and some reachable state has no successor; names them.
     TransitionSystemError
@@ -245,7 +252,7 @@ def kripke(system: System, initial: object = None, *, deadlocks: str = "ignore")
         labels = _digraph_labels(G)
     else:
         kind = "an undirected graph" if isinstance(system, nx.Graph) else type(system).__name__
-        raise ModelCheckError(
+        raise ParameterTypeError(
             f"the system must be a TransitionSystem or a networkx.DiGraph, got {kind}"
         )
     roots = _initial_states(system, G, initial)

@@ -19,7 +19,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from typing import NamedTuple
 
-from ltlcomm.errors import WordSyntaxError
+from ltlcomm.errors import ParameterError
 from ltlcomm.logic import Formula, format_word, holds, parse_word
 
 __all__ = ["Word"]
@@ -39,13 +39,13 @@ class Word(NamedTuple):
 
         Raises
         ------
-        WordSyntaxError
+        ParameterError
             If the cycle is empty.
         """
         pre = tuple(frozenset(x) for x in prefix)
         cyc = tuple(frozenset(x) for x in cycle)
         if not cyc:
-            raise WordSyntaxError(
+            raise ParameterError(
                 "the cycle of a lasso word must have at least one letter; to repeat the "
                 "last letter forever, make it the cycle"
             )

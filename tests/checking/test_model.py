@@ -17,6 +17,7 @@ from ltlcomm.errors import (
     LtlSyntaxError,
     ModelCheckError,
     NotSupportedError,
+    ParameterTypeError,
     TransitionSystemError,
 )
 from ltlcomm.graphs import TransitionSystem
@@ -301,9 +302,9 @@ def test_errors():
         model_check(G, "p", initial=["a", "zz"])
     with pytest.raises(ModelCheckError, match="empty"):
         model_check(G, "p", initial=[])
-    with pytest.raises(ModelCheckError, match="undirected"):
+    with pytest.raises(ParameterTypeError, match="undirected"):
         model_check(nx.Graph(G), "p", initial="a")
-    with pytest.raises(ModelCheckError, match="formula must be"):
+    with pytest.raises(ParameterTypeError, match="formula must be"):
         model_check(G, 42, initial="a")  # type: ignore[arg-type]
     with pytest.raises(LtlSyntaxError):
         model_check(G, "G (", initial="a")
@@ -320,7 +321,7 @@ def test_errors():
     H.nodes["a"]["label"] = {"p"}
     with pytest.raises(TransitionSystemError, match="'labels'"):
         model_check(H, "p", initial="a")
-    with pytest.raises(ModelCheckError, match=r"TransitionSystem or a networkx\.DiGraph"):
+    with pytest.raises(ParameterTypeError, match=r"TransitionSystem or a networkx\.DiGraph"):
         model_check([("a", "a")], "p", initial="a")  # type: ignore[arg-type]
     with pytest.raises(ModelCheckError, match="not a state"):
         model_check(tutorial_ts(), "p1", initial="p9")

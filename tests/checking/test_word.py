@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from ltlcomm.checking import Word
-from ltlcomm.errors import WordSyntaxError
+from ltlcomm.errors import ParameterError
 from ltlcomm.logic import parse_word
 
 
@@ -21,5 +21,5 @@ def test_word_round_trip():
 
 def test_word_of():
     assert Word.of([["a"]], [set()]) == Word((frozenset({"a"}),), (frozenset(),))
-    with pytest.raises(WordSyntaxError, match="at least one letter"):
+    with pytest.raises(ParameterError, match="at least one letter"):
         Word.of([["a"]], [])
