@@ -24,9 +24,12 @@ True
 
 from __future__ import annotations
 
+import functools
+
 from ltlcomm.checking.model import check_backend
 from ltlcomm.checking.word import Word
 from ltlcomm.logic import And, Formula, Not, as_formula
+from ltlcomm.omega.automaton import BuchiAutomaton
 from ltlcomm.omega.translate import translate
 
 __all__ = [
@@ -37,6 +40,12 @@ __all__ = [
     "is_satisfiable",
     "is_valid",
 ]
+
+
+@functools.lru_cache(maxsize=512)
+def _automaton(f: Formula, backend: str) -> BuchiAutomaton:
+    # automata are immutable; equivalent() and the CLI translate the same formulas again
+    return translate(f, check_backend(backend))
 
 
 def example_word(formula: Formula | str, *, backend: str = "tableau") -> Word | None:
@@ -71,9 +80,7 @@ def example_word(formula: Formula | str, *, backend: str = "tableau") -> Word | 
     >>> example_word("a & !a") is None
     True
     """
-    f = as_formula(formula)
-    aut = translate(f, check_backend(backend))
-    lasso = aut.accepting_lasso()
+    lasso = _automaton(as_formula(formula), check_backend(backend)).accepting_lasso()
     return None if lasso is None else Word(*lasso)
 
 
@@ -85,8 +92,7 @@ def is_satisfiable(formula: Formula | str, *, backend: str = "tableau") -> bool:
     >>> is_satisfiable("G F a & F G !a")
     False
     """
-    f = as_formula(formula)
-    return not translate(f, check_backend(backend)).is_empty()
+    return not _automaton(as_formula(formula), check_backend(backend)).is_empty()
 
 
 def is_valid(formula: Formula | str, *, backend: str = "tableau") -> bool:

@@ -32,7 +32,7 @@ import time
 from collections.abc import Hashable
 from dataclasses import dataclass, field
 
-from ltlcomm.checking.product import Product
+from ltlcomm.checking.product import OnTheFlyProduct
 from ltlcomm.checking.system import Kripke, System, kripke
 from ltlcomm.checking.word import Word
 from ltlcomm.errors import ModelCheckError, NotSupportedError, ParameterTypeError
@@ -268,7 +268,7 @@ def model_check(
     t0 = time.perf_counter()
     aut, f = _bad_automaton(formula, K, backend)
     translation = time.perf_counter() - t0
-    P = Product(K, aut)
+    P = OnTheFlyProduct(K, aut)
     targets = P.find_accepting_component()
     cex = None
     if targets is not None:

@@ -8,10 +8,11 @@ the initial product states are ``(i0, q1)`` with ``q1`` in ``delta(q0, g(i0))``,
 
 The automaton's successors depend only on the letter, and many system states share a
 letter: the labels are grouped into letter classes once, and ``delta(q, class)`` is a table
-lookup. :meth:`Product.find_accepting_component` is Couvreur's on-the-fly SCC-based
-emptiness check (iterative, no recursion): it stops as soon as a back edge closes a cycle
-in a component that holds an accepting state. :meth:`Product.shortest_lasso` then builds a
-short counterexample by two breadth-first searches.
+lookup. :meth:`OnTheFlyProduct.find_accepting_component` is Couvreur's on-the-fly
+SCC-based emptiness check (iterative, no recursion): it stops as soon as a back edge closes
+a cycle in a component that holds an accepting state.
+:meth:`OnTheFlyProduct.shortest_lasso` then builds a short counterexample by two
+breadth-first searches.
 
 Examples
 --------
@@ -23,7 +24,7 @@ often; the only state labelled ``p`` is ``b``:
 >>> from ltlcomm.omega import translate
 >>> G = nx.DiGraph([("a", "b"), ("b", "a")])
 >>> G.nodes["b"]["labels"] = {"p"}
->>> P = Product(kripke(G, "a"), translate("G F p", "tableau"))
+>>> P = OnTheFlyProduct(kripke(G, "a"), translate("G F p", "tableau"))
 >>> component = P.find_accepting_component()
 >>> prefix, cycle = P.shortest_lasso(component)
 >>> [P.system_state(v) for v in prefix], [P.system_state(v) for v in cycle]
@@ -38,10 +39,10 @@ from collections.abc import Iterator, Sequence
 from ltlcomm.checking.system import Kripke
 from ltlcomm.omega.automaton import BuchiAutomaton
 
-__all__ = ["Product"]
+__all__ = ["OnTheFlyProduct"]
 
 
-class Product:
+class OnTheFlyProduct:
     """The product ``K x B``, generated state by state.
 
     Parameters

@@ -259,12 +259,16 @@ def test_large_system_is_explored_iteratively():
     G.nodes[n - 1]["labels"] = ("p",)
     r = model_check(G, "G F p", initial=0)
     assert r.holds and r.stats.product_states >= n
-    r = model_check(G, "F G !p", initial=0)
-    assert not r and len(r.counterexample.prefix) + len(r.counterexample.cycle) <= 2 * n
+    # a long counterexample: the cycle is the whole ring
+    G.nodes[n // 2]["labels"] = ("q",)
+    r = model_check(G, "G (p -> F !q)", initial=0)
+    assert r.holds
+    r = model_check(G, "G F q -> F G !p", initial=0)
+    assert not r and len(r.counterexample.cycle) == n
     path = [*r.counterexample.prefix, *r.counterexample.cycle]
     assert all(G.has_edge(a, b) for a, b in pairwise(path))
     assert G.has_edge(r.counterexample.cycle[-1], r.counterexample.cycle[0])
-    assert not holds("F G !p", *r.trace())
+    assert not holds("G F q -> F G !p", *r.trace())
 
 
 def test_stats():

@@ -10,7 +10,7 @@ import networkx as nx
 import numpy as np
 import pytest
 
-from ltlcomm.checking.product import Product
+from ltlcomm.checking.product import OnTheFlyProduct
 from ltlcomm.checking.system import kripke
 from ltlcomm.logic import random_formula
 from ltlcomm.omega import translate
@@ -18,7 +18,7 @@ from ltlcomm.omega import translate
 from .conftest import random_system
 
 
-def full_product(P: Product) -> nx.DiGraph:
+def full_product(P: OnTheFlyProduct) -> nx.DiGraph:
     H = nx.DiGraph()
     queue = list(P.initial)
     H.add_nodes_from(queue)
@@ -31,7 +31,7 @@ def full_product(P: Product) -> nx.DiGraph:
     return H
 
 
-def has_accepting_cycle(P: Product, H: nx.DiGraph) -> bool:
+def has_accepting_cycle(P: OnTheFlyProduct, H: nx.DiGraph) -> bool:
     for comp in nx.strongly_connected_components(H):
         v = next(iter(comp))
         if (len(comp) > 1 or H.has_edge(v, v)) and any(P.is_accepting(x) for x in comp):
@@ -42,13 +42,13 @@ def has_accepting_cycle(P: Product, H: nx.DiGraph) -> bool:
 def test_by_eye():
     G = nx.DiGraph([("a", "b"), ("b", "a"), ("b", "c"), ("c", "c")])
     G.nodes["c"]["labels"] = ["p"]
-    P = Product(kripke(G, "a"), translate("F G p", "tableau"))
+    P = OnTheFlyProduct(kripke(G, "a"), translate("F G p", "tableau"))
     targets = P.find_accepting_component()
     assert targets is not None
     prefix, cycle = P.shortest_lasso(targets)
     assert [P.system_state(v) for v in prefix] == [0, 1]  # a, b
     assert [P.system_state(v) for v in cycle] == [2]  # c forever
-    P = Product(kripke(G, "a"), translate("G p", "tableau"))
+    P = OnTheFlyProduct(kripke(G, "a"), translate("G p", "tableau"))
     assert P.find_accepting_component() is None
 
 
@@ -59,9 +59,9 @@ def test_against_the_full_product(seed):
         G = random_system(rng, 1 + k % 6, ["a", "b"], density=0.3, deadlock_free=k % 3 > 0)
         aut = translate(random_formula(rng, 1 + k % 10, ["a", "b"]), "tableau")
         K = kripke(G, [0])
-        P = Product(K, aut)
+        P = OnTheFlyProduct(K, aut)
         targets = P.find_accepting_component()
-        Q = Product(K, aut)  # the same numbering of the system states
+        Q = OnTheFlyProduct(K, aut)  # the same numbering of the system states
         H = full_product(Q)
         assert (targets is not None) == has_accepting_cycle(Q, H)
         if targets is None:
