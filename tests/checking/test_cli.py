@@ -12,6 +12,8 @@ from ltlcomm.cli import main
 from ltlcomm.graphs import TransitionSystem
 from ltlcomm.omega import translate
 
+from .conftest import needs_spot
+
 GRAPH = {
     "states": ["a", "b", "c"],
     "initial": "a",
@@ -161,7 +163,7 @@ def test_equiv_and_implies(capsys, tmp_path):
     code, out, _ = run(capsys, "equiv", "a U b", "a W b")
     assert code == 1 and "(G and not F)" in out
     assert run(capsys, "implies", "G a", "F a")[:2] == (0, "implies\n")
-    code, out, _ = run(capsys, "implies", "F a", "G a", "--backend", "spot")
+    code, out, _ = run(capsys, "implies", "F a", "G a")
     assert code == 1 and out.splitlines()[0] == "does not imply"
     word = out.splitlines()[1].removeprefix("witness (F and not G): ")
     assert witness_checks(capsys, "F a", word) and not witness_checks(capsys, "G a", word)
@@ -171,3 +173,13 @@ def test_equiv_and_implies(capsys, tmp_path):
     assert code == 2 and "HOA automaton" in err
     code, _, err = run(capsys, "equiv", "a U", "a")
     assert code == 2 and "\n" not in err.strip()
+
+
+@needs_spot
+def test_spot_backend(capsys, graph_file):
+    code, out, _ = run(capsys, "implies", "F a", "G a", "--backend", "spot")
+    assert code == 1 and out.splitlines()[0] == "does not imply"
+    word = out.splitlines()[1].removeprefix("witness (F and not G): ")
+    assert witness_checks(capsys, "F a", word) and not witness_checks(capsys, "G a", word)
+    assert run(capsys, "verify", str(graph_file), "G F p", "--backend", "spot")[0] == 1
+    assert run(capsys, "sat", "G F a & F G !a", "--backend", "spot")[:2] == (1, "unsatisfiable\n")
