@@ -28,6 +28,7 @@ True
 from __future__ import annotations
 
 import functools
+import gc
 import time
 from collections.abc import Hashable
 from dataclasses import dataclass, field
@@ -269,10 +270,20 @@ def model_check(
     aut, f = _bad_automaton(formula, K, backend)
     translation = time.perf_counter() - t0
     P = OnTheFlyProduct(K, aut)
-    targets = P.find_accepting_component()
+    # The search allocates millions of small lists and ints and no reference cycles: the
+    # cyclic garbage collector would only re-scan the system's graph (about 20% of the time
+    # on large systems) without freeing anything.
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        targets = P.find_accepting_component()
+        lasso = None if targets is None else P.shortest_lasso(targets)
+    finally:
+        if collecting:
+            gc.enable()
     cex = None
-    if targets is not None:
-        pre, cyc = P.shortest_lasso(targets)
+    if lasso is not None:
+        pre, cyc = lasso
         nq = P.nq
         pre_i = [v // nq for v in pre]
         cyc_i = [v // nq for v in cyc]

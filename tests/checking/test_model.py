@@ -433,3 +433,18 @@ def test_property_against_spot(system, seed, mode):
     reach = set(initial).union(*(nx.descendants(G, s) for s in initial))
     dead = {s for s in reach if G.out_degree(s) == 0}
     assert set(r.deadlocks) == dead
+
+
+def test_garbage_collector_state_is_restored():
+    import gc
+
+    G = graph([("a", "a")], {"a": ["p"]})
+    assert gc.isenabled()
+    model_check(G, "G p", initial="a")
+    assert gc.isenabled()
+    gc.disable()
+    try:
+        model_check(G, "F !p", initial="a")
+        assert not gc.isenabled()
+    finally:
+        gc.enable()
