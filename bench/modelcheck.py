@@ -126,6 +126,7 @@ def child(edges: int, seed: int) -> list[dict[str, object]]:
                     "product_states": st.product_states,
                     "product_bound": st.automaton_states * G.number_of_nodes(),
                     "system_states_read": st.system_states,
+                    "counterexample_search_states": st.counterexample_states,
                     "counterexample_length": None
                     if cex is None
                     else len(cex.prefix) + len(cex.cycle),
@@ -179,7 +180,7 @@ def main() -> None:
         rows += json.loads(proc.stdout)
     header = (
         f"{'family':8} {'edges':>8} {'formula':9} {'verdict':8} {'|B|':>3} "
-        f"{'explored':>9} {'bound':>9} {'cex':>4} {'wall s':>7} {'cpu s':>6} "
+        f"{'explored':>9} {'bound':>9} {'cex':>4} {'bfs':>7} {'wall s':>7} {'cpu s':>6} "
         f"{'spot s':>7} {'spot e s':>8} {'cpu/spot':>8} {'RSS MiB':>7} {'agree':>5}"
     )
     print(header)
@@ -195,6 +196,7 @@ def main() -> None:
             f"{'holds' if r['holds'] else 'violated':8} {r['automaton_states']:3d} "
             f"{r['product_states']:9d} {r['product_bound']:9d} "
             f"{r['counterexample_length'] if r['counterexample_length'] is not None else '-':>4} "
+            f"{r['counterexample_search_states']:7d} "
             f"{r['wall_s']:7.3f} {r['cpu_s']:6.3f} {r['spot_total_cpu_s']:7.3f} "
             f"{r['spot_emptiness_cpu_s']:8.4f} {ratio:8.2f} {r['peak_rss_mib']:7.0f} "
             f"{'yes' if r['agree'] else 'NO':>5}"
@@ -203,7 +205,8 @@ def main() -> None:
     print(f"verdicts agree with Spot: {agree}/{len(rows)}")
     print(
         "explored = product states ltlcomm visited; bound = |S| x |B|; cex = counterexample "
-        "states (prefix + cycle); spot s = Spot's CPU time for Kripke + translation + product "
+        "states (prefix + cycle); bfs = product states the two searches for a short "
+        "counterexample visited; spot s = Spot's CPU time for Kripke + translation + product "
         "+ emptiness; spot e s = Spot's product + emptiness alone; cpu/spot = ltlcomm's CPU "
         "time over Spot's total; RSS = peak of the child process for that size (graph, "
         "ltlcomm and Spot together)"
