@@ -54,6 +54,8 @@ _EXPORTS: dict[str, str] = {
     "PlanError": "ltlcomm.errors",
     "UnknownAtomError": "ltlcomm.errors",
     "OutputError": "ltlcomm.errors",
+    "ModelCheckError": "ltlcomm.errors",
+    "DeadlockError": "ltlcomm.errors",
     # logic
     "Formula": "ltlcomm.logic",
     "parse": "ltlcomm.logic",
@@ -100,6 +102,16 @@ _EXPORTS: dict[str, str] = {
     "run": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
     "SimulationResult": "ltlcomm.control",
+    # model checking and formula checks
+    "model_check": "ltlcomm.checking",
+    "CheckResult": "ltlcomm.checking",
+    "Word": "ltlcomm.checking",
+    "is_satisfiable": "ltlcomm.checking",
+    "example_word": "ltlcomm.checking",
+    "is_valid": "ltlcomm.checking",
+    "implies": "ltlcomm.checking",
+    "equivalent": "ltlcomm.checking",
+    "difference_word": "ltlcomm.checking",
 }
 
 __all__ = ["__version__", *sorted(_EXPORTS)]
@@ -119,6 +131,7 @@ _SUBMODULES = {
     "plot",
     "cli",
     "pipeline",
+    "checking",
 }
 
 

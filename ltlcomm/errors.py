@@ -21,6 +21,7 @@ __all__ = [
     "BackendUnavailable",
     "CertificationError",
     "CheckpointError",
+    "DeadlockError",
     "DimensionError",
     "EmptySetError",
     "GeometryError",
@@ -28,6 +29,7 @@ __all__ = [
     "LinearSystemError",
     "LtlSyntaxError",
     "LtlcommError",
+    "ModelCheckError",
     "NonFiniteError",
     "NotSupportedError",
     "OutputError",
@@ -201,3 +203,20 @@ class OutputError(LtlcommError, OSError):
     """An output or checkpoint directory or file cannot be written (read-only, a file in
     place of the directory, a pseudo file system), or holds outputs of an earlier run that
     would be left stale; the message names the path and says what to do."""
+
+
+# --- model checking --------------------------------------------------------------------
+
+
+class ModelCheckError(ParameterError):
+    """Bad input to model checking or a formula check: an unknown backend or deadlock mode,
+    an initial state that is not a state of the system; the message names it."""
+
+
+class DeadlockError(ModelCheckError):
+    """Reachable states without successors where ``deadlocks="error"`` forbids them;
+    :attr:`states` lists them."""
+
+    def __init__(self, message: str, *, states: tuple[object, ...] = ()):
+        super().__init__(message)
+        self.states = states
