@@ -62,6 +62,9 @@ _EXPORTS: dict[str, str] = {
     "GeneralizedBuchiAutomaton": "ltlcomm.omega",
     "Guard": "ltlcomm.omega",
     "translate": "ltlcomm.omega",
+    "complement": "ltlcomm.omega",
+    "contains": "ltlcomm.omega",
+    "are_equivalent": "ltlcomm.omega",
     # graphs and synthesis
     "TransitionSystem": "ltlcomm.graphs",
     "min_cycle_ratio": "ltlcomm.graphs",

@@ -16,12 +16,14 @@ from __future__ import annotations
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.backends import available_backends, spot_available
+from ltlcomm.omega.complement import complement
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.dot import to_dot, to_text
 from ltlcomm.omega.emptiness import accepting_lasso, accepts, is_empty
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard, exclusive_letters, letter_mask, mask_letter
 from ltlcomm.omega.hoa import read_hoa, read_hoa_all, to_hoa, write_hoa
+from ltlcomm.omega.inclusion import are_equivalent, contains, difference_word
 from ltlcomm.omega.lbt import read_lbt
 from ltlcomm.omega.never import read_never
 from ltlcomm.omega.product import complete, intersection, product
@@ -41,9 +43,13 @@ __all__ = [
     "Guard",
     "accepting_lasso",
     "accepts",
+    "are_equivalent",
     "available_backends",
+    "complement",
     "complete",
+    "contains",
     "degeneralize",
+    "difference_word",
     "direct_simulation",
     "exclusive_letters",
     "intersection",

@@ -1,0 +1,565 @@
+"""Complementing Büchi automata: a rank-based construction, or Spot's ``complement``.
+
+:func:`complement` returns a state-based Büchi automaton accepting exactly the infinite
+words (over the letters ``2^atoms``) that the input rejects. The built-in construction
+is the rank-based one of Kupferman and Vardi with the tight rankings of Friedgut,
+Kupferman and Vardi and Schewe's single-rank breakpoint:
+
+* The input is first trimmed and reduced by direct simulation (the language is kept), so
+  that ``n`` is as small as possible; the construction is exponential in ``n``.
+* When the reduced input, completed with a sink, is *deterministic*, the complement is
+  the classic two-copy automaton (``2 (n + 1)`` states at most): copy 1 follows the run,
+  copy 2 follows it through non-accepting states only and accepts.
+* Otherwise a first phase runs the subset construction. At some point the complement
+  guesses a *tight level ranking* ``f`` of the current subset ``S``: ranks ``0 .. r``
+  with ``r`` odd, every odd rank ``1, 3, .., r`` taken by some state, even ranks on
+  accepting states. From then on it guesses, letter by letter, a tight ranking ``f'`` of
+  the successor subset with the same maximal rank ``r`` and ``f'(q') <= f(q)`` on every
+  edge ``q -> q'`` (the ranks of the run DAG never grow). A breakpoint set ``O`` holds the
+  states of one even rank ``i`` that have not yet left it; when ``O`` is empty the state
+  is accepting and ``i`` moves to the next even rank. A word is accepted iff every run
+  of the input on it visits the accepting states finitely often.
+
+An empty subset (no run left) goes to an accepting sink. The rank-based construction was
+chosen over the slice-based one because its correctness argument is short (ranks never
+grow along a run, a run that stays at an even rank pins the breakpoint at that rank) and
+its states are plain data; its blow-up is ``O((0.76 n)^n)`` macro-states, so a size guard
+(``max_states``) refuses inputs that would explode, naming the numbers. The result is
+trimmed and, when it is small enough, reduced by direct simulation.
+
+Guards are handled by *letter classes*: letters that every guard of the input treats
+alike move the complement alike, so the construction runs over one representative letter
+per class and the edges of the result carry the union of the classes, minimised.
+
+Examples
+--------
+>>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+>>> atoms = ("a",)
+>>> gf_a = BuchiAutomaton(                      # G F a with one state: accept on a
+...     num_states=2, initial={0}, accepting={1}, atoms=atoms,
+...     edges=[Edge(q, Guard.parse(g, atoms), d) for q in (0, 1)
+...            for g, d in (("!a", 0), ("a", 1))])
+>>> fg_not_a = complement(gf_a)                 # F G !a
+>>> fg_not_a.accepts([{"a"}], [set()]), fg_not_a.accepts([], [{"a"}, set()])
+(True, False)
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from collections.abc import Iterator, Sequence
+
+from ltlcomm.errors import AutomatonError, BackendUnavailable, NotSupportedError
+from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.guard import Guard
+
+__all__ = ["COMPLEMENT_BACKENDS", "complement", "is_deterministic", "letter_partition"]
+
+Automaton = BuchiAutomaton | GeneralizedBuchiAutomaton
+
+COMPLEMENT_BACKENDS = ("builtin", "spot")
+
+_ENUMERATE_ATOMS = 12  # up to this many atoms, letters are enumerated one by one
+_SIMULATION_LIMIT = 600  # reduce the result by simulation up to this many states
+_EDGES_PER_STATE = 50  # the construction gives up past max_states * this many edges
+
+
+def letter_partition(
+    guards: Sequence[Guard], atoms: Sequence[str], *, max_letters: int = 4096
+) -> list[Guard]:
+    """The classes of letters that every guard in ``guards`` treats alike, as guards.
+
+    The classes partition ``2^atoms``; each is non-empty. Up to 12 atoms the letters are
+    enumerated (each class is then a minimised guard of its letters); above, the
+    alphabet is refined symbolically, guard by guard.
+
+    Raises
+    ------
+    NotSupportedError
+        More than ``max_letters`` classes.
+
+    Examples
+    --------
+    >>> atoms = ("a", "b", "c")
+    >>> [str(g) for g in letter_partition([Guard.parse("a", atoms)], atoms)]
+    ['!a', 'a']
+    """
+    atoms_t = tuple(atoms)
+    distinct = list(dict.fromkeys(g.with_atoms(atoms_t) for g in guards))
+    if len(atoms_t) <= _ENUMERATE_ATOMS:
+        classes: dict[tuple[bool, ...], list[int]] = {}
+        for m in range(1 << len(atoms_t)):
+            sig = tuple(g.evaluate_mask(m) for g in distinct)
+            classes.setdefault(sig, []).append(m)
+        if len(classes) > max_letters:
+            raise NotSupportedError(
+                f"complement: the guards split the {1 << len(atoms_t)} letters over "
+                f"{len(atoms_t)} atoms into {len(classes)} classes, more than "
+                f"max_letters={max_letters}; raise max_letters or use backend='spot'"
+            )
+        return [Guard.from_masks(ms, atoms_t) for ms in classes.values()]
+    regions = [Guard.true(atoms_t)]
+    for g in distinct:
+        nxt = []
+        for r in regions:
+            for part in (r & g, r & ~g):
+                if not part.is_false:
+                    nxt.append(part)
+        regions = nxt
+        if len(regions) > max_letters:
+            raise NotSupportedError(
+                f"complement: the guards over {len(atoms_t)} atoms split the alphabet into "
+                f"more than max_letters={max_letters} classes; raise max_letters or use "
+                "backend='spot'"
+            )
+    return regions
+
+
+def is_deterministic(aut: BuchiAutomaton) -> bool:
+    """Whether ``aut`` has at most one initial state and, from every state, pairwise
+    disjoint guards (at most one successor per letter).
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    >>> t = Guard.true(("p",))
+    >>> is_deterministic(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+    ...     atoms=("p",), edges=[Edge(0, t, 0), Edge(0, t, 1)]))
+    False
+    """
+    if len(aut.initial) > 1:
+        return False
+    for q in aut.states:
+        out = [e.guard for e in aut.out_edges(q) if not e.guard.is_false]
+        for i, g in enumerate(out):
+            for h in out[i + 1 :]:
+                if g.intersects(h):
+                    return False
+    return True
+
+
+def _meta(aut: Automaton, construction: str) -> dict[str, object]:
+    formula = aut.metadata.get("formula")
+    return {
+        "backend": "complement",
+        "construction": construction,
+        "formula": f"!({formula})" if formula else "",
+    }
+
+
+def _universal(atoms: tuple[str, ...], meta: dict[str, object]) -> BuchiAutomaton:
+    return BuchiAutomaton(
+        num_states=1,
+        initial={0},
+        edges=[Edge(0, Guard.true(atoms), 0)],
+        accepting={0},
+        atoms=atoms,
+        metadata=meta,
+    )
+
+
+def _finish(aut: BuchiAutomaton) -> BuchiAutomaton:
+    from ltlcomm.omega.translate import reduce
+    from ltlcomm.omega.trim import trim
+
+    aut = trim(aut)
+    if aut.num_states <= _SIMULATION_LIMIT:
+        aut = reduce(aut)
+    if not aut.num_states:
+        # keep one (non-accepting) initial state, as the translators do
+        aut = BuchiAutomaton(
+            num_states=1, initial={0}, edges=(), accepting=(), atoms=aut.atoms,
+            metadata=aut.metadata,
+        )  # fmt: skip
+    return aut
+
+
+def _complement_deterministic(aut: BuchiAutomaton, meta: dict[str, object]) -> BuchiAutomaton:
+    # aut is complete and deterministic: its unique run on a word visits the accepting
+    # states finitely often iff it eventually stays in non-accepting states (copy 2).
+    n = aut.num_states
+    edges = []
+    for e in aut.edges:
+        edges.append(Edge(e.src, e.guard, e.dst))
+        if e.dst not in aut.accepting:
+            edges.append(Edge(e.src, e.guard, n + e.dst))
+            if e.src not in aut.accepting:
+                edges.append(Edge(n + e.src, e.guard, n + e.dst))
+    names = [*(f"{aut.state_name(q)}" for q in aut.states)]
+    names += [f"{aut.state_name(q)}'" for q in aut.states]
+    return BuchiAutomaton(
+        num_states=2 * n,
+        initial=aut.initial,
+        edges=edges,
+        accepting={n + q for q in aut.states if q not in aut.accepting},
+        atoms=aut.atoms,
+        names=names,
+        metadata=meta,
+    )
+
+
+def _tight_rankings(
+    states: Sequence[int], bounds: Sequence[int], accepting: frozenset[int], r: int
+) -> Iterator[tuple[int, ...]]:
+    """The rankings ``f`` of ``states`` with ``0 <= f[j] <= bounds[j]``, even on the
+    states of ``accepting``, that take every odd rank ``1, 3, .., r`` (``r`` odd), as
+    tuples aligned with ``states``."""
+    k = len(states)
+    odd_ok = [q not in accepting for q in states]
+    # suffix maxima of the bounds of the states that may take an odd rank
+    best_after = [0] * (k + 1)
+    for j in range(k - 1, -1, -1):
+        best_after[j] = max(best_after[j + 1], bounds[j] if odd_ok[j] else 0)
+    free_after = [0] * (k + 1)
+    for j in range(k - 1, -1, -1):
+        free_after[j] = free_after[j + 1] + (1 if odd_ok[j] else 0)
+    need_all = sum(1 << o for o in range(1, r + 1, 2))
+    ranks = [0] * k
+
+    def rec(j: int, missing: int) -> Iterator[tuple[int, ...]]:
+        if j == k:
+            if not missing:
+                yield tuple(ranks)
+            return
+        if missing and (
+            missing.bit_count() > free_after[j] or missing.bit_length() - 1 > best_after[j]
+        ):
+            return
+        step = 2 if not odd_ok[j] else 1
+        for v in range(0, bounds[j] + 1, step):
+            ranks[j] = v
+            yield from rec(j + 1, missing & ~(1 << v) if v & 1 else missing)
+
+    yield from rec(0, need_all)
+
+
+def _no_fair_escape(aut: BuchiAutomaton) -> frozenset[int]:
+    """The non-accepting states with no infinite path that avoids the accepting states."""
+    from ltlcomm.omega.scc import tarjan
+
+    n = aut.num_states
+    adj: list[list[int]] = [[] for _ in range(n)]
+    for e in aut.edges:
+        if e.guard.cubes and e.src not in aut.accepting and e.dst not in aut.accepting:
+            adj[e.src].append(e.dst)
+    escape: set[int] = set()
+    for comp in tarjan(adj):  # successors' components come first
+        cyclic = len(comp) > 1 or comp[0] in adj[comp[0]]
+        if cyclic or any(d in escape for q in comp for d in adj[q]):
+            escape |= set(comp)
+    return frozenset(q for q in range(n) if q not in aut.accepting and q not in escape)
+
+
+def _subset_sccs(start: int, succ: list[list[int]], n: int) -> dict[int, int]:
+    """The SCC index of every non-empty subset reachable from ``start`` in the subset
+    construction (``succ[c][q]``: successor bitmask of ``q`` on letter class ``c``)."""
+    from ltlcomm.omega.scc import tarjan
+
+    if not start:
+        return {}
+    index = {start: 0}
+    order = [start]
+    adj: list[list[int]] = []
+    k = 0
+    while k < len(order):
+        s = order[k]
+        k += 1
+        row = []
+        for per_class in succ:
+            s2 = 0
+            q = 0
+            rest = s
+            while rest:
+                if rest & 1:
+                    s2 |= per_class[q]
+                rest >>= 1
+                q += 1
+            if s2:
+                if s2 not in index:
+                    index[s2] = len(order)
+                    order.append(s2)
+                row.append(index[s2])
+        adj.append(row)
+    comp = {}
+    for c, members in enumerate(tarjan(adj)):
+        for v in members:
+            comp[order[v]] = c
+    return comp
+
+
+def _complement_ranks(
+    aut: BuchiAutomaton, meta: dict[str, object], max_states: int, max_letters: int
+) -> BuchiAutomaton:
+    n = aut.num_states
+    acc = aut.accepting
+    # Only a state with an infinite path avoiding the accepting states can carry an odd
+    # rank in the canonical ranking of a rejected word (an odd-ranked vertex of the run
+    # DAG starts such a path); every other state is ranked like an accepting one.
+    even = acc | _no_fair_escape(aut)
+    even_mask = sum(1 << q for q in even)
+    classes = letter_partition([e.guard for e in aut.edges], aut.atoms, max_letters=max_letters)
+    reps = [g.pick() for g in classes]
+    # succ[c][q]: bitmask of the successors of q on the letters of class c
+    succ = [[0] * n for _ in classes]
+    for c, m in enumerate(reps):
+        assert m is not None
+        for q in range(n):
+            for d in aut.successors_mask(q, m):
+                succ[c][q] |= 1 << d
+
+    def members(mask: int) -> list[int]:
+        return [q for q in range(n) if mask >> q & 1]
+
+    ids: dict[tuple, int] = {}
+    names: list[str] = []
+    accepting: set[int] = set()
+    queue: deque[tuple] = deque()
+    SINK = ("sink",)
+
+    def too_big(what: str) -> NotSupportedError:
+        return NotSupportedError(
+            f"complement: the rank-based construction for a {n}-state automaton (after "
+            f"reduction; {len(acc)} accepting, {len(classes)} letter classes) passed {what}; "
+            "raise max_states or use backend='spot'"
+        )
+
+    def state(key: tuple) -> int:
+        v = ids.get(key)
+        if v is None:
+            if len(names) >= max_states:
+                raise too_big(f"max_states={max_states} macro-states")
+            v = ids[key] = len(names)
+            if key == SINK:
+                names.append("sink")
+                accepting.add(v)
+            elif len(key) == 1:
+                names.append("{" + ",".join(map(str, members(key[0]))) + "}")
+            else:
+                f, o, i = key
+                ranked = ",".join(f"{q}:{x}" for q, x in enumerate(f) if x >= 0)
+                names.append(f"{{{ranked}}} O{{{','.join(map(str, members(o)))}}} i{i}")
+                if not o:
+                    accepting.add(v)
+            queue.append(key)
+        return v
+
+    tight_cache: dict[tuple, list[tuple[int, ...]]] = {}
+
+    def tight(states: tuple[int, ...], bounds: tuple[int, ...], r: int) -> list:
+        key = (states, bounds, r)
+        got = tight_cache.get(key)
+        if got is None:
+            got = tight_cache[key] = list(_tight_rankings(states, bounds, even, r))
+        return got
+
+    def as_ranking(states: tuple[int, ...], ranks: tuple[int, ...]) -> tuple[int, ...]:
+        f = [-1] * n
+        for q, x in zip(states, ranks, strict=True):
+            f[q] = x
+        return tuple(f)
+
+    def even_rank_set(f: tuple[int, ...], i: int) -> int:
+        return sum(1 << q for q, x in enumerate(f) if x == i)
+
+    start = sum(1 << q for q in aut.initial)
+    # The subset automaton first: jumping to the ranking phase only on transitions inside
+    # one of its SCCs stays complete (the subset run of every word ends in an SCC and takes
+    # its internal transitions infinitely often) and saves most of the guessed rankings.
+    subset_scc = _subset_sccs(start, succ, n)
+    initial = [state(SINK if not start else (start,))]
+    out: list[dict[int, list[int]]] = []  # per state: dst -> letter classes
+    num_edges = 0
+    while queue:
+        key = queue.popleft()
+        src = ids[key]
+        # states leave the queue in the order of their numbers: out[src - 1] is complete
+        if src:
+            num_edges += len(out[src - 1])
+            if num_edges > _EDGES_PER_STATE * max_states:
+                raise too_big(
+                    f"{_EDGES_PER_STATE * max_states} edges ({_EDGES_PER_STATE} per allowed state)"
+                )
+        out.append({})
+        moves = out[src]
+        if key == SINK:
+            for c in range(len(classes)):
+                moves.setdefault(src, []).append(c)
+            continue
+        if len(key) == 1:  # subset phase
+            s = key[0]
+            for c in range(len(classes)):
+                s2 = 0
+                for q in members(s):
+                    s2 |= succ[c][q]
+                if not s2:
+                    moves.setdefault(state(SINK), []).append(c)
+                    continue
+                moves.setdefault(state((s2,)), []).append(c)
+                if subset_scc[s] != subset_scc[s2]:
+                    continue
+                states = tuple(members(s2))
+                free = sum(1 for q in states if q not in even)
+                for r in range(1, 2 * free, 2):
+                    bounds = tuple(r if q not in even else r - 1 for q in states)
+                    for ranks in tight(states, bounds, r):
+                        d = state((as_ranking(states, ranks), 0, 0))
+                        moves.setdefault(d, []).append(c)
+            continue
+        f, o, i = key
+        r = max(f)
+        for c in range(len(classes)):
+            bound = [-1] * n
+            for q, x in enumerate(f):
+                if x < 0:
+                    continue
+                targets = succ[c][q]
+                while targets:
+                    low = targets & -targets
+                    targets ^= low
+                    d = low.bit_length() - 1
+                    if bound[d] < 0 or x < bound[d]:
+                        bound[d] = x
+            states = tuple(q for q in range(n) if bound[q] >= 0)
+            if not states:
+                moves.setdefault(state(SINK), []).append(c)
+                continue
+            bounds = tuple(
+                bound[q] - 1 if (even_mask >> q & 1 and bound[q] & 1) else bound[q] for q in states
+            )
+            if o:
+                o_next = 0
+                for q in members(o):
+                    o_next |= succ[c][q]
+            for ranks in tight(states, bounds, r):
+                f2 = as_ranking(states, ranks)
+                if o:
+                    key2 = (f2, o_next & even_rank_set(f2, i), i)
+                else:
+                    i2 = (i + 2) % (r + 1)
+                    key2 = (f2, even_rank_set(f2, i2), i2)
+                moves.setdefault(state(key2), []).append(c)
+    guard_cache: dict[tuple[int, ...], Guard] = {}
+
+    def guard(cs: list[int]) -> Guard:
+        k = tuple(sorted(set(cs)))
+        g = guard_cache.get(k)
+        if g is None:
+            g = Guard.false(aut.atoms)
+            for c in k:
+                g = g | classes[c]
+            g = guard_cache[k] = g.minimize()
+        return g
+
+    edges = [
+        Edge(src, guard(cs), dst) for src, moves in enumerate(out) for dst, cs in moves.items()
+    ]
+    return BuchiAutomaton(
+        num_states=len(names),
+        initial=initial,
+        edges=edges,
+        accepting=accepting,
+        atoms=aut.atoms,
+        names=names,
+        metadata=meta,
+    )
+
+
+def _complement_spot(aut: BuchiAutomaton) -> BuchiAutomaton:
+    try:
+        import spot
+    except ImportError as exc:
+        from ltlcomm.omega.backends import INSTALL_HINTS
+
+        raise BackendUnavailable(
+            f"complement(backend='spot') needs Spot's Python bindings: {INSTALL_HINTS['spot']}"
+        ) from exc
+    from ltlcomm.omega.hoa import read_hoa_all
+    from ltlcomm.omega.relabel import with_atoms
+    from ltlcomm.omega.trim import trim
+
+    # Spot 2.13's complement can return an empty automaton for an input whose initial
+    # state has no edge and whose unreachable states are nondeterministic; trimmed input
+    # (no unreachable or dead states) avoids that.
+    small = trim(aut)
+    if not small.initial:
+        return _universal(aut.atoms, _meta(aut, "trivial"))
+    result = spot.postprocess(spot.complement(spot.automaton(small.to_hoa())), "Buchi", "SBAcc")
+    back = read_hoa_all(result.to_str("hoa"))[0]
+    assert isinstance(back, BuchiAutomaton)
+    meta = {**_meta(aut, "spot"), "backend": "spot"}
+    return with_atoms(back, aut.atoms).replace(metadata=meta, names=None)
+
+
+def complement(
+    aut: Automaton,
+    *,
+    backend: str = "builtin",
+    max_states: int = 20_000,
+    max_letters: int = 4096,
+) -> BuchiAutomaton:
+    """A state-based Büchi automaton accepting exactly the words ``aut`` rejects.
+
+    Parameters
+    ----------
+    aut
+        A Büchi automaton, or a generalized one (degeneralized first). Words are over the
+        letters ``2^aut.atoms``; the result has the same atoms.
+    backend
+        ``"builtin"``: the rank-based construction described in the module docstring (the
+        two-copy construction when the reduced input is deterministic). ``"spot"``:
+        Spot's ``complement``, then ``postprocess`` to state-based Büchi.
+    max_states
+        The most macro-states the built-in construction may create before it gives up.
+    max_letters
+        The most letter classes (see :func:`letter_partition`) the built-in construction
+        works over.
+
+    Returns
+    -------
+    BuchiAutomaton
+        Trimmed (and reduced by direct simulation up to 600 states); at least one state.
+        ``metadata["formula"]`` is ``!(f)`` when ``aut`` records a formula ``f``;
+        ``metadata["construction"]`` is ``"rank"``, ``"deterministic"``, ``"trivial"``
+        or ``"spot"``.
+
+    Raises
+    ------
+    NotSupportedError
+        The built-in construction would need more than ``max_states`` macro-states or
+        ``max_letters`` letter classes; the message gives the numbers.
+    BackendUnavailable
+        ``backend="spot"`` without Spot's Python bindings.
+    AutomatonError
+        An unknown backend name (a ``ValueError``).
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import translate
+    >>> fg_a = translate("F G a", backend="tableau")  # not determinizable as Büchi
+    >>> gf_not_a = complement(fg_a)
+    >>> gf_not_a.accepts([], [{"a"}, set()]), gf_not_a.accepts([set()], [{"a"}])
+    (True, False)
+    >>> gf_not_a.metadata["formula"]
+    '!(F G a)'
+    """
+    if backend not in COMPLEMENT_BACKENDS:
+        raise AutomatonError(
+            f"unknown complement backend {backend!r}; choose one of "
+            f"{', '.join(COMPLEMENT_BACKENDS)}"
+        )
+    if isinstance(aut, GeneralizedBuchiAutomaton):
+        from ltlcomm.omega.degeneralize import degeneralize
+
+        aut = degeneralize(aut)
+    if backend == "spot":
+        return _complement_spot(aut)
+    from ltlcomm.omega.product import complete
+    from ltlcomm.omega.translate import reduce
+
+    small = reduce(aut)
+    if not small.accepting or not small.initial:
+        return _universal(aut.atoms, _meta(aut, "trivial"))
+    full = complete(small)
+    if is_deterministic(full):
+        return _finish(_complement_deterministic(full, _meta(aut, "deterministic")))
+    return _finish(_complement_ranks(small, _meta(aut, "rank"), max_states, max_letters))
