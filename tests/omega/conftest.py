@@ -187,3 +187,51 @@ def recorded_index() -> dict[str, dict[str, str]]:
         tool: json.loads((AUTOMATA / "recorded" / tool / "index.json").read_text())
         for tool in ("ltl2tgba", "ltl2ba")
     }
+
+
+def _random_hoa_guard(rng, k: int) -> str:
+    x = rng.random()
+    if x < 0.1:
+        return "t"
+    if x < 0.13:
+        return "f"
+    cubes = []
+    for _ in range(rng.randint(1, 2)):
+        lits = []
+        for i in range(k):
+            y = rng.random()
+            if y < 0.35:
+                lits.append(str(i))
+            elif y < 0.7:
+                lits.append(f"!{i}")
+        cubes.append("&".join(lits) or "t")
+    return " | ".join(f"({c})" for c in cubes)
+
+
+def random_hoa_text(rng, n: int, k: int, *, trans: bool = False, sets: int = 1) -> str:
+    """HOA text of a random automaton: ``n`` states, ``k`` atoms (``a``, ``b``), 1-2
+    start states, 0-3 edges per state (1-3 for state 0) with random guards (``t`` and
+    ``f`` included), Büchi (``sets=1``) or generalized Büchi marks on states or (with
+    ``trans``) on edges."""
+    acc = " & ".join(f"Inf({i})" for i in range(sets))
+    lines = ["HOA: v1", f"States: {n}"]
+    starts = rng.sample(range(n), rng.choice([1, 1, 1, 2]) if n > 1 else 1)
+    lines += [f"Start: {q}" for q in sorted(starts)]
+    lines.append(f"AP: {k} " + " ".join(f'"{a}"' for a in "ab"[:k]))
+    lines += [f"Acceptance: {sets} {acc}", "--BODY--"]
+    for q in range(n):
+        marks = [str(i) for i in range(sets) if rng.random() < 0.5]
+        lines.append(f"State: {q} {{{' '.join(marks)}}}" if marks and not trans else f"State: {q}")
+        for _ in range(rng.randint(0 if q else 1, 3)):
+            tm = [str(i) for i in range(sets) if rng.random() < 0.5]
+            ms = f" {{{' '.join(tm)}}}" if trans and tm else ""
+            lines.append(f"[{_random_hoa_guard(rng, k)}] {rng.randrange(n)}{ms}")
+    lines.append("--END--")
+    return "\n".join(lines) + "\n"
+
+
+@pytest.fixture(scope="session")
+def random_hoa():
+    """``random_hoa(rng, n, k, trans=False, sets=1)``: random HOA text (see
+    :func:`random_hoa_text`), for tests against Spot."""
+    return random_hoa_text
