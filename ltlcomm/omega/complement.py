@@ -25,7 +25,8 @@ chosen over the slice-based one because its correctness argument is short (ranks
 grow along a run, a run that stays at an even rank pins the breakpoint at that rank) and
 its states are plain data; its blow-up is ``O((0.76 n)^n)`` macro-states, so a size guard
 (``max_states``) refuses inputs that would explode, naming the numbers. The result is
-trimmed and, when it is small enough, reduced by direct simulation.
+trimmed, quotiented by bisimulation and, when it is small enough, reduced by direct
+simulation.
 
 Guards are handled by *letter classes*: letters that every guard of the input treats
 alike move the complement alike, so the construction runs over one representative letter
@@ -158,11 +159,54 @@ def _universal(atoms: tuple[str, ...], meta: dict[str, object]) -> BuchiAutomato
     )
 
 
+def _bisimulation_quotient(aut: BuchiAutomaton) -> BuchiAutomaton:
+    """The quotient by the coarsest bisimulation that respects acceptance: states with,
+    letter class by letter class, the same blocks of successors are merged (the language
+    is unchanged). Much cheaper than direct simulation, so it runs first."""
+    from ltlcomm.omega.simulation import letter_classes
+
+    reps = letter_classes([e.guard for e in aut.edges], aut.atoms)
+    succ = [[aut.successors_mask(q, m) for m in reps] for q in aut.states]
+    block = [1 if q in aut.accepting else 0 for q in aut.states]
+    count = len(set(block))
+    while True:
+        sigs: dict[tuple, int] = {}
+        block = [
+            sigs.setdefault(
+                (block[q], tuple(frozenset(block[d] for d in s) for s in succ[q])), len(sigs)
+            )
+            for q in aut.states
+        ]
+        if len(sigs) == count:
+            break
+        count = len(sigs)
+    if count == aut.num_states:
+        return aut
+    rep: dict[int, int] = {}
+    for q in aut.states:
+        rep.setdefault(block[q], q)
+    merged: dict[tuple[int, int], Guard] = {}
+    for e in aut.edges:
+        if rep[block[e.src]] == e.src:
+            key = (block[e.src], block[e.dst])
+            merged[key] = merged[key] | e.guard if key in merged else e.guard
+    names = None if aut.names is None else [aut.state_name(rep[b]) for b in range(count)]
+    return BuchiAutomaton(
+        num_states=count,
+        initial={block[q] for q in aut.initial},
+        edges=[Edge(b, g.minimize(), d) for (b, d), g in merged.items()],
+        accepting={block[q] for q in aut.accepting},
+        atoms=aut.atoms,
+        names=names,
+        metadata=aut.metadata,
+    )
+
+
 def _finish(aut: BuchiAutomaton) -> BuchiAutomaton:
     from ltlcomm.omega.translate import reduce
     from ltlcomm.omega.trim import trim
 
-    aut = trim(aut)
+    aut = _bisimulation_quotient(trim(aut))
     if aut.num_states <= _SIMULATION_LIMIT:
         aut = reduce(aut)
     if not aut.num_states:
@@ -187,9 +231,12 @@ def _complement_deterministic(aut: BuchiAutomaton, meta: dict[str, object]) -> B
                 edges.append(Edge(n + e.src, e.guard, n + e.dst))
     names = [*(f"{aut.state_name(q)}" for q in aut.states)]
     names += [f"{aut.state_name(q)}'" for q in aut.states]
+    # a run may also be in copy 2 from the start (then the simulation reduction can drop
+    # the copy-1 initial state when copy 2 simulates it)
+    initial = set(aut.initial) | {n + q for q in aut.initial if q not in aut.accepting}
     return BuchiAutomaton(
         num_states=2 * n,
-        initial=aut.initial,
+        initial=initial,
         edges=edges,
         accepting={n + q for q in aut.states if q not in aut.accepting},
         atoms=aut.atoms,
@@ -250,21 +297,29 @@ def _no_fair_escape(aut: BuchiAutomaton) -> frozenset[int]:
     return frozenset(q for q in range(n) if q not in aut.accepting and q not in escape)
 
 
-def _subset_sccs(start: int, succ: list[list[int]], n: int) -> dict[int, int]:
-    """The SCC index of every non-empty subset reachable from ``start`` in the subset
-    construction (``succ[c][q]``: successor bitmask of ``q`` on letter class ``c``)."""
+def _subset_graph(
+    start: int, succ: list[list[int]], odd_capable: int
+) -> tuple[dict[int, int], dict[int, int]]:
+    """The subset construction from ``start`` (``succ[c][q]``: successor bitmask of ``q``
+    on letter class ``c``): the SCC index of every reachable non-empty subset, and its
+    *room*: the largest ``m`` such that some run of the subset construction from it stays
+    forever in subsets with at least ``m`` states of ``odd_capable`` (or ends in the empty
+    subset). A tight ranking of maximal rank ``r`` needs ``(r + 1) / 2`` such states at
+    every step, so rankings whose subset has less room are dead and not built."""
     from ltlcomm.omega.scc import tarjan
 
     if not start:
-        return {}
+        return {}, {}
     index = {start: 0}
     order = [start]
     adj: list[list[int]] = []
+    dies: list[bool] = []
     k = 0
     while k < len(order):
         s = order[k]
         k += 1
         row = []
+        dead_end = False
         for per_class in succ:
             s2 = 0
             q = 0
@@ -279,12 +334,30 @@ def _subset_sccs(start: int, succ: list[list[int]], n: int) -> dict[int, int]:
                     index[s2] = len(order)
                     order.append(s2)
                 row.append(index[s2])
+            else:
+                dead_end = True
         adj.append(row)
+        dies.append(dead_end)
     comp = {}
     for c, members in enumerate(tarjan(adj)):
         for v in members:
             comp[order[v]] = c
-    return comp
+    count = [(s & odd_capable).bit_count() for s in order]
+    room = dict.fromkeys(order, 0)
+    for m in range(1, max(count) + 1):
+        alive = {v for v in range(len(order)) if count[v] >= m}
+        changed = True
+        while changed:
+            changed = False
+            for v in list(alive):
+                if not dies[v] and not any(d in alive for d in adj[v]):
+                    alive.discard(v)
+                    changed = True
+        if not alive:
+            break
+        for v in alive:
+            room[order[v]] = m
+    return comp, room
 
 
 def _complement_ranks(
@@ -365,7 +438,7 @@ def _complement_ranks(
     # The subset automaton first: jumping to the ranking phase only on transitions inside
     # one of its SCCs stays complete (the subset run of every word ends in an SCC and takes
     # its internal transitions infinitely often) and saves most of the guessed rankings.
-    subset_scc = _subset_sccs(start, succ, n)
+    subset_scc, room = _subset_graph(start, succ, ((1 << n) - 1) & ~even_mask)
     initial = [state(SINK if not start else (start,))]
     out: list[dict[int, list[int]]] = []  # per state: dst -> letter classes
     num_edges = 0
@@ -398,7 +471,7 @@ def _complement_ranks(
                 if subset_scc[s] != subset_scc[s2]:
                     continue
                 states = tuple(members(s2))
-                free = sum(1 for q in states if q not in even)
+                free = min(room[s2], sum(1 for q in states if q not in even))
                 for r in range(1, 2 * free, 2):
                     bounds = tuple(r if q not in even else r - 1 for q in states)
                     for ranks in tight(states, bounds, r):
@@ -422,6 +495,8 @@ def _complement_ranks(
             states = tuple(q for q in range(n) if bound[q] >= 0)
             if not states:
                 moves.setdefault(state(SINK), []).append(c)
+                continue
+            if 2 * room[sum(1 << q for q in states)] < r + 1:
                 continue
             bounds = tuple(
                 bound[q] - 1 if (even_mask >> q & 1 and bound[q] & 1) else bound[q] for q in states
