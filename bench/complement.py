@@ -2,7 +2,8 @@
 
 Corpus: random Büchi automata in HOA (2-4 states, 1-2 atoms, random guards, acceptance
 marks on states or on edges, seeded). For each, ltlcomm's ``complement`` (built-in:
-rank-based, or two-copy when the reduced input is deterministic) and Spot's
+rank-based on the transition-based input as read, or two-copy when the reduced input
+is deterministic) and Spot's
 ``complement`` followed by ``postprocess(..., "Buchi", "SBAcc")`` (the baseline, same
 process, same input with unreachable states purged); states, edges and wall time of both,
 and the languages are checked equal with ``spot.are_equivalent``. Prints a table per
@@ -79,13 +80,13 @@ def main() -> None:
     for idx in range(args.count):
         n, k, trans = rng.randint(lo, hi), rng.randint(1, 2), rng.random() < 0.5
         text = random_hoa(rng, n, k, trans)
-        ours_in = read_hoa_all(text)[0]
+        ours_in = read_hoa_all(text, generalized=True)[0]  # marks as written
         row: dict[str, object] = {
             "id": idx,
             "states_in": n,
             "atoms": k,
             "marks": "edges" if trans else "states",
-            "buchi_states": ours_in.num_states,
+            "states_read": ours_in.num_states,
             "reduced_states": reduce(ours_in).num_states,
         }
         t0 = time.perf_counter()
@@ -179,7 +180,7 @@ def main() -> None:
     ))  # fmt: skip
     print(f"refused for size: {len(refused)}")
     for r in refused:
-        print(f"  #{r['id']}: {r['buchi_states']} states as read, {r['reduced_states']} reduced: ")
+        print(f"  #{r['id']}: {r['states_read']} states as read, {r['reduced_states']} reduced: ")
         print(f"    {r['refusal']}")
     result = {
         "benchmark": "complement",
@@ -203,7 +204,7 @@ def main() -> None:
     OUT.mkdir(exist_ok=True)
     (OUT / f"{stem}.json").write_text(json.dumps(result, indent=1) + "\n")
     fields = [
-        "id", "states_in", "atoms", "marks", "buchi_states", "reduced_states", "construction",
+        "id", "states_in", "atoms", "marks", "states_read", "reduced_states", "construction",
         "ours_states", "ours_edges", "ours_ms", "spot_states", "spot_edges", "spot_ms",
         "state_ratio", "equivalent", "refusal",
     ]  # fmt: skip

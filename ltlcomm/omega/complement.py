@@ -3,30 +3,36 @@
 :func:`complement` returns a state-based Büchi automaton accepting exactly the infinite
 words (over the letters ``2^atoms``) that the input rejects. The built-in construction
 is the rank-based one of Kupferman and Vardi with the tight rankings of Friedgut,
-Kupferman and Vardi and Schewe's single-rank breakpoint:
+Kupferman and Vardi and Schewe's single-rank breakpoint, run on *transition-based*
+acceptance (a Büchi automaton's accepting states become marks on the edges leaving them;
+a generalized automaton with one set is used as it is, which saves the states that
+degeneralizing would add):
 
 * The input is first trimmed and reduced by direct simulation (the language is kept), so
   that ``n`` is as small as possible; the construction is exponential in ``n``.
 * When the reduced input, completed with a sink, is *deterministic*, the complement is
   the classic two-copy automaton (``2 (n + 1)`` states at most): copy 1 follows the run,
-  copy 2 follows it through non-accepting states only and accepts.
-* Otherwise a first phase runs the subset construction. At some point the complement
-  guesses a *tight level ranking* ``f`` of the current subset ``S``: ranks ``0 .. r``
-  with ``r`` odd, every odd rank ``1, 3, .., r`` taken by some state, even ranks on
-  accepting states. From then on it guesses, letter by letter, a tight ranking ``f'`` of
-  the successor subset with the same maximal rank ``r`` and ``f'(q') <= f(q)`` on every
-  edge ``q -> q'`` (the ranks of the run DAG never grow). A breakpoint set ``O`` holds the
-  states of one even rank ``i`` that have not yet left it; when ``O`` is empty the state
-  is accepting and ``i`` moves to the next even rank. A word is accepted iff every run
-  of the input on it visits the accepting states finitely often.
+  copy 2 follows it over unmarked edges only and accepts.
+* Otherwise a first phase runs the subset construction. On a transition inside one of
+  its SCCs the complement may guess a *tight level ranking* ``f`` of the current subset
+  ``S``: ranks ``0 .. r`` with ``r`` odd, every odd rank ``1, 3, .., r`` taken by some
+  state, odd ranks only on states with an infinite path of unmarked edges. From then on
+  it guesses, letter by letter, a tight ranking ``f'`` of the successor subset with the
+  same maximal rank ``r`` and ``f'(q') <= f(q)`` on every edge ``q -> q'`` (the ranks of
+  the run DAG never grow), strictly below ``f(q)`` when ``f(q)`` is odd and the edge is
+  marked. A breakpoint set ``O`` holds the states of one even rank ``i`` that have not
+  yet left it; when ``O`` is empty the state is accepting and ``i`` moves to the next
+  even rank. So an accepting run of the complement certifies that every run of the
+  input ends at a constant odd rank, where it takes no marked edge; conversely the
+  canonical ranking of a rejected word is such a certificate from some point on.
 
 An empty subset (no run left) goes to an accepting sink. The rank-based construction was
 chosen over the slice-based one because its correctness argument is short (ranks never
 grow along a run, a run that stays at an even rank pins the breakpoint at that rank) and
 its states are plain data; its blow-up is ``O((0.76 n)^n)`` macro-states, so a size guard
-(``max_states``) refuses inputs that would explode, naming the numbers. The result is
-trimmed, quotiented by bisimulation and, when it is small enough, reduced by direct
-simulation.
+(``max_states``, and 50 edges per allowed state) refuses inputs that would explode,
+naming the numbers. The result is trimmed, quotiented by bisimulation and, when it is
+small enough, reduced by direct simulation.
 
 Guards are handled by *letter classes*: letters that every guard of the input treats
 alike move the complement alike, so the construction runs over one representative letter
@@ -49,6 +55,7 @@ from __future__ import annotations
 
 from collections import deque
 from collections.abc import Iterator, Sequence
+from typing import Any, cast
 
 from ltlcomm.errors import AutomatonError, BackendUnavailable, NotSupportedError
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
@@ -116,7 +123,7 @@ def letter_partition(
     return regions
 
 
-def is_deterministic(aut: BuchiAutomaton) -> bool:
+def is_deterministic(aut: Automaton) -> bool:
     """Whether ``aut`` has at most one initial state and, from every state, pairwise
     disjoint guards (at most one successor per letter).
 
@@ -218,27 +225,67 @@ def _finish(aut: BuchiAutomaton) -> BuchiAutomaton:
     return aut
 
 
-def _complement_deterministic(aut: BuchiAutomaton, meta: dict[str, object]) -> BuchiAutomaton:
-    # aut is complete and deterministic: its unique run on a word visits the accepting
-    # states finitely often iff it eventually stays in non-accepting states (copy 2).
+def _as_tba(aut: Automaton) -> GeneralizedBuchiAutomaton:
+    """The same language with one set of accepting edges: a Büchi automaton's edges leaving
+    accepting states, a generalized one's only set (all edges when it has none), or the
+    degeneralized automaton's when it has several."""
+    if isinstance(aut, BuchiAutomaton):
+        return aut.to_generalized()
+    if aut.num_sets == 1:
+        return aut
+    if aut.num_sets == 0:
+        return GeneralizedBuchiAutomaton(
+            num_states=aut.num_states, initial=aut.initial, edges=aut.edges,
+            marks=[{0}] * len(aut.edges), num_sets=1, atoms=aut.atoms, names=aut.names,
+            metadata=aut.metadata,
+        )  # fmt: skip
+    from ltlcomm.omega.degeneralize import degeneralize
+
+    return degeneralize(aut).to_generalized()
+
+
+def _complete(aut: GeneralizedBuchiAutomaton) -> GeneralizedBuchiAutomaton:
+    """``aut`` with a sink reached, without marks, on the letters a state has no edge for."""
+    sink = aut.num_states
+    edges, marks = list(aut.edges), list(aut.marks)
+    for q in aut.states:
+        covered = Guard.false(aut.atoms)
+        for e in aut.out_edges(q):
+            covered = covered | e.guard
+        rest = ~covered
+        if not rest.is_false:
+            edges.append(Edge(q, rest, sink))
+            marks.append(frozenset())
+    if len(edges) == len(aut.edges) and aut.initial:
+        return aut
+    edges.append(Edge(sink, Guard.true(aut.atoms), sink))
+    marks.append(frozenset())
+    return GeneralizedBuchiAutomaton(
+        num_states=sink + 1, initial=aut.initial or {sink}, edges=edges, marks=marks,
+        num_sets=1, atoms=aut.atoms, metadata=aut.metadata,
+    )  # fmt: skip
+
+
+def _complement_deterministic(
+    aut: GeneralizedBuchiAutomaton, meta: dict[str, object]
+) -> BuchiAutomaton:
+    # aut is complete and deterministic: its unique run on a word takes the accepting
+    # edges finitely often iff it eventually takes only unmarked edges (copy 2).
     n = aut.num_states
     edges = []
-    for e in aut.edges:
+    for e, m in zip(aut.edges, aut.marks, strict=True):
         edges.append(Edge(e.src, e.guard, e.dst))
-        if e.dst not in aut.accepting:
-            edges.append(Edge(e.src, e.guard, n + e.dst))
-            if e.src not in aut.accepting:
-                edges.append(Edge(n + e.src, e.guard, n + e.dst))
-    names = [*(f"{aut.state_name(q)}" for q in aut.states)]
-    names += [f"{aut.state_name(q)}'" for q in aut.states]
+        edges.append(Edge(e.src, e.guard, n + e.dst))
+        if not m:
+            edges.append(Edge(n + e.src, e.guard, n + e.dst))
+    names = [aut.state_name(q) for q in aut.states] + [f"{aut.state_name(q)}'" for q in aut.states]
     # a run may also be in copy 2 from the start (then the simulation reduction can drop
     # the copy-1 initial state when copy 2 simulates it)
-    initial = set(aut.initial) | {n + q for q in aut.initial if q not in aut.accepting}
     return BuchiAutomaton(
         num_states=2 * n,
-        initial=initial,
+        initial=set(aut.initial) | {n + q for q in aut.initial},
         edges=edges,
-        accepting={n + q for q in aut.states if q not in aut.accepting},
+        accepting=range(n, 2 * n),
         atoms=aut.atoms,
         names=names,
         metadata=meta,
@@ -246,13 +293,13 @@ def _complement_deterministic(aut: BuchiAutomaton, meta: dict[str, object]) -> B
 
 
 def _tight_rankings(
-    states: Sequence[int], bounds: Sequence[int], accepting: frozenset[int], r: int
+    states: Sequence[int], bounds: Sequence[int], even: frozenset[int], r: int
 ) -> Iterator[tuple[int, ...]]:
     """The rankings ``f`` of ``states`` with ``0 <= f[j] <= bounds[j]``, even on the
-    states of ``accepting``, that take every odd rank ``1, 3, .., r`` (``r`` odd), as
+    states of ``even``, that take every odd rank ``1, 3, .., r`` (``r`` odd), as
     tuples aligned with ``states``."""
     k = len(states)
-    odd_ok = [q not in accepting for q in states]
+    odd_ok = [q not in even for q in states]
     # suffix maxima of the bounds of the states that may take an odd rank
     best_after = [0] * (k + 1)
     for j in range(k - 1, -1, -1):
@@ -280,21 +327,21 @@ def _tight_rankings(
     yield from rec(0, need_all)
 
 
-def _no_fair_escape(aut: BuchiAutomaton) -> frozenset[int]:
-    """The non-accepting states with no infinite path that avoids the accepting states."""
+def _no_fair_escape(aut: GeneralizedBuchiAutomaton) -> frozenset[int]:
+    """The states with no infinite path of unmarked edges."""
     from ltlcomm.omega.scc import tarjan
 
     n = aut.num_states
     adj: list[list[int]] = [[] for _ in range(n)]
-    for e in aut.edges:
-        if e.guard.cubes and e.src not in aut.accepting and e.dst not in aut.accepting:
+    for e, m in zip(aut.edges, aut.marks, strict=True):
+        if e.guard.cubes and not m:
             adj[e.src].append(e.dst)
     escape: set[int] = set()
     for comp in tarjan(adj):  # successors' components come first
         cyclic = len(comp) > 1 or comp[0] in adj[comp[0]]
         if cyclic or any(d in escape for q in comp for d in adj[q]):
             escape |= set(comp)
-    return frozenset(q for q in range(n) if q not in aut.accepting and q not in escape)
+    return frozenset(q for q in range(n) if q not in escape)
 
 
 def _subset_graph(
@@ -361,24 +408,27 @@ def _subset_graph(
 
 
 def _complement_ranks(
-    aut: BuchiAutomaton, meta: dict[str, object], max_states: int, max_letters: int
+    aut: GeneralizedBuchiAutomaton, meta: dict[str, object], max_states: int, max_letters: int
 ) -> BuchiAutomaton:
     n = aut.num_states
-    acc = aut.accepting
-    # Only a state with an infinite path avoiding the accepting states can carry an odd
-    # rank in the canonical ranking of a rejected word (an odd-ranked vertex of the run
-    # DAG starts such a path); every other state is ranked like an accepting one.
-    even = acc | _no_fair_escape(aut)
+    # Only a state with an infinite path of unmarked edges can carry an odd rank in the
+    # canonical ranking of a rejected word (an odd-ranked vertex of the run DAG starts
+    # such a path); every other state gets even ranks only.
+    even = _no_fair_escape(aut)
     even_mask = sum(1 << q for q in even)
     classes = letter_partition([e.guard for e in aut.edges], aut.atoms, max_letters=max_letters)
     reps = [g.pick() for g in classes]
-    # succ[c][q]: bitmask of the successors of q on the letters of class c
+    # succ[c][q] / marked[c][q]: bitmasks of the successors of q on the letters of class
+    # c, over any edge / over a marked edge
     succ = [[0] * n for _ in classes]
-    for c, m in enumerate(reps):
-        assert m is not None
-        for q in range(n):
-            for d in aut.successors_mask(q, m):
-                succ[c][q] |= 1 << d
+    marked = [[0] * n for _ in classes]
+    for e, mk in zip(aut.edges, aut.marks, strict=True):
+        for c, m in enumerate(reps):
+            assert m is not None
+            if e.guard.evaluate_mask(m):
+                succ[c][e.src] |= 1 << e.dst
+                if mk:
+                    marked[c][e.src] |= 1 << e.dst
 
     def members(mask: int) -> list[int]:
         return [q for q in range(n) if mask >> q & 1]
@@ -392,7 +442,8 @@ def _complement_ranks(
     def too_big(what: str) -> NotSupportedError:
         return NotSupportedError(
             f"complement: the rank-based construction for a {n}-state automaton (after "
-            f"reduction; {len(acc)} accepting, {len(classes)} letter classes) passed {what}; "
+            f"reduction; {n - len(even)} states may take odd ranks, {len(classes)} letter "
+            f"classes) passed {what}; "
             "raise max_states or use backend='spot'"
         )
 
@@ -486,12 +537,15 @@ def _complement_ranks(
                 if x < 0:
                     continue
                 targets = succ[c][q]
+                # an odd rank may not stay the same across a marked edge
+                drop = marked[c][q] if x & 1 else 0
                 while targets:
                     low = targets & -targets
                     targets ^= low
                     d = low.bit_length() - 1
-                    if bound[d] < 0 or x < bound[d]:
-                        bound[d] = x
+                    y = x - 1 if drop & low else x
+                    if bound[d] < 0 or y < bound[d]:
+                        bound[d] = y
             states = tuple(q for q in range(n) if bound[q] >= 0)
             if not states:
                 moves.setdefault(state(SINK), []).append(c)
@@ -539,7 +593,7 @@ def _complement_ranks(
     )
 
 
-def _complement_spot(aut: BuchiAutomaton) -> BuchiAutomaton:
+def _complement_spot(aut: Automaton) -> BuchiAutomaton:
     try:
         import spot
     except ImportError as exc:
@@ -555,7 +609,7 @@ def _complement_spot(aut: BuchiAutomaton) -> BuchiAutomaton:
     # Spot 2.13's complement can return an empty automaton for an input whose initial
     # state has no edge and whose unreachable states are nondeterministic; trimmed input
     # (no unreachable or dead states) avoids that.
-    small = trim(aut)
+    small: Automaton = trim(cast(Any, aut))
     if not small.initial:
         return _universal(aut.atoms, _meta(aut, "trivial"))
     result = spot.postprocess(spot.complement(spot.automaton(small.to_hoa())), "Buchi", "SBAcc")
@@ -577,8 +631,9 @@ def complement(
     Parameters
     ----------
     aut
-        A Büchi automaton, or a generalized one (degeneralized first). Words are over the
-        letters ``2^aut.atoms``; the result has the same atoms.
+        A Büchi automaton, or a generalized one (with one acceptance set it is used as
+        it is, with several it is degeneralized first). Words are over the letters
+        ``2^aut.atoms``; the result has the same atoms.
     backend
         ``"builtin"``: the rank-based construction described in the module docstring (the
         two-copy construction when the reduced input is deterministic). ``"spot"``:
@@ -592,7 +647,8 @@ def complement(
     Returns
     -------
     BuchiAutomaton
-        Trimmed (and reduced by direct simulation up to 600 states); at least one state.
+        Trimmed, quotiented by bisimulation (and reduced by direct simulation up to 600
+        states); at least one state.
         ``metadata["formula"]`` is ``!(f)`` when ``aut`` records a formula ``f``;
         ``metadata["construction"]`` is ``"rank"``, ``"deterministic"``, ``"trivial"``
         or ``"spot"``.
@@ -622,19 +678,14 @@ def complement(
             f"unknown complement backend {backend!r}; choose one of "
             f"{', '.join(COMPLEMENT_BACKENDS)}"
         )
-    if isinstance(aut, GeneralizedBuchiAutomaton):
-        from ltlcomm.omega.degeneralize import degeneralize
-
-        aut = degeneralize(aut)
     if backend == "spot":
         return _complement_spot(aut)
-    from ltlcomm.omega.product import complete
     from ltlcomm.omega.translate import reduce
 
-    small = reduce(aut)
-    if not small.accepting or not small.initial:
+    small = reduce(_as_tba(aut))
+    if not small.initial or not any(small.marks):
         return _universal(aut.atoms, _meta(aut, "trivial"))
-    full = complete(small)
+    full = _complete(small)
     if is_deterministic(full):
         return _finish(_complement_deterministic(full, _meta(aut, "deterministic")))
     return _finish(_complement_ranks(small, _meta(aut, "rank"), max_states, max_letters))

@@ -193,8 +193,9 @@ def test_complement_against_spot_on_random_automata(random_hoa):
 
     rng = random.Random(5)
     constructions: dict[str, int] = {}
-    for text, k in corpus(random_hoa, seed=2024, count=400):
-        ours = read_hoa_all(text)[0]
+    for j, (text, k) in enumerate(corpus(random_hoa, seed=2024, count=400)):
+        # read as it is written (marks on edges: transition-based input) or as Büchi
+        ours = read_hoa_all(text, generalized=j % 2 == 0)[0]
         c = complement(ours)
         constructions[str(c.metadata["construction"])] = (
             constructions.get(str(c.metadata["construction"]), 0) + 1
@@ -215,8 +216,8 @@ def test_complement_against_spot_on_random_automata(random_hoa):
 def test_spot_backend_agrees_with_builtin(random_hoa):
     import spot
 
-    for text, _ in corpus(random_hoa, seed=99, count=80, max_n=4):
-        ours = read_hoa_all(text)[0]
+    for j, (text, _) in enumerate(corpus(random_hoa, seed=99, count=80, max_n=4)):
+        ours = read_hoa_all(text, generalized=j % 2 == 0)[0]
         via_spot = complement(ours, backend="spot")
         assert via_spot.atoms == ours.atoms
         builtin = complement(ours)
@@ -229,6 +230,17 @@ def test_spot_backend_agrees_with_builtin(random_hoa):
 @given(data=st.data())
 def test_complement_rejects_exactly_the_accepted_words(data, automaton_strategy, word_strategy):
     aut = data.draw(automaton_strategy(max_states=4, atoms=AB))
+    c = complement(aut)
+    assert intersection(aut, c).is_empty()
+    for _ in range(8):
+        u, v = data.draw(word_strategy(AB))
+        assert c.accepts(u, v) != aut.accepts(u, v)
+
+
+@settings(max_examples=40)
+@given(data=st.data())
+def test_complement_of_generalized_automata(data, automaton_strategy, word_strategy):
+    aut = data.draw(automaton_strategy(max_states=3, atoms=AB, generalized=True))
     c = complement(aut)
     assert intersection(aut, c).is_empty()
     for _ in range(8):

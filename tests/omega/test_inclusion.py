@@ -99,7 +99,7 @@ def test_inclusion_against_spot_on_random_pairs(random_hoa):
         atoms = ("a", "b")[:k]
         ta = random_hoa(rng, rng.randint(1, 4), k, trans=rng.random() < 0.5)
         tb = random_hoa(rng, rng.randint(1, 4), k, trans=rng.random() < 0.5)
-        a, b = read_hoa_all(ta)[0], read_hoa_all(tb)[0]
+        a, b = read_hoa_all(ta, generalized=True)[0], read_hoa_all(tb)[0]
         sa, sb = spot_automaton(spot, ta), spot_automaton(spot, tb)
         got = contains(a, b)
         assert got == spot.contains(sa, sb), (ta, tb)
