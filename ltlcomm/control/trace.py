@@ -24,10 +24,23 @@ Examples
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping, Sequence
-from typing import Any
+from typing import TYPE_CHECKING, Union
 
 import numpy as np
 from numpy.typing import NDArray
+
+from ltlcomm.errors import ParameterError, ParameterTypeError
+
+if TYPE_CHECKING:  # pragma: no cover
+    from numpy.typing import ArrayLike
+
+    from ltlcomm.geometry import HPolytope, Workspace
+
+#: A polytope as the labelling reads it: an H-polytope, or its pair ``(A, b)``.
+Polytope = Union["HPolytope", "tuple[ArrayLike, ArrayLike]"]
+#: Regions of interest: a workspace (its ``regions``), a mapping ``name -> polytope``, or a
+#: :class:`RegionTable` built from either.
+Regions = Union["Workspace", "Mapping[str, Polytope]", "RegionTable"]
 
 __all__ = ["RegionTable", "collapse", "label_states", "region_table", "trace"]
 
@@ -46,10 +59,10 @@ class RegionTable:
         :class:`~ltlcomm.geometry.Workspace` (its ``regions``) is accepted too.
     """
 
-    def __init__(self, regions: Any):
+    def __init__(self, regions: Workspace | Mapping[str, Polytope]):
         mapping = getattr(regions, "regions", regions)
         if not isinstance(mapping, Mapping):
-            raise TypeError(
+            raise ParameterTypeError(
                 f"regions must be a Workspace or a mapping name -> polytope, got "
                 f"{type(regions).__name__}"
             )
@@ -67,7 +80,7 @@ class RegionTable:
         try:
             return self.names.index(name)
         except ValueError:
-            raise ValueError(
+            raise ParameterError(
                 f"unknown region {name!r}; the regions are {', '.join(self.names)}"
             ) from None
 
@@ -78,7 +91,7 @@ class RegionTable:
         for i, (A, b) in enumerate(self._tables):
             d = A.shape[1]
             if d > X.shape[1]:
-                raise ValueError(
+                raise ParameterError(
                     f"region {self.names[i]!r} has dimension {d} but the states have only "
                     f"{X.shape[1]} coordinates"
                 )
@@ -97,29 +110,27 @@ class RegionTable:
         return idx
 
 
-def _halfspaces(poly: Any, *, where: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    if hasattr(poly, "A") and hasattr(poly, "b"):
-        A, b = poly.A, poly.b
-    else:
-        try:
-            A, b = poly
-        except (TypeError, ValueError):
-            raise TypeError(
+def _halfspaces(poly: Polytope, *, where: str) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    A, b = getattr(poly, "A", None), getattr(poly, "b", None)
+    if A is None or b is None:
+        if not (isinstance(poly, tuple | list) and len(poly) == 2):
+            raise ParameterTypeError(
                 f"{where}: expected an HPolytope or a pair (A, b), got {type(poly).__name__}"
-            ) from None
+            )
+        A, b = poly
     A = np.atleast_2d(np.asarray(A, dtype=float))
     b = np.asarray(b, dtype=float).reshape(-1)
     if A.shape[0] != b.shape[0]:
-        raise ValueError(f"{where}: A has {A.shape[0]} rows but b has {b.shape[0]} entries")
+        raise ParameterError(f"{where}: A has {A.shape[0]} rows but b has {b.shape[0]} entries")
     return A, b
 
 
-def region_table(regions: Any) -> RegionTable:
+def region_table(regions: Regions) -> RegionTable:
     """Return ``regions`` as a :class:`RegionTable` (unchanged if it already is one)."""
     return regions if isinstance(regions, RegionTable) else RegionTable(regions)
 
 
-def label_states(states: NDArray[np.float64], regions: Any) -> list[str | None]:
+def label_states(states: NDArray[np.float64], regions: Regions) -> list[str | None]:
     """The label ``h_X(x_k)`` of each state: a region name, or None for ``pi_0``.
 
     Examples
@@ -152,7 +163,9 @@ def collapse(labels: Iterable[str | None]) -> tuple[str, ...]:
     return tuple(out)
 
 
-def trace(states: NDArray[np.float64] | Sequence[Sequence[float]], regions: Any) -> tuple[str, ...]:
+def trace(
+    states: NDArray[np.float64] | Sequence[Sequence[float]], regions: Regions
+) -> tuple[str, ...]:
     """The trace (Definition 2) of the finite state trajectory ``states`` (rows).
 
     Parameters
