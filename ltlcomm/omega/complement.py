@@ -57,7 +57,7 @@ from collections import deque
 from collections.abc import Iterator, Sequence
 from typing import Any, cast
 
-from ltlcomm.errors import AutomatonError, BackendUnavailable, NotSupportedError
+from ltlcomm.errors import BackendUnavailable, NotSupportedError, ParameterError
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
 
@@ -660,8 +660,8 @@ def complement(
         ``max_letters`` letter classes; the message gives the numbers.
     BackendUnavailable
         ``backend="spot"`` without Spot's Python bindings.
-    AutomatonError
-        An unknown backend name (a ``ValueError``).
+    ParameterError
+        An unknown backend name, or ``max_states`` / ``max_letters`` below 1.
 
     Examples
     --------
@@ -674,10 +674,13 @@ def complement(
     '!(F G a)'
     """
     if backend not in COMPLEMENT_BACKENDS:
-        raise AutomatonError(
-            f"unknown complement backend {backend!r}; choose one of "
+        raise ParameterError(
+            f"complement: unknown backend {backend!r}; choose one of "
             f"{', '.join(COMPLEMENT_BACKENDS)}"
         )
+    for name, value in (("max_states", max_states), ("max_letters", max_letters)):
+        if isinstance(value, bool) or not isinstance(value, int) or value < 1:
+            raise ParameterError(f"complement: {name} must be an int >= 1, got {value!r}")
     if backend == "spot":
         return _complement_spot(aut)
     from ltlcomm.omega.translate import reduce

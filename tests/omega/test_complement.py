@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlcomm.errors import AutomatonError, NotSupportedError
+from ltlcomm.errors import NotSupportedError, ParameterError
 from ltlcomm.omega import (
     BuchiAutomaton,
     Edge,
@@ -131,9 +131,11 @@ def test_size_guard_names_the_numbers():
         complement(translate("F G (a & b) | G F (!a & b)", "tableau"), max_letters=2)
 
 
-def test_unknown_backend():
-    with pytest.raises(AutomatonError, match="unknown complement backend 'nope'"):
+def test_bad_parameters():
+    with pytest.raises(ParameterError, match="unknown backend 'nope'; choose one of builtin"):
         complement(translate("F a", "tableau"), backend="nope")
+    with pytest.raises(ParameterError, match="max_states must be an int >= 1, got 0"):
+        complement(translate("F a", "tableau"), max_states=0)
 
 
 def test_letter_partition_enumerated_and_symbolic():
