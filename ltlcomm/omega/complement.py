@@ -77,9 +77,9 @@ def letter_partition(
 ) -> list[Guard]:
     """The classes of letters that every guard in ``guards`` treats alike, as guards.
 
-    The classes partition ``2^atoms``; each is non-empty. Up to 12 atoms the letters are
-    enumerated (each class is then a minimised guard of its letters); above, the
-    alphabet is refined symbolically, guard by guard.
+    The classes partition ``2^atoms``; each is non-empty. When the guards use at most 12
+    atoms, the letters over those atoms are enumerated (each class is then a minimised
+    guard of its letters); above, the alphabet is refined symbolically, guard by guard.
 
     Raises
     ------
@@ -94,18 +94,26 @@ def letter_partition(
     """
     atoms_t = tuple(atoms)
     distinct = list(dict.fromkeys(g.with_atoms(atoms_t) for g in guards))
-    if len(atoms_t) <= _ENUMERATE_ATOMS:
+    used = 0
+    for g in distinct:
+        for p, n in g.cubes:
+            used |= p | n
+    support = [i for i in range(len(atoms_t)) if used >> i & 1]
+    if len(support) <= _ENUMERATE_ATOMS:
+        # letters over the atoms the guards mention; the others do not matter
+        local_atoms = tuple(atoms_t[i] for i in support)
         classes: dict[tuple[bool, ...], list[int]] = {}
-        for m in range(1 << len(atoms_t)):
+        for local in range(1 << len(support)):
+            m = sum(1 << i for j, i in enumerate(support) if local >> j & 1)
             sig = tuple(g.evaluate_mask(m) for g in distinct)
-            classes.setdefault(sig, []).append(m)
+            classes.setdefault(sig, []).append(local)
         if len(classes) > max_letters:
             raise NotSupportedError(
-                f"complement: the guards split the {1 << len(atoms_t)} letters over "
-                f"{len(atoms_t)} atoms into {len(classes)} classes, more than "
+                f"complement: the guards split the {1 << len(support)} letters over the "
+                f"{len(support)} atoms they use into {len(classes)} classes, more than "
                 f"max_letters={max_letters}; raise max_letters or use backend='spot'"
             )
-        return [Guard.from_masks(ms, atoms_t) for ms in classes.values()]
+        return [Guard.from_masks(ms, local_atoms).with_atoms(atoms_t) for ms in classes.values()]
     regions = [Guard.true(atoms_t)]
     for g in distinct:
         nxt = []

@@ -141,11 +141,21 @@ def test_bad_parameters():
 def test_letter_partition_enumerated_and_symbolic():
     parts = letter_partition([g("a & b", AB), g("a", AB)], AB)
     assert sorted(str(p) for p in parts) == ["!a", "a & !b", "a & b"]
-    many = tuple(f"x{i}" for i in range(14))  # above 12 atoms: symbolic refinement
-    sym = letter_partition([Guard.parse("x0 & x13", many), Guard.parse("x5", many)], many)
-    assert len(sym) == 4
-    for m in (0, 1, 1 << 5, 1 << 13 | 1, (1 << 14) - 1):  # each letter in exactly one class
-        assert sum(p.evaluate_mask(m) for p in sym) == 1
+    many = tuple(f"x{i}" for i in range(14))
+    few_used = letter_partition([Guard.parse("x0 & x13", many), Guard.parse("x5", many)], many)
+    assert sorted(map(str, few_used)) == [
+        "(!x0 & !x5) | (!x5 & !x13)",
+        "(!x0 & x5) | (x5 & !x13)",
+        "x0 & !x5 & x13",
+        "x0 & x5 & x13",
+    ]
+    # guards that use all 14 atoms: symbolic refinement
+    every = Guard.parse(" & ".join(many), many)
+    sym = letter_partition([Guard.parse("x0 & x13", many), Guard.parse("x5", many), every], many)
+    assert len(sym) == 5
+    for parts in (few_used, sym):
+        for m in (0, 1, 1 << 5, 1 << 13 | 1, (1 << 14) - 1):  # each letter in one class
+            assert sum(p.evaluate_mask(m) for p in parts) == 1
 
 
 def test_many_atoms_use_the_symbolic_alphabet():
