@@ -126,7 +126,8 @@ def test_size_guard_names_the_numbers():
         complement(fg_ab, max_states=3)
     assert "letter classes" in str(info.value) and "backend='spot'" in str(info.value)
     with pytest.raises(
-        NotSupportedError, match=r"over 2 atoms into 3 classes, more than max_letters=2"
+        NotSupportedError,
+        match=r"letters over the 2 atoms they use into 3 classes, more than max_letters=2",
     ):
         complement(translate("F G (a & b) | G F (!a & b)", "tableau"), max_letters=2)
 
