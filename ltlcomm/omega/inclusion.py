@@ -5,7 +5,9 @@ empty; a word of that intersection is a witness against inclusion. The functions
 build exactly that (:func:`~ltlcomm.omega.complement.complement`, then
 :func:`~ltlcomm.omega.product.intersection` and
 :func:`~ltlcomm.omega.emptiness.accepting_lasso`), after the cheap answers: an empty
-side needs no complement, and neither do structurally equal automata. The argument order
+side needs no complement, and neither do structurally equal automata or a pair where
+``b`` directly simulates ``a`` (every initial state of ``a`` is simulated by one of
+``b``, which implies ``L(a) ⊆ L(b)``). The argument order
 of :func:`contains` is Spot's: ``contains(a, b)`` asks whether ``a`` contains ``b``.
 
 Words range over the letters of the union of both automata's atoms; an atom that an
@@ -24,12 +26,41 @@ Examples
 
 from __future__ import annotations
 
-from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton, Lasso
+from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton, Lasso
 from ltlcomm.omega.complement import complement
 
 __all__ = ["are_equivalent", "contains", "difference_word"]
 
 Automaton = BuchiAutomaton | GeneralizedBuchiAutomaton
+
+
+_SIMULATION_LIMIT = 400  # states of a and b together, for the simulation shortcut
+
+
+def _simulated(a: Automaton, b: Automaton) -> bool:
+    """Whether every initial state of ``a`` is directly simulated by an initial state of
+    ``b`` (in their disjoint union): a sufficient condition for ``L(a) ⊆ L(b)``."""
+    from ltlcomm.omega.degeneralize import degeneralize
+    from ltlcomm.omega.simulation import direct_simulation
+
+    ba = degeneralize(a) if isinstance(a, GeneralizedBuchiAutomaton) else a
+    bb = degeneralize(b) if isinstance(b, GeneralizedBuchiAutomaton) else b
+    na = ba.num_states
+    if na + bb.num_states > _SIMULATION_LIMIT:
+        return False
+    atoms = ba.atoms + tuple(x for x in bb.atoms if x not in ba.atoms)
+    edges = [Edge(e.src, e.guard.with_atoms(atoms), e.dst) for e in ba.edges]
+    edges += [Edge(na + e.src, e.guard.with_atoms(atoms), na + e.dst) for e in bb.edges]
+    union = BuchiAutomaton(
+        num_states=na + bb.num_states,
+        initial=set(ba.initial) | {na + q for q in bb.initial},
+        edges=edges,
+        accepting=set(ba.accepting) | {na + q for q in bb.accepting},
+        atoms=atoms,
+    )
+    sim = direct_simulation(union)
+    from_b = sum(1 << (na + q) for q in bb.initial)
+    return all(sim[q] & from_b for q in ba.initial)
 
 
 def difference_word(
@@ -73,6 +104,8 @@ def difference_word(
         return None
     if b.is_empty():
         return accepting_lasso(a)
+    if _simulated(a, b):
+        return None
     return accepting_lasso(intersection(a, complement(b, backend=backend, max_states=max_states)))
 
 

@@ -129,3 +129,14 @@ def test_inclusion_with_spot_backend_on_formulas():
             expected = spot.contains(spot.translate(f), spot.translate(h))
             assert contains(a, b, backend="spot") == expected, (f, h)
             assert contains(a, b) == expected, (f, h)
+
+
+def test_simulation_answers_without_complementing():
+    from ltlcomm.errors import NotSupportedError
+
+    fg_a, fg_a_or_fg_b = tab("F G a"), tab("F G a | F G b")
+    # max_states=1 forbids the rank-based complement; direct simulation suffices here
+    assert contains(fg_a_or_fg_b, fg_a, max_states=1)
+    with pytest.raises(NotSupportedError, match="max_states=1 macro-states"):
+        contains(fg_a, fg_a_or_fg_b, max_states=1)
+    assert not contains(fg_a, fg_a_or_fg_b)
