@@ -180,7 +180,7 @@ def main() -> None:
     ))  # fmt: skip
     print(f"refused for size: {len(refused)}")
     for r in refused:
-        print(f"  #{r['id']}: {r['states_read']} states as read, {r['reduced_states']} reduced: ")
+        print(f"  #{r['id']}: {r['states_read']} states as read, {r['reduced_states']} reduced:")
         print(f"    {r['refusal']}")
     result = {
         "benchmark": "complement",
