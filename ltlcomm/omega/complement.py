@@ -181,7 +181,14 @@ def _bisimulation_quotient(aut: BuchiAutomaton) -> BuchiAutomaton:
     from ltlcomm.omega.simulation import letter_classes
 
     reps = letter_classes([e.guard for e in aut.edges], aut.atoms)
-    succ = [[aut.successors_mask(q, m) for m in reps] for q in aut.states]
+    sat: dict[Guard, list[int]] = {}
+    succ: list[list[set[int]]] = [[set() for _ in reps] for _ in aut.states]
+    for e in aut.edges:
+        got = sat.get(e.guard)
+        if got is None:
+            got = sat[e.guard] = [j for j, m in enumerate(reps) if e.guard.evaluate_mask(m)]
+        for j in got:
+            succ[e.src][j].add(e.dst)
     block = [1 if q in aut.accepting else 0 for q in aut.states]
     count = len(set(block))
     while True:
@@ -490,8 +497,8 @@ def _complement_ranks(
             f[q] = x
         return tuple(f)
 
-    def even_rank_set(f: tuple[int, ...], i: int) -> int:
-        return sum(1 << q for q, x in enumerate(f) if x == i)
+    def even_rank_set(states: tuple[int, ...], ranks: tuple[int, ...], i: int) -> int:
+        return sum(1 << q for q, x in zip(states, ranks, strict=True) if x == i)
 
     start = sum(1 << q for q in aut.initial)
     # The subset automaton first: jumping to the ranking phase only on transitions inside
@@ -570,10 +577,10 @@ def _complement_ranks(
             for ranks in tight(states, bounds, r):
                 f2 = as_ranking(states, ranks)
                 if o:
-                    key2 = (f2, o_next & even_rank_set(f2, i), i)
+                    key2 = (f2, o_next & even_rank_set(states, ranks, i), i)
                 else:
                     i2 = (i + 2) % (r + 1)
-                    key2 = (f2, even_rank_set(f2, i2), i2)
+                    key2 = (f2, even_rank_set(states, ranks, i2), i2)
                 moves.setdefault(state(key2), []).append(c)
     guard_cache: dict[tuple[int, ...], Guard] = {}
 
