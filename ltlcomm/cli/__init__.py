@@ -65,15 +65,20 @@ examples:
   ltlcomm simulate examples/small.toml --from out/small --runs 5
   ltlcomm check "G F p1" "!p1; cycle{p1; !p1}"         # evaluate a formula on a lasso word
   ltlcomm translate "G F p1 & G F p2" --format dot     # the Büchi automaton
+  ltlcomm verify out/small/ts.json "G F a"             # does every run of T satisfy it?
+  ltlcomm sat "G F a & F G !a"                         # satisfiable? (with a witness word)
+  ltlcomm equiv "F G a" "F G G a"                      # the same words? (or a difference)
 
 exit codes:
   0    success (check: the word satisfies the formula; plan: a plan exists; run, simulate:
-       a plan exists and every simulated run keeps Theorem 1)
+       a plan exists and every simulated run keeps Theorem 1; verify: every run satisfies
+       the formula; sat, equiv, implies: yes)
   1    a well-posed question whose answer is no: the word does not satisfy the formula, no
        plan meets the rate bound, no transition was found, a run broke a promise
   2    bad input: a syntax error, an invalid file, a missing backend, bad arguments (one
        line on standard error, never a traceback)
   130  interrupted (Ctrl-C)
+  143  terminated (SIGTERM), handled like Ctrl-C
 
 'ltlcomm COMMAND --help' describes each command.
 """

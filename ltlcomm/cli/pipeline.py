@@ -58,7 +58,6 @@ def _add_run(sub: Subparsers) -> None:
         help="compute every ordered pair, or only the pairs a plan for the formula can use "
         "(default: the file's [abstraction] transitions, else all)",
     )
-    p.add_argument("--no-figures", action="store_true", help="skip the PNG figures")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     p.add_argument(
         "--figure-format",

@@ -27,7 +27,6 @@ import math
 import os
 import reprlib
 from collections.abc import Hashable, Iterable, Mapping, Sequence
-from pathlib import Path
 from typing import Any
 
 import networkx as nx
