@@ -1,164 +1,315 @@
-"""Benchmark: LTL to Büchi translation, per backend (states, edges, time).
+"""Benchmark: LTL to Büchi translation on the literature's pattern families, tableau vs Spot.
 
-Corpus: random next-free formulas (sizes 1..15, 3-5 atoms, seeded) plus the paper's formula.
-For each backend available here (tableau, Spot, spin, lbt) the script records states,
-edges and wall time per formula, then prints medians and the median per-formula ratios
-against Spot (the baseline, run in the same process), and the paper's formula with
-exclusive letters. Saves bench/results/translate.json.
+Families (each generated here, k = 1..6 unless said otherwise):
 
-Usage: .venv/bin/python bench/translate.py [--count N] [--seed S] [--timeout T]
+* ``E``  ``F p1 & ... & F pk``;  ``S``  ``G p1 & ... & G pk``  (Geldenhuys-Hansen);
+* ``U-left`` ``(((p1 U p2) U p3) ... U pk)``, ``U-right`` ``p1 U (p2 U (... U pk))``;
+* ``Q``  ``(F p1 | G p2) & (F p2 | G p3) & ... & (F pk | G p(k+1))``;
+* ``R``  ``(G F p1 | F G p2) & ... & (G F pk | F G p(k+1))`` (Rozier-Vardi / Cichoń);
+* ``C1`` ``G F p1 | ... | G F pk``, ``C2`` ``G F p1 & ... & G F pk``;
+* ``fair`` ``(G F a1 | F G b1) & ... & (G F ak | F G bk)`` (strong fairness);
+* ``FG&GF-or`` ``(F G a1 & G F b1) | ... | (F G ak & G F bk)`` (nested disjunctions);
+* ``response`` ``G(a1 -> F b1) & ... & G(ak -> F bk)``;
+* ``dwyer`` the next-free formulas of Dwyer et al.'s specification patterns, and
+  ``eh`` / ``sb`` / ``p`` the next-free ones of Etessami-Holzmann, Somenzi-Bloem and
+  Pelánek's lists (as Spot's genltl spells them: ``spot.gen``);
+* ``random`` random next-free formulas of size 10..40 over 4..6 atoms (seeded).
+
+For every formula: the built-in tableau (``translate(f, "tableau")``) runs in a worker
+process with a hard time limit (the worker is killed and restarted when it runs past it,
+so even a translator that ignores its budget is bounded), and its automaton is checked
+against ``holds`` on random lasso words and against Spot's automaton of the negation
+(the product must be empty). Spot (the same call as the ``spot`` backend) is the baseline,
+run in the same process. Per family: count, median/max states and ratio to Spot, median/max
+milliseconds and ratio to Spot, timeouts, and the paper's formula with exclusive letters.
+Saves ``bench/results/translate.json`` (or ``--out``).
+
+Usage: .venv/bin/python bench/translate.py [--timeout T] [--random N] [--kmax K]
+       [--families f1,f2] [--out PATH]
+Times are wall clock on a shared machine: ratios are from the same run.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing as mp
 import platform
 import statistics
-import subprocess
 import time
 from pathlib import Path
 
 import numpy as np
 
 import ltlcomm
-from ltlcomm.errors import BackendTimeout
-from ltlcomm.logic import random_formula
-from ltlcomm.omega import available_backends, translate
+from ltlcomm.logic import Not, holds, parse, random_formula, random_word
 
 PAPER = "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))"
 OUT = Path(__file__).resolve().parent / "results" / "translate.json"
+WORDS = 30
 
 
-def tool_version(cmd: list[str]) -> str:
-    try:
-        out = subprocess.run(cmd, capture_output=True, text=True, timeout=10)
-        return (out.stdout or out.stderr).strip().splitlines()[0]
-    except (OSError, IndexError, subprocess.TimeoutExpired):
-        return "unknown"
+def _chain(op: str, parts: list[str]) -> str:
+    return f" {op} ".join(parts)
+
+
+def parametrised(kmax: int) -> dict[str, list[str]]:
+    ks = range(1, kmax + 1)
+    fam: dict[str, list[str]] = {}
+    fam["E"] = [_chain("&", [f"F p{i}" for i in range(1, k + 1)]) for k in ks]
+    fam["S"] = [_chain("&", [f"G p{i}" for i in range(1, k + 1)]) for k in ks]
+
+    def u_left(k: int) -> str:
+        f = "p1"
+        for i in range(2, k + 2):
+            f = f"({f} U p{i})"
+        return f
+
+    def u_right(k: int) -> str:
+        f = f"p{k + 1}"
+        for i in range(k, 0, -1):
+            f = f"(p{i} U {f})"
+        return f
+
+    fam["U-left"] = [u_left(k) for k in ks]
+    fam["U-right"] = [u_right(k) for k in ks]
+    fam["Q"] = [_chain("&", [f"(F p{i} | G p{i + 1})" for i in range(1, k + 1)]) for k in ks]
+    fam["R"] = [_chain("&", [f"(G F p{i} | F G p{i + 1})" for i in range(1, k + 1)]) for k in ks]
+    fam["C1"] = [_chain("|", [f"G F p{i}" for i in range(1, k + 1)]) for k in ks]
+    fam["C2"] = [_chain("&", [f"G F p{i}" for i in range(1, k + 1)]) for k in ks]
+    fam["fair"] = [_chain("&", [f"(G F a{i} | F G b{i})" for i in range(1, k + 1)]) for k in ks]
+    fam["FG&GF-or"] = [
+        _chain("|", [f"(F G a{i} & G F b{i})" for i in range(1, k + 1)]) for k in ks
+    ]
+    fam["response"] = [_chain("&", [f"G(a{i} -> F b{i})" for i in range(1, k + 1)]) for k in ks]
+    return fam
+
+
+def pattern_lists() -> dict[str, list[str]]:
+    import spot.gen as sg
+
+    out: dict[str, list[str]] = {}
+    for name, code in (
+        ("dwyer", sg.LTL_DAC_PATTERNS),
+        ("eh", sg.LTL_EH_PATTERNS),
+        ("sb", sg.LTL_SB_PATTERNS),
+        ("p", sg.LTL_P_PATTERNS),
+    ):
+        fs = []
+        for f in sg.ltl_patterns(code):
+            text = f.to_str()
+            try:
+                parse(text)  # next-free formulas only (the parser rejects X)
+            except ltlcomm.LtlcommError:
+                continue
+            fs.append(text)
+        out[name] = fs
+    return out
+
+
+def random_family(count: int, seed: int) -> list[str]:
+    rng = np.random.default_rng(seed)
+    out = []
+    for k in range(count):
+        atoms = ["a", "b", "c", "d", "e", "f"][: 4 + k % 3]
+        out.append(str(random_formula(rng, 10 + k % 31, atoms)))
+    return out
+
+
+# --- the tableau, in a worker process ---------------------------------------------------
+
+
+def _worker(conn) -> None:  # type: ignore[no-untyped-def]
+    from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega import intersection, is_empty, translate
+
+    rng = np.random.default_rng(0)
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            return
+        f, budget = msg
+        t0 = time.perf_counter()
+        try:
+            aut = translate(f, "tableau", timeout=budget)
+        except BackendTimeout:
+            conn.send({"timeout": True, "seconds": time.perf_counter() - t0})
+            continue
+        dt = time.perf_counter() - t0
+        g = parse(f)
+        atoms = sorted(g.atoms)
+        bad_words = 0
+        for _ in range(WORDS):
+            u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
+            if aut.accepts(u, v) != holds(g, u, v):
+                bad_words += 1
+        neg = translate(Not(g), "spot")
+        crossed = is_empty(intersection(aut, neg))
+        conn.send(
+            {
+                "states": aut.num_states,
+                "edges": len(aut.edges),
+                "seconds": dt,
+                "bad_words": bad_words,
+                "product_with_spot_negation_empty": crossed,
+            }
+        )
+
+
+class Tableau:
+    def __init__(self) -> None:
+        self.ctx = mp.get_context("fork")
+        self._start()
+
+    def _start(self) -> None:
+        self.conn, child = self.ctx.Pipe()
+        self.proc = self.ctx.Process(target=_worker, args=(child,), daemon=True)
+        self.proc.start()
+
+    def run(self, f: str, timeout: float) -> dict[str, object]:
+        self.conn.send((f, timeout))
+        # the tableau gets `timeout`; the checks after it get a generous margin
+        if self.conn.poll(timeout + 30.0):
+            return self.conn.recv()
+        self.proc.kill()
+        self.proc.join()
+        self._start()
+        return {"timeout": True, "killed": True, "seconds": timeout}
+
+    def close(self) -> None:
+        self.conn.send(None)
+        self.proc.join(5)
+
+
+def spot_run(f: str) -> dict[str, object]:
+    from ltlcomm.omega.backends import spot_translate
+
+    t0 = time.perf_counter()
+    aut = spot_translate(f)
+    return {"states": aut.num_states(), "edges": aut.num_edges(), "seconds": time.perf_counter() - t0}
+
+
+def _fmt_ratio(x: float | None) -> str:
+    return f"{x:6.2f}" if x is not None else "   n/a"
 
 
 def main() -> None:
     ap = argparse.ArgumentParser()
-    ap.add_argument("--count", type=int, default=300)
+    ap.add_argument("--timeout", type=float, default=5.0, help="seconds per tableau run")
+    ap.add_argument("--random", type=int, default=150, help="random formulas")
     ap.add_argument("--seed", type=int, default=2026)
-    ap.add_argument("--timeout", type=float, default=5.0)
+    ap.add_argument("--kmax", type=int, default=6)
+    ap.add_argument("--families", default="", help="comma-separated subset")
+    ap.add_argument("--out", default=str(OUT))
     args = ap.parse_args()
-    rng = np.random.default_rng(args.seed)
-    formulas = []
-    for k in range(args.count):
-        atoms = ["a", "b", "c", "d", "e"][: 3 + k % 3]
-        formulas.append(str(random_formula(rng, 1 + k % 15, atoms)))
-    backends = [b for b in ("tableau", "spot", "spin", "lbt") if b in available_backends()]
-    rows: dict[str, list[dict[str, object]]] = {b: [] for b in backends}
-    for f in formulas:
-        for b in backends:
-            t0 = time.perf_counter()
-            try:
-                aut = translate(f, b, timeout=args.timeout)
-            except BackendTimeout:
-                rows[b].append({"formula": f, "timeout": True})
-                continue
-            dt = time.perf_counter() - t0
-            rows[b].append(
-                {"formula": f, "states": aut.num_states, "edges": len(aut.edges), "seconds": dt}
-            )
-    base = "spot" if "spot" in backends else None
+    import spot
+
+    families = {**parametrised(args.kmax), **pattern_lists()}
+    families["random"] = random_family(args.random, args.seed)
+    if args.families:
+        keep = args.families.split(",")
+        families = {k: v for k, v in families.items() if k in keep}
+    tab = Tableau()
+    rows: dict[str, list[dict[str, object]]] = {}
     summary = []
-    print(f"{len(formulas)} random formulas (sizes 1-15, 3-5 atoms, seed {args.seed})")
+    print(
+        f"tableau (worker, {args.timeout:g} s budget) vs Spot (same call as the spot backend); "
+        f"{WORDS} words per automaton"
+    )
     header = (
-        f"{'backend':10} {'done':>5} {'t/o':>4} {'med states':>10} {'mean states':>11} "
-        f"{'med edges':>9} {'med ms':>8} {'states/spot':>11} {'ms/spot':>8}"
+        f"{'family':10} {'n':>3} {'t/o':>3} {'bad':>3} | {'st med':>6} {'spot':>5} {'max':>5} "
+        f"{'spot':>5} {'max/s':>6} | {'ms med':>8} {'spot':>7} {'ratio':>6} {'ms max':>8} "
+        f"{'spot':>7} {'>2s':>3}"
     )
     print(header)
     print("-" * len(header))
-    for b in backends:
-        ok = [r for r in rows[b] if not r.get("timeout")]
-        ratios_s, ratios_t = [], []
-        if base:
-            for r, s in zip(rows[b], rows[base], strict=True):
-                if r.get("timeout") or s.get("timeout"):
-                    continue
-                ratios_s.append(r["states"] / s["states"])  # type: ignore[operator]
-                ratios_t.append(r["seconds"] / s["seconds"])  # type: ignore[operator]
-        line = {
-            "backend": b,
-            "translated": len(ok),
-            "timeouts": len(rows[b]) - len(ok),
-            "median_states": statistics.median(r["states"] for r in ok),
-            "mean_states": statistics.fmean(r["states"] for r in ok),
-            "median_edges": statistics.median(r["edges"] for r in ok),
-            "median_ms": 1000 * statistics.median(r["seconds"] for r in ok),
-            "median_state_ratio_vs_spot": statistics.median(ratios_s) if ratios_s else None,
-            "median_time_ratio_vs_spot": statistics.median(ratios_t) if ratios_t else None,
-        }
-        summary.append(line)
-        print(
-            f"{b:10} {line['translated']:5d} {line['timeouts']:4d} {line['median_states']:10.1f} "
-            f"{line['mean_states']:11.2f} {line['median_edges']:9.1f} {line['median_ms']:8.2f} "
-            f"{line['median_state_ratio_vs_spot'] or float('nan'):11.2f} "
-            f"{line['median_time_ratio_vs_spot'] or float('nan'):8.2f}"
+    for name, fs in families.items():
+        fam_rows = []
+        for f in fs:
+            s = spot_run(f)
+            t = tab.run(f, args.timeout)
+            fam_rows.append({"formula": f, "tableau": t, "spot": s})
+        rows[name] = fam_rows
+        ok = [r for r in fam_rows if not r["tableau"].get("timeout")]  # type: ignore[union-attr]
+        bad = sum(
+            1
+            for r in ok
+            if r["tableau"]["bad_words"] or not r["tableau"]["product_with_spot_negation_empty"]  # type: ignore[index]
         )
-    # size <= 15 is the whole corpus; report the tableau's median time explicitly
+        st = [r["tableau"]["states"] for r in ok]  # type: ignore[index]
+        ss = [r["spot"]["states"] for r in ok]  # type: ignore[index]
+        tt = [1000 * r["tableau"]["seconds"] for r in ok]  # type: ignore[index]
+        ts = [1000 * r["spot"]["seconds"] for r in ok]  # type: ignore[index]
+        over = sum(1 for r in fam_rows if r["tableau"]["seconds"] > 2.0)  # type: ignore[index,operator]
+        line = {
+            "family": name,
+            "count": len(fs),
+            "timeouts": len(fs) - len(ok),
+            "wrong": bad,
+            "median_states": statistics.median(st) if st else None,
+            "median_states_spot": statistics.median(ss) if ss else None,
+            "max_states": max(st) if st else None,
+            "max_states_spot": max(ss) if ss else None,
+            "max_state_ratio": max(a / b for a, b in zip(st, ss, strict=True)) if st else None,
+            "median_ms": statistics.median(tt) if tt else None,
+            "median_ms_spot": statistics.median(ts) if ts else None,
+            "max_ms": max(tt) if tt else None,
+            "max_ms_spot": max(ts) if ts else None,
+            "over_2s": over,
+        }
+        line["median_time_ratio"] = (
+            line["median_ms"] / line["median_ms_spot"] if tt else None  # type: ignore[operator]
+        )
+        summary.append(line)
+        if not st:
+            print(f"{name:10} {len(fs):3d} {line['timeouts']:3d}   all timed out")
+            continue
+        print(
+            f"{name:10} {len(fs):3d} {line['timeouts']:3d} {bad:3d} | "
+            f"{line['median_states']:6.1f} {line['median_states_spot']:5.1f} "
+            f"{line['max_states']:5d} {line['max_states_spot']:5d} "
+            f"{_fmt_ratio(line['max_state_ratio'])} | "  # type: ignore[arg-type]
+            f"{line['median_ms']:8.1f} {line['median_ms_spot']:7.1f} "
+            f"{_fmt_ratio(line['median_time_ratio'])} {line['max_ms']:8.1f} "  # type: ignore[arg-type]
+            f"{line['max_ms_spot']:7.1f} {over:3d}"
+        )
+    # the paper's formula with exclusive letters (the pipeline's call)
+    from ltlcomm.omega import translate
+
     paper = {}
-    print("\npaper formula, exclusive letters:")
-    for b in backends:
+    for b in ("tableau", "spot"):
         t0 = time.perf_counter()
-        try:
-            aut = translate(PAPER, b, exclusive=True, timeout=max(args.timeout, 30.0))
-            paper[b] = {
-                "states": aut.num_states,
-                "edges": len(aut.edges),
-                "seconds": time.perf_counter() - t0,
-            }
-            print(
-                f"  {b:10} {aut.num_states:3d} states {len(aut.edges):3d} edges "
-                f"{1000 * paper[b]['seconds']:9.1f} ms"
-            )
-        except BackendTimeout:
-            paper[b] = {"timeout": True}
-            print(f"  {b:10} timeout ({max(args.timeout, 30.0)} s)")
-    import spot
-
-    # Spot's own treatment of exclusive propositions (what ltl2tgba --exclusive-ap does):
-    # conjoin G(at most one proposition) to the formula before translating
-    pairs = [f"!(p{i} & p{j})" for i in range(1, 5) for j in range(i + 1, 5)]
-    constrained = f"({PAPER}) & G({' & '.join(pairs)})"
-    t0 = time.perf_counter()
-    native = spot.translate(constrained, "Buchi", "state-based", "small", "high")
-    paper["spot-exclusive-ap"] = {
-        "states": native.num_states(),
-        "edges": native.num_edges(),
-        "seconds": time.perf_counter() - t0,
-    }
+        aut = translate(PAPER, b, exclusive=True)
+        paper[b] = {
+            "states": aut.num_states,
+            "edges": len(aut.edges),
+            "seconds": time.perf_counter() - t0,
+        }
     print(
-        f"  {'spot, G(at most one) conjoined':30} {native.num_states():3d} states "
-        f"{native.num_edges():3d} edges"
+        "\npaper formula, exclusive letters: "
+        + ", ".join(f"{b} {v['states']} states {v['edges']} edges" for b, v in paper.items())
     )
-
+    tab.close()
     result = {
-        "benchmark": "translate",
+        "benchmark": "translate-families",
         "seed": args.seed,
-        "count": len(formulas),
         "timeout_s": args.timeout,
+        "words_per_automaton": WORDS,
         "machine": {
             "platform": platform.platform(),
             "python": platform.python_version(),
             "processor": platform.processor() or platform.machine(),
+            "cpus": mp.cpu_count(),
         },
-        "versions": {
-            "ltlcomm": ltlcomm.__version__,
-            "spot": spot.version(),
-            "spin": tool_version(["spin", "-V"]),
-            "lbt": "Debian lbt",
-        },
+        "versions": {"ltlcomm": ltlcomm.__version__, "spot": spot.version()},
         "summary": summary,
         "paper_exclusive": paper,
         "rows": rows,
     }
-    OUT.parent.mkdir(exist_ok=True)
-    OUT.write_text(json.dumps(result, indent=1) + "\n")
-    print(f"\nsaved {OUT}")
+    out = Path(args.out)
+    out.parent.mkdir(exist_ok=True)
+    out.write_text(json.dumps(result, indent=1) + "\n")
+    print(f"saved {out}")
 
 
 if __name__ == "__main__":

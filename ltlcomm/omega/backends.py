@@ -26,7 +26,14 @@ from ltlcomm.omega.lbt import read_lbt
 from ltlcomm.omega.never import read_never
 from ltlcomm.omega.relabel import relabel
 
-__all__ = ["INSTALL_HINTS", "available_backends", "run_backend", "spot_available"]
+__all__ = [
+    "INSTALL_HINTS",
+    "SPOT_OPTIONS",
+    "available_backends",
+    "run_backend",
+    "spot_available",
+    "spot_translate",
+]
 
 INSTALL_HINTS = {
     "spot": "install Spot's Python bindings: pip install 'ltlcomm[spot]' (the spottl wheel)",
@@ -59,15 +66,37 @@ def available_backends() -> list[str]:
     return out
 
 
-def _spot(f: Formula) -> BuchiAutomaton:
+#: Spot's translation options (``spot.translate`` arguments and ``xargs``). The "high"
+#: level's simulation of the state-based automaton (``ba-simul``) loses words on Spot 2.13
+#: (``!p1 & ((F p3 R F !p1) W p2)`` rejects ``cycle{!p1 & !p2 & !p3}``); the simulations
+#: of the transition-based automaton before degeneralisation stay on.
+SPOT_OPTIONS: tuple[tuple[str, ...], str] = (
+    ("Buchi", "state-based", "small", "high"),
+    "ba-simul=0",
+)
+
+
+def spot_translate(f: Formula | str) -> object:
+    """Spot's own automaton (a ``spot.twa_graph``) for ``f``, with :data:`SPOT_OPTIONS`.
+
+    Raises
+    ------
+    BackendUnavailable
+        Spot's Python bindings are not installed.
+    """
     try:
         import spot
     except ImportError as exc:
         raise BackendUnavailable(
             f"the Spot backend needs Spot's Python bindings: {INSTALL_HINTS['spot']}"
         ) from exc
-    aut = spot.translate(str(f), "Buchi", "state-based", "small", "high")
-    auts = read_hoa_all(aut.to_str("hoa"))
+    args, xargs = SPOT_OPTIONS
+    return spot.translate(str(f), *args, xargs=xargs)
+
+
+def _spot(f: Formula) -> BuchiAutomaton:
+    aut = spot_translate(f)
+    auts = read_hoa_all(aut.to_str("hoa"))  # type: ignore[attr-defined]
     assert isinstance(auts[0], BuchiAutomaton)
     return auts[0]
 

@@ -29,10 +29,12 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, TypeVar, cast
 
+import numpy as np
+
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard, exclusive_letters
 
-__all__ = ["direct_simulation", "letter_classes", "reduce_simulation"]
+__all__ = ["difference", "direct_simulation", "letter_classes", "minimized", "reduce_simulation"]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
@@ -53,12 +55,14 @@ def letter_classes(
     """
     distinct = list(dict.fromkeys(guards))
     if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
-        letters = exclusive_letters(atoms) if exclusive else range(1 << len(atoms))
-        seen: dict[tuple[bool, ...], int] = {}
-        for m in letters:
-            sig = tuple(g.evaluate_mask(m) for g in distinct)
-            seen.setdefault(sig, m)
-        return sorted(seen.values())
+        letters = np.array(
+            exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
+        )
+        if not distinct:
+            return [int(letters[0])]
+        table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
+        _, first = np.unique(table, axis=0, return_index=True)
+        return sorted(int(letters[i]) for i in first)
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
@@ -70,6 +74,65 @@ def letter_classes(
         regions = nxt
     picks = [r.pick() for r in regions]
     return sorted(m for m in picks if m is not None)
+
+
+def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
+    """The boolean vector: which of the letters (bitmasks) satisfy ``g``."""
+    out = np.zeros(len(letters), dtype=bool)
+    for p, n in g.cubes:
+        out |= ((letters & p) == p) & ((letters & n) == 0)
+    return out
+
+
+_MINIMIZED: dict[Guard, Guard] = {}
+
+
+def minimized(g: Guard) -> Guard:
+    """``g.minimize()``, remembered (translations meet the same guards again and again)."""
+    got = _MINIMIZED.get(g)
+    if got is None:
+        if len(_MINIMIZED) > 100_000:
+            _MINIMIZED.clear()
+        got = _MINIMIZED[g] = g.minimize()
+    return got
+
+
+def difference(g: Guard, h: Guard) -> Guard:
+    """``g & ~h`` without complementing ``h``: each cube of ``g`` minus each cube of ``h``
+    by the sharp operation (a cube minus a cube is at most one disjoint cube per literal
+    of the second).
+
+    Examples
+    --------
+    >>> atoms = ("a", "b")
+    >>> str(difference(Guard.true(atoms), Guard.parse("a & b", atoms)).minimize())
+    '!a | !b'
+    """
+    cubes = list(g.cubes)
+    for p2, n2 in h.cubes:
+        nxt: list[tuple[int, int]] = []
+        for p, n in cubes:
+            if p & n2 or n & p2:  # disjoint: nothing removed
+                nxt.append((p, n))
+                continue
+            # c & ~d = OR over the literals l of d not fixed in c: c & ~l, with the
+            # earlier literals of d fixed (keeps the pieces disjoint)
+            fp, fn = p, n
+            rest_p, rest_n = p2 & ~p, n2 & ~n
+            while rest_p:
+                b = rest_p & -rest_p
+                rest_p ^= b
+                nxt.append((fp, fn | b))
+                fp |= b
+            while rest_n:
+                b = rest_n & -rest_n
+                rest_n ^= b
+                nxt.append((fp | b, fn))
+                fn |= b
+        cubes = nxt
+        if not cubes:
+            break
+    return Guard(tuple(cubes), g.atoms)
 
 
 def _overlap(g: Guard, h: Guard) -> bool:
@@ -88,46 +151,72 @@ def direct_simulation(
 ) -> list[int]:
     """The direct simulation relation: ``sim[q]`` is the bitset of the states that
     simulate ``q`` (``q`` itself included). With ``exclusive`` only the exclusive letters
-    are read."""
+    are read.
+
+    The greatest fixpoint is computed with sparse matrices: for each mark value ``m``,
+    ``P_m`` holds the edges ``(letter class i, r) -> r2`` carrying at least ``m`` and
+    ``D_m`` the edges ``q -> (i, q2)`` carrying exactly ``m``. One round computes which
+    ``r`` can answer on ``i`` into ``sim[q2]`` (``P_m`` times the relation) and removes
+    ``r`` from ``sim[q]`` wherever some edge of ``q`` has no answer (``D_m`` times the
+    complement), until nothing changes.
+    """
+    from scipy import sparse
+
     n = aut.num_states
+    if n == 0:
+        return []
     marks = _marked(aut)
-    letters = letter_classes([e.guard for e in aut.edges], aut.atoms, exclusive=exclusive)
-    succ: list[list[list[tuple[int, int]]]] = [[[] for _ in letters] for _ in range(n)]
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+    nl = len(letters)
+    letters_arr = np.array(letters, dtype=np.int64)
+    on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
+    mark_values = sorted(set(marks))
+    p_rows: dict[int, list[int]] = {m: [] for m in mark_values}
+    p_cols: dict[int, list[int]] = {m: [] for m in mark_values}
+    d_rows: dict[int, list[int]] = {m: [] for m in mark_values}
+    d_cols: dict[int, list[int]] = {m: [] for m in mark_values}
     for k, e in enumerate(aut.edges):
-        for i, m in enumerate(letters):
-            if e.guard.evaluate_mask(m):
-                succ[e.src][i].append((e.dst, marks[k]))
-    everyone = (1 << n) - 1
-    sim = [everyone] * n
+        m2 = marks[k]
+        cols = [i * n + e.dst for i in on[e.guard]]
+        d_rows[m2] += [e.src] * len(cols)
+        d_cols[m2] += cols
+        rows = [i * n + e.src for i in on[e.guard]]
+        for m in mark_values:
+            if m & ~m2 == 0:
+                p_rows[m] += rows
+                p_cols[m] += [e.dst] * len(rows)
+    ones = np.ones
+    parts = []
+    for m in mark_values:
+        if not d_rows[m]:
+            continue
+        pm = sparse.csr_matrix(
+            (ones(len(p_rows[m]), dtype=np.float32), (p_rows[m], p_cols[m])), shape=(nl * n, n)
+        )
+        dm = sparse.csr_matrix(
+            (ones(len(d_rows[m]), dtype=np.float32), (d_rows[m], d_cols[m])), shape=(n, nl * n)
+        )
+        parts.append((pm, dm))
+    rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
     if isinstance(aut, BuchiAutomaton):
-        acc_bits = sum(1 << q for q in aut.accepting)
-        for q in aut.accepting:
-            sim[q] = acc_bits
-    changed = True
-    while changed:
-        changed = False
-        for q in range(n):
-            s = sim[q]
-            rest = s & ~(1 << q)
-            while rest:
-                low = rest & -rest
-                rest ^= low
-                r = low.bit_length() - 1
-                ok = True
-                for i in range(len(letters)):
-                    answers = succ[r][i]
-                    for q2, m in succ[q][i]:
-                        need = sim[q2]
-                        if not any(m & ~m2 == 0 and need >> r2 & 1 for r2, m2 in answers):
-                            ok = False
-                            break
-                    if not ok:
-                        break
-                if not ok:
-                    s &= ~low
-                    changed = True
-            sim[q] = s
-    return sim
+        acc = np.zeros(n, dtype=bool)
+        acc[sorted(aut.accepting)] = True
+        rel[acc] &= acc[None, :]
+    while True:
+        before = int(rel.sum())
+        relf = rel.T.astype(np.float32)  # relf[r2, q2]
+        for pm, dm in parts:
+            # can[(i, r), q2]: r has an edge on i carrying >= m into some r2 in sim[q2]
+            can = (pm @ relf) > 0
+            # reorder to [(i, q2), r]
+            cant = ~can.reshape(nl, n, n).transpose(0, 2, 1).reshape(nl * n, n)
+            bad = dm @ cant.astype(np.float32)
+            rel &= bad == 0
+        if int(rel.sum()) == before:
+            break
+    weights = [1 << r for r in range(n)]
+    return [sum(w for w, on_ in zip(weights, row, strict=True) if on_) for row in rel.tolist()]
 
 
 def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
@@ -155,16 +244,21 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
 
     marks = _marked(aut)
     merged: dict[tuple[int, int, int], Guard] = {}
+    touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
         key = (cls[e.src], cls[e.dst], marks[k])
-        merged[key] = merged[key] | e.guard if key in merged else e.guard
+        if key in merged:
+            merged[key] = merged[key] | e.guard
+            touched.add(key)
+        else:
+            merged[key] = e.guard
     by_src: dict[int, list[tuple[int, int, Guard]]] = {}
     for (c, d, mk), g in merged.items():
         by_src.setdefault(c, []).append((d, mk, g))
     edges: list[tuple[int, Guard, int, int]] = []
     for c, outs in by_src.items():
         for d1, m1, g1 in outs:
-            g = g1
+            g = minimized(g1) if (c, d1, m1) in touched else g1
             for d2, m2, g2 in outs:
                 if (
                     (d2, m2) != (d1, m1)
@@ -173,8 +267,9 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
                     and (not above(d2, d1) or m1 != m2)
                     and _overlap(g, g2)
                 ):
-                    g = g & ~g2
-            g = g.restrict_exclusive() if exclusive else g.minimize()
+                    g = minimized(difference(g, g2))
+            if exclusive:
+                g = g.restrict_exclusive()
             if not g.is_false:
                 edges.append((c, g, d1, m1))
     init = sorted({cls[q] for q in aut.initial})

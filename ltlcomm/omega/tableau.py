@@ -51,6 +51,7 @@ from ltlcomm.logic import (
 )
 from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
+from ltlcomm.omega.simulation import minimized
 
 __all__ = ["tableau"]
 
@@ -208,7 +209,7 @@ def tableau(
     edges = []
     marks = []
     for (src, dst, promised), cubes in grouped.items():
-        edges.append(Edge(src, Guard(tuple(cubes), atoms_t).minimize(), dst))
+        edges.append(Edge(src, minimized(Guard(tuple(cubes), atoms_t)), dst))
         marks.append(frozenset(i for i, e in enumerate(events) if e not in promised))
     names = [" & ".join(sorted(str(g) for g in s)) if s else "true" for s in order]
     return GeneralizedBuchiAutomaton(

@@ -9,7 +9,7 @@ Examples
 
 from __future__ import annotations
 
-from typing import TypeVar
+from typing import TypeVar, cast
 
 from ltlcomm.logic import Formula, as_formula
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
@@ -17,7 +17,7 @@ from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.simulation import reduce_simulation
 from ltlcomm.omega.tableau import tableau
-from ltlcomm.omega.trim import trim
+from ltlcomm.omega.trim import saturate_transient_marks, trim
 
 __all__ = ["BACKENDS", "reduce", "translate"]
 
@@ -32,6 +32,8 @@ def reduce(aut: A, *, exclusive: bool = False, max_rounds: int = 4) -> A:
     The language is unchanged (on exclusive words only, with ``exclusive``).
     """
     aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    if isinstance(aut, GeneralizedBuchiAutomaton):
+        aut = cast(A, saturate_transient_marks(aut))
     for _ in range(max_rounds):
         before = (aut.num_states, len(aut.edges))
         aut = trim(reduce_simulation(aut, exclusive=exclusive))

@@ -69,3 +69,127 @@ def test_spot_missing_raises_backend_unavailable(monkeypatch):
     with pytest.raises(BackendUnavailable, match=r"pip install 'ltlcomm\[spot\]'"):
         translate("G F p", "spot")
     assert translate("G F p", "auto").metadata["backend"] == "tableau"
+
+
+# --- Spot as a dependency: its answers are checked, not trusted ---------------------------
+
+needs_spot = pytest.mark.skipif(
+    not __import__("ltlcomm.omega.backends").omega.backends.spot_available(),
+    reason="Spot's Python bindings absent",
+)
+
+SPOT_BA_SIMUL_REGRESSION = "!p1 & ((F p3 R F !p1) W p2)"
+
+
+@needs_spot
+def test_spot_backend_keeps_the_words_spot_213_high_ba_simul_loses():
+    # Spot 2.13's state-based "high" translation (with its ba-simul step) rejects
+    # cycle{!p1 & !p2 & !p3}; the word satisfies the formula (p2 never holds, so the
+    # W's left side must hold forever: F p3 R F !p1 holds as F !p1 holds at every step).
+    from ltlcomm.logic import holds, parse_word
+
+    prefix, cycle = parse_word("cycle{!p1 & !p2 & !p3}", atoms=("p1", "p2", "p3"))
+    assert holds(SPOT_BA_SIMUL_REGRESSION, prefix, cycle)
+    for backend in ("spot", "auto", "tableau"):
+        aut = translate(SPOT_BA_SIMUL_REGRESSION, backend)
+        assert aut.accepts(prefix, cycle), backend
+        assert not aut.accepts([], [{"p1"}])  # !p1 at the start is required
+    exc = translate(SPOT_BA_SIMUL_REGRESSION, "spot", exclusive=True)
+    assert exc.accepts([], [set()])
+
+
+def lassos_through_accepting_states(aut):
+    """One lasso word per reachable accepting state on a cycle: the shortest path to it,
+    then the shortest cycle back to it (letters picked from the guards)."""
+    from collections import deque
+
+    from ltlcomm.omega import mask_letter
+
+    def bfs(sources):
+        parent = {q: None for q in sources}
+        queue = deque(sources)
+        while queue:
+            q = queue.popleft()
+            for e in aut.out_edges(q):
+                if e.dst not in parent and e.guard.cubes:
+                    parent[e.dst] = (q, e.guard.pick())
+                    queue.append(e.dst)
+        return parent
+
+    def path(parent, q):
+        out = []
+        while parent[q] is not None:
+            q, m = parent[q]
+            out.append(mask_letter(m, aut.atoms))
+        return out[::-1]
+
+    to = bfs(sorted(aut.initial))
+    for q in sorted(aut.accepting):
+        if q not in to:
+            continue
+        starts = [(e.dst, e.guard.pick()) for e in aut.out_edges(q) if e.guard.cubes]
+        for first, m in starts:
+            back = bfs([first])
+            if q in back:
+                yield path(to, q), [mask_letter(m, aut.atoms), *path(back, q)]
+                break
+
+
+def _spot_and_tableau_agree(f) -> None:
+    from ltlcomm.logic import Not, holds
+    from ltlcomm.omega import intersection
+
+    spot_aut, tab = translate(f, "spot"), translate(f, "tableau")
+    for t1, t2 in (("spot", "tableau"), ("tableau", "spot")):
+        both = intersection(translate(f, t1), translate(Not(f), t2))
+        assert both.is_empty(), (
+            f"{t1}({f}) and {t2}(!({f})) share the word {both.accepting_lasso()}"
+        )
+    # products with the negation cannot see words that Spot(f) *misses* when Spot(!f)
+    # is right; the accepting lassos of each automaton must satisfy f and be accepted by
+    # the other
+    for a, b in ((tab, spot_aut), (spot_aut, tab)):
+        for u, v in lassos_through_accepting_states(a):
+            assert holds(f, u, v) and b.accepts(u, v), (f, u, v)
+
+
+@needs_spot
+def test_cross_check_catches_the_213_bug():
+    # the same check on Spot 2.13's default high-level state-based automaton fails on
+    # the regression formula: a lasso of the tableau's automaton is not accepted
+    import spot
+
+    from ltlcomm.logic import holds
+    from ltlcomm.omega.hoa import read_hoa
+
+    f = SPOT_BA_SIMUL_REGRESSION
+    default = read_hoa(spot.translate(f, "Buchi", "state-based", "small", "high").to_str("hoa"))
+    if spot.version() != "2.13":  # the bug is Spot 2.13's; later versions may fix it
+        return
+    lost = [
+        (u, v)
+        for u, v in lassos_through_accepting_states(translate(f, "tableau"))
+        if holds(f, u, v) and not default.accepts(u, v)
+    ]
+    assert lost
+
+
+@needs_spot
+def test_spot_cross_checked_against_the_tableau_on_random_formulas():
+    # larger formulas than the corpus (size 10-40, 4-6 atoms): both products
+    # Spot(f) x tableau(!f) and tableau(f) x Spot(!f) are empty, each automaton's
+    # accepting lassos are accepted by the other and satisfy f, and Spot agrees with
+    # holds on random words
+    import numpy as np
+
+    from ltlcomm.logic import holds, random_formula, random_word
+
+    rng = np.random.default_rng(1513)
+    for k in range(40):
+        atoms = ["a", "b", "c", "d", "e", "f"][: 4 + k % 3]
+        f = random_formula(rng, 10 + (7 * k) % 31, atoms)
+        _spot_and_tableau_agree(f)
+        spot_aut = translate(f, "spot")
+        for _ in range(10):
+            u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
+            assert spot_aut.accepts(u, v) == holds(f, u, v), (f, u, v)
