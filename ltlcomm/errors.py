@@ -30,8 +30,11 @@ __all__ = [
     "LtlcommError",
     "NonFiniteError",
     "NotSupportedError",
+    "ParameterError",
+    "ParameterTypeError",
     "ProblemError",
     "SimulationError",
+    "SolverError",
     "StabilityError",
     "TransitionSystemError",
     "UnboundedSetError",
@@ -41,6 +44,16 @@ __all__ = [
 
 class LtlcommError(Exception):
     """Base class of every error ltlcomm raises on purpose."""
+
+
+class ParameterError(LtlcommError, ValueError):
+    """A function argument has a value the function cannot take (a negative length, an
+    empty cycle, an unknown option); the message names the argument and what it expects."""
+
+
+class ParameterTypeError(LtlcommError, TypeError):
+    """A function argument has the wrong type (a string where a sequence of letters is
+    expected); the message names the argument, the type given and the type expected."""
 
 
 # --- logic -----------------------------------------------------------------------------
@@ -122,6 +135,11 @@ class EmptySetError(GeometryError):
 
 class UnboundedSetError(GeometryError):
     """An unbounded set where a bounded one is required."""
+
+
+class SolverError(LtlcommError, RuntimeError):
+    """An LP solver or a polyhedral conversion ended in a state it should not reach on its
+    input (numerical trouble); the message gives the solver and its status."""
 
 
 # --- dynamics, reachability, abstraction -----------------------------------------------
