@@ -18,9 +18,10 @@ Families (each generated here, k = 1..6 unless said otherwise):
 For every formula: the built-in tableau (``translate(f, "tableau")``) runs in a worker
 process with a hard time limit (the worker is killed and restarted when it runs past it,
 so even a translator that ignores its budget is bounded), and its automaton is checked
-against ``holds`` on random lasso words and against Spot's automaton of the negation
-(the product must be empty). Spot (the same call as the ``spot`` backend) is the baseline,
-run in the same process. Per family: count, median/max states and ratio to Spot, median/max
+against ``holds`` on random lasso words (the products with Spot's automata of the
+negation are in the test suite). Spot (the options of the ``spot`` backend) is the
+baseline, in a second worker with the same limit (Spot too is exponential on some
+families). Per family: count, median/max states and ratio to Spot, median/max
 milliseconds and ratio to Spot, timeouts, and the paper's formula with exclusive letters.
 Saves ``bench/results/translate.json`` (or ``--out``).
 
@@ -42,7 +43,7 @@ from pathlib import Path
 import numpy as np
 
 import ltlcomm
-from ltlcomm.logic import Not, holds, parse, random_formula, random_word
+from ltlcomm.logic import holds, parse, random_formula, random_word
 
 PAPER = "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))"
 OUT = Path(__file__).resolve().parent / "results" / "translate.json"
@@ -78,9 +79,7 @@ def parametrised(kmax: int) -> dict[str, list[str]]:
     fam["C1"] = [_chain("|", [f"G F p{i}" for i in range(1, k + 1)]) for k in ks]
     fam["C2"] = [_chain("&", [f"G F p{i}" for i in range(1, k + 1)]) for k in ks]
     fam["fair"] = [_chain("&", [f"(G F a{i} | F G b{i})" for i in range(1, k + 1)]) for k in ks]
-    fam["FG&GF-or"] = [
-        _chain("|", [f"(F G a{i} & G F b{i})" for i in range(1, k + 1)]) for k in ks
-    ]
+    fam["FG&GF-or"] = [_chain("|", [f"(F G a{i} & G F b{i})" for i in range(1, k + 1)]) for k in ks]
     fam["response"] = [_chain("&", [f"G(a{i} -> F b{i})" for i in range(1, k + 1)]) for k in ks]
     return fam
 
@@ -116,20 +115,43 @@ def random_family(count: int, seed: int) -> list[str]:
     return out
 
 
-# --- the tableau, in a worker process ---------------------------------------------------
+# --- translators, in worker processes ------------------------------------------------
 
 
-def _worker(conn) -> None:  # type: ignore[no-untyped-def]
+def spot_options() -> tuple[tuple[str, ...], str | None]:
+    try:
+        from ltlcomm.omega.backends import SPOT_OPTIONS
+
+        return SPOT_OPTIONS
+    except ImportError:  # an older ltlcomm (the "before" run): the fixed options
+        return ("Buchi", "state-based", "small", "high"), "ba-simul=0"
+
+
+def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
     from ltlcomm.errors import BackendTimeout
-    from ltlcomm.omega import intersection, is_empty, translate
+    from ltlcomm.omega import translate
 
     rng = np.random.default_rng(0)
+    if backend == "spot":
+        import spot
+
+        args, xargs = spot_options()
     while True:
         msg = conn.recv()
         if msg is None:
             return
         f, budget = msg
         t0 = time.perf_counter()
+        if backend == "spot":
+            aut = spot.translate(f, *args, xargs=xargs)
+            conn.send(
+                {
+                    "states": aut.num_states(),
+                    "edges": aut.num_edges(),
+                    "seconds": time.perf_counter() - t0,
+                }
+            )
+            continue
         try:
             aut = translate(f, "tableau", timeout=budget)
         except BackendTimeout:
@@ -143,34 +165,37 @@ def _worker(conn) -> None:  # type: ignore[no-untyped-def]
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
             if aut.accepts(u, v) != holds(g, u, v):
                 bad_words += 1
-        neg = translate(Not(g), "spot")
-        crossed = is_empty(intersection(aut, neg))
         conn.send(
             {
                 "states": aut.num_states,
                 "edges": len(aut.edges),
                 "seconds": dt,
                 "bad_words": bad_words,
-                "product_with_spot_negation_empty": crossed,
             }
         )
 
 
-class Tableau:
-    def __init__(self) -> None:
+class Worker:
+    """One translator in a child process, killed and restarted when it overruns."""
+
+    def __init__(self, backend: str) -> None:
+        self.backend = backend
         self.ctx = mp.get_context("fork")
         self._start()
 
     def _start(self) -> None:
         self.conn, child = self.ctx.Pipe()
-        self.proc = self.ctx.Process(target=_worker, args=(child,), daemon=True)
+        self.proc = self.ctx.Process(target=_worker, args=(child, self.backend), daemon=True)
         self.proc.start()
 
     def run(self, f: str, timeout: float) -> dict[str, object]:
         self.conn.send((f, timeout))
-        # the tableau gets `timeout`; the checks after it get a generous margin
-        if self.conn.poll(timeout + 30.0):
-            return self.conn.recv()
+        # the translation gets `timeout`; the word checks after it a small margin
+        if self.conn.poll(timeout + 5.0):
+            out = self.conn.recv()
+            if out.get("seconds", 0) > timeout:
+                out["timeout"] = True
+            return out
         self.proc.kill()
         self.proc.join()
         self._start()
@@ -179,14 +204,6 @@ class Tableau:
     def close(self) -> None:
         self.conn.send(None)
         self.proc.join(5)
-
-
-def spot_run(f: str) -> dict[str, object]:
-    from ltlcomm.omega.backends import spot_translate
-
-    t0 = time.perf_counter()
-    aut = spot_translate(f)
-    return {"states": aut.num_states(), "edges": aut.num_edges(), "seconds": time.perf_counter() - t0}
 
 
 def _fmt_ratio(x: float | None) -> str:
@@ -209,16 +226,20 @@ def main() -> None:
     if args.families:
         keep = args.families.split(",")
         families = {k: v for k, v in families.items() if k in keep}
-    tab = Tableau()
+    tab = Worker("tableau")
+    spot_worker = Worker("spot")
     rows: dict[str, list[dict[str, object]]] = {}
     summary = []
     print(
-        f"tableau (worker, {args.timeout:g} s budget) vs Spot (same call as the spot backend); "
-        f"{WORDS} words per automaton"
+        f"tableau vs Spot (the spot backend's options), each in a worker with a {args.timeout:g} s "
+        f"budget; {WORDS} words per tableau automaton (bad = disagreements with holds);\n"
+        "t/o, s/o = timeouts of the tableau, of Spot; states and ms over the formulas both "
+        "finished; >2s = tableau runs over 2 s"
     )
     header = (
-        f"{'family':10} {'n':>3} {'t/o':>3} {'bad':>3} | {'st med':>6} {'spot':>5} {'max':>5} "
-        f"{'spot':>5} {'max/s':>6} | {'ms med':>8} {'spot':>7} {'ratio':>6} {'ms max':>8} "
+        f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
+        f"{'st med':>6} {'spot':>5} {'max':>5} {'spot':>5} {'max/s':>6} | "
+        f"{'ms med':>8} {'spot':>7} {'ratio':>6} {'ms max':>8} "
         f"{'spot':>7} {'>2s':>3}"
     )
     print(header)
@@ -226,25 +247,25 @@ def main() -> None:
     for name, fs in families.items():
         fam_rows = []
         for f in fs:
-            s = spot_run(f)
+            s = spot_worker.run(f, args.timeout)
             t = tab.run(f, args.timeout)
             fam_rows.append({"formula": f, "tableau": t, "spot": s})
         rows[name] = fam_rows
-        ok = [r for r in fam_rows if not r["tableau"].get("timeout")]  # type: ignore[union-attr]
-        bad = sum(
-            1
-            for r in ok
-            if r["tableau"]["bad_words"] or not r["tableau"]["product_with_spot_negation_empty"]  # type: ignore[index]
-        )
+        done = [r for r in fam_rows if not r["tableau"].get("timeout")]  # type: ignore[union-attr]
+        ok = [r for r in done if not r["spot"].get("timeout")]  # type: ignore[union-attr]
+        bad = sum(1 for r in done if r["tableau"]["bad_words"])  # type: ignore[index]
         st = [r["tableau"]["states"] for r in ok]  # type: ignore[index]
         ss = [r["spot"]["states"] for r in ok]  # type: ignore[index]
         tt = [1000 * r["tableau"]["seconds"] for r in ok]  # type: ignore[index]
         ts = [1000 * r["spot"]["seconds"] for r in ok]  # type: ignore[index]
         over = sum(1 for r in fam_rows if r["tableau"]["seconds"] > 2.0)  # type: ignore[index,operator]
+        spot_to = sum(1 for r in fam_rows if r["spot"].get("timeout"))  # type: ignore[union-attr]
         line = {
             "family": name,
             "count": len(fs),
-            "timeouts": len(fs) - len(ok),
+            "timeouts": len(fs) - len(done),
+            "spot_timeouts": spot_to,
+            "compared": len(ok),
             "wrong": bad,
             "median_states": statistics.median(st) if st else None,
             "median_states_spot": statistics.median(ss) if ss else None,
@@ -252,6 +273,11 @@ def main() -> None:
             "max_states_spot": max(ss) if ss else None,
             "max_state_ratio": max(a / b for a, b in zip(st, ss, strict=True)) if st else None,
             "median_ms": statistics.median(tt) if tt else None,
+            "timeout_formulas": [
+                r["formula"]
+                for r in fam_rows
+                if r["tableau"].get("timeout")  # type: ignore[union-attr]
+            ],
             "median_ms_spot": statistics.median(ts) if ts else None,
             "max_ms": max(tt) if tt else None,
             "max_ms_spot": max(ts) if ts else None,
@@ -262,10 +288,10 @@ def main() -> None:
         )
         summary.append(line)
         if not st:
-            print(f"{name:10} {len(fs):3d} {line['timeouts']:3d}   all timed out")
+            print(f"{name:10} {len(fs):3d} {line['timeouts']:3d} {spot_to:3d}   nothing to compare")
             continue
         print(
-            f"{name:10} {len(fs):3d} {line['timeouts']:3d} {bad:3d} | "
+            f"{name:10} {len(fs):3d} {line['timeouts']:3d} {spot_to:3d} {bad:3d} | "
             f"{line['median_states']:6.1f} {line['median_states_spot']:5.1f} "
             f"{line['max_states']:5d} {line['max_states_spot']:5d} "
             f"{_fmt_ratio(line['max_state_ratio'])} | "  # type: ignore[arg-type]
@@ -290,6 +316,7 @@ def main() -> None:
         + ", ".join(f"{b} {v['states']} states {v['edges']} edges" for b, v in paper.items())
     )
     tab.close()
+    spot_worker.close()
     result = {
         "benchmark": "translate-families",
         "seed": args.seed,

@@ -67,8 +67,25 @@ def _add_translate(sub: Subparsers) -> None:
         action="store_true",
         help="letters are exclusive (at most one proposition true): smaller guards",
     )
-    p.add_argument("--timeout", type=float, default=30.0, help="seconds for external tools")
+    p.add_argument(
+        "--timeout",
+        type=_seconds,
+        default=30.0,
+        help="seconds allowed to the translation, tableau or external tool (default 30)",
+    )
     p.set_defaults(handler=_cmd_translate)
+
+
+def _seconds(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(
+            f"expected a positive number of seconds, got {text!r}"
+        ) from None
+    if not value > 0:
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text}")
+    return value
 
 
 def _cmd_translate(args: argparse.Namespace) -> int:

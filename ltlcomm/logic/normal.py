@@ -46,7 +46,7 @@ from ltlcomm.logic.ast import (
 )
 from ltlcomm.logic.parser import as_formula, parse
 
-__all__ = ["RULES", "Rule", "is_nnf", "nnf", "simplify"]
+__all__ = ["RULES", "Rule", "is_nnf", "nnf", "simplify", "temporal_simplify"]
 
 # the negation of each operator in negation normal form
 _DUAL: dict[type[BinaryOperator], type[BinaryOperator]] = {
@@ -363,5 +363,205 @@ def simplify(formula: Formula | str) -> Formula:
         if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
             node = type(node)(*kids)
         return simplifier.node(node)
+
+    return fold(as_formula(formula), combine)
+
+
+# --- rules conditioned on the class of a subformula ------------------------------------
+
+
+def _flatten(node: Formula, cls: type[BinaryOperator]) -> list[Formula]:
+    out: list[Formula] = []
+    stack = [node]
+    while stack:
+        g = stack.pop()
+        if isinstance(g, cls):
+            stack += [g.right, g.left]
+        else:
+            out.append(g)
+    return out
+
+
+def _chain(cls: type[BinaryOperator], parts: list[Formula]) -> Formula:
+    result = parts[0]
+    for g in parts[1:]:
+        result = cls(result, g)
+    return result
+
+
+class _Classes:
+    """Pure eventualities (``f == F f``) and purely universal formulas (``f == G f``),
+    recognised syntactically and remembered; both at once is *suffix independent*."""
+
+    def __init__(self) -> None:
+        self.memo: dict[Formula, tuple[bool, bool]] = {}
+
+    def of(self, f: Formula) -> tuple[bool, bool]:
+        got = self.memo.get(f)
+        if got is not None:
+            return got
+        ev = un = False
+        if isinstance(f, Constant):
+            ev = un = True
+        elif isinstance(f, Finally):
+            ev, un = True, self.of(f.operand)[1]
+        elif isinstance(f, Globally):
+            ev, un = self.of(f.operand)[0], True
+        elif isinstance(f, And | Or):
+            (e1, u1), (e2, u2) = self.of(f.left), self.of(f.right)
+            ev, un = e1 and e2, u1 and u2
+        elif isinstance(f, Until):  # a U e == e, and a U b implies F b
+            ev = self.of(f.right)[0]
+        elif isinstance(f, Release):  # a R u == u
+            un = self.of(f.right)[1]
+        self.memo[f] = (ev, un)
+        return ev, un
+
+    def eventual(self, f: Formula) -> bool:
+        return self.of(f)[0]
+
+    def universal(self, f: Formula) -> bool:
+        return self.of(f)[1]
+
+    def independent(self, f: Formula) -> bool:
+        ev, un = self.of(f)
+        return ev and un
+
+
+def _absorb(parts: list[Formula], inner: type[BinaryOperator]) -> list[Formula]:
+    """Drop each operand of an n-ary ``&`` (``|``) whose ``|`` (``&``) operands include
+    all those of another operand: ``x & (x | y) == x``."""
+    sets = [frozenset(_flatten(p, inner)) for p in parts]
+    keep: list[Formula] = []
+    for i, p in enumerate(parts):
+        if any(
+            j != i and sets[j] <= sets[i] and (sets[j] != sets[i] or j < i)
+            for j in range(len(parts))
+        ):
+            continue
+        keep.append(p)
+    return keep
+
+
+def temporal_simplify(formula: Formula | str) -> Formula:
+    """Rewrite a formula in negation normal form with Spot-style rules that depend on
+    the class of a subformula. With ``e`` a pure eventuality (``e == F e``: ``F x``, ``G F
+    x``, ...), ``u`` purely universal (``u == G u``: ``G x``, ``F G x``, ...) and ``q``
+    both (suffix independent: ``G F x``, ``F G x``):
+
+    * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``;
+    * ``F(x | e) -> F x | e``, ``G(x & u) -> G x & u``, ``F(x & q) -> F x & q``,
+      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out);
+    * in an n-ary ``&``: the ``F G`` operands merge (``F G x & F G y -> F G(x & y)``); in an
+      n-ary ``|``: the ``G F`` and the ``F`` operands merge (``G F(x | y)``, ``F(x | y)``);
+    * absorption over n-ary chains (``x & (y | x) -> x``, ``x | (y & x) -> x``) and
+      factoring of a common operand (``(x | a) & (x | b) -> x | (a & b)``, dually).
+
+    Every rule is an equivalence of LTL (tests prove each by Spot on its instances and on
+    random lasso words); the result is in negation normal form when the input is.
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> str(temporal_simplify(parse("F(a & G F b)")))
+    'F a & G F b'
+    >>> str(temporal_simplify(parse("G(a | F G b) & c U F d")))
+    '(G a | F G b) & F d'
+    >>> str(temporal_simplify(parse("(G F a | F G b) & (G F a | F G c)")))
+    'G F a | F G(b & c)'
+    """
+    classes = _Classes()
+
+    def pull(node: Formula) -> Formula:
+        op = node.children[0]
+        if isinstance(node, Finally):
+            if classes.eventual(op):
+                return op
+            if isinstance(op, Or):
+                parts = _flatten(op, Or)
+                out = [p for p in parts if classes.eventual(p)]
+                rest = [p for p in parts if not classes.eventual(p)]
+                if out:
+                    return _chain(Or, [Finally(_chain(Or, rest)), *out])
+            if isinstance(op, And):
+                parts = _flatten(op, And)
+                out = [p for p in parts if classes.independent(p)]
+                rest = [p for p in parts if not classes.independent(p)]
+                if out:
+                    return _chain(And, [Finally(_chain(And, rest)), *out])
+            return node
+        if classes.universal(op):
+            return op
+        if isinstance(op, And):
+            parts = _flatten(op, And)
+            out = [p for p in parts if classes.universal(p)]
+            rest = [p for p in parts if not classes.universal(p)]
+            if out:
+                return _chain(And, [Globally(_chain(And, rest)), *out])
+        if isinstance(op, Or):
+            parts = _flatten(op, Or)
+            out = [p for p in parts if classes.independent(p)]
+            rest = [p for p in parts if not classes.independent(p)]
+            if out:
+                return _chain(Or, [Globally(_chain(Or, rest)), *out])
+        return node
+
+    def factor(parts: list[Formula], outer: type[BinaryOperator]) -> list[Formula]:
+        inner: type[BinaryOperator] = Or if outer is And else And
+        while len(parts) > 1:
+            split = [_flatten(p, inner) for p in parts]
+            count: dict[Formula, int] = {}
+            for ops in split:
+                for x in dict.fromkeys(ops):
+                    count[x] = count.get(x, 0) + 1
+            common = [x for x, c in count.items() if c >= 2]
+            if not common:
+                return parts
+            x = max(common, key=lambda y: (count[y], -y.size))
+            with_x = [ops for ops in split if x in ops]
+            others = [p for p, ops in zip(parts, split, strict=True) if x not in ops]
+            rests = [[y for y in ops if y != x] for ops in with_x]
+            if any(not r for r in rests):  # x alone is one operand: absorption
+                merged = x
+            else:
+                rest = _chain(outer, [_chain(inner, r) for r in rests])
+                merged = inner(x, chain(rest) if isinstance(rest, outer) else rest)
+            parts = [*others, merged]
+        return parts
+
+    def chain(node: Formula) -> Formula:
+        outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
+        parts = list(dict.fromkeys(_flatten(node, outer)))
+        if outer is And:
+            fg = [p for p in parts if isinstance(p, Finally) and isinstance(p.operand, Globally)]
+            if len(fg) > 1:
+                merged = Finally(Globally(_chain(And, [p.operand.operand for p in fg])))  # type: ignore[attr-defined]
+                parts = [p for p in parts if p not in fg] + [merged]
+        else:
+            gf = [p for p in parts if isinstance(p, Globally) and isinstance(p.operand, Finally)]
+            if len(gf) > 1:
+                merged = Globally(Finally(_chain(Or, [p.operand.operand for p in gf])))  # type: ignore[attr-defined]
+                parts = [p for p in parts if p not in gf] + [merged]
+            fs = [p for p in parts if isinstance(p, Finally)]
+            if len(fs) > 1:
+                merged = Finally(_chain(Or, [p.operand for p in fs]))  # type: ignore[attr-defined]
+                parts = [p for p in parts if p not in fs] + [merged]
+        inner: type[BinaryOperator] = Or if outer is And else And
+        parts = _absorb(parts, inner)
+        parts = factor(parts, outer)
+        return _chain(outer, parts)
+
+    def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
+        if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
+            node = type(node)(*kids)
+        if isinstance(node, Finally | Globally):
+            return pull(node)
+        if isinstance(node, Until) and classes.eventual(node.right):
+            return node.right
+        if isinstance(node, Release) and classes.universal(node.right):
+            return node.right
+        if isinstance(node, And | Or):
+            return chain(node)
+        return node
 
     return fold(as_formula(formula), combine)

@@ -18,7 +18,13 @@ import shutil
 import subprocess
 from collections.abc import Sequence
 
-from ltlcomm.errors import AutomatonFormatError, BackendError, BackendTimeout, BackendUnavailable
+from ltlcomm.errors import (
+    AutomatonFormatError,
+    BackendError,
+    BackendTimeout,
+    BackendUnavailable,
+    ParameterError,
+)
 from ltlcomm.logic import Formula, spin_names, to_lbt, to_spin
 from ltlcomm.omega.automaton import BuchiAutomaton
 from ltlcomm.omega.hoa import read_hoa_all
@@ -143,7 +149,9 @@ def run_backend(backend: str, f: Formula, *, timeout: float = 30.0) -> BuchiAuto
     if backend == "spot":
         return _spot(f)
     if backend not in _COMMANDS:
-        raise ValueError(f"unknown backend {backend!r}")
+        raise ParameterError(
+            f"unknown backend {backend!r}; choose one of spot, {', '.join(_COMMANDS)}"
+        )
     names = spin_names(f)  # atom -> p<i>, in sorted order
     back = {v: k for k, v in names.items()}
     ordered = tuple(names[a] for a in sorted(names))

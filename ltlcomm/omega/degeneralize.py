@@ -9,8 +9,10 @@ language-preserving:
 * the counter only matters inside a strongly connected component: an edge that enters a
   new SCC resets it (to a copy of the target that already exists when there is one);
 * in a non-accepting SCC (whose internal edges miss some set) no copy is needed at all;
-* sets that every internal edge of an SCC carries are skipped there, and an SCC whose
-  internal edges carry every set is entered directly at the accepting level.
+* sets that every internal edge of an SCC carries are skipped there, and an accepting
+  SCC is entered at the accepting level (one extra accepting visit per entry into an SCC
+  changes no run's acceptance, and the accepting copy of a state has the same successors
+  as its level-0 copy: ``G(a -> F b)`` gets 2 states, not 3).
 
 Examples
 --------
@@ -34,17 +36,21 @@ from collections import deque
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.scc import tarjan
+from ltlcomm.omega.tableau import Budget
 
 __all__ = ["degeneralize"]
 
 
-def degeneralize(gba: GeneralizedBuchiAutomaton) -> BuchiAutomaton:
+def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None) -> BuchiAutomaton:
     """An equivalent state-based Büchi automaton (only reachable states are built).
 
     Parameters
     ----------
     gba
         A transition-based generalized Büchi automaton.
+    budget
+        A running time budget (:class:`~ltlcomm.omega.tableau.Budget`), checked as states
+        are built.
 
     Returns
     -------
@@ -108,11 +114,15 @@ def degeneralize(gba: GeneralizedBuchiAutomaton) -> BuchiAutomaton:
             return -1
         if q in first_level:
             return first_level[q]
-        return len(relevant[c]) if not relevant[c] else 0
+        return len(relevant[c])
 
     initial = [state(q, entry_level(q)) for q in sorted(gba.initial)]
     edges: list[Edge] = []
+    built = 0
     while queue:
+        built += 1
+        if budget is not None and built % 64 == 0:
+            budget.check("degeneralization")
         q, level = queue.popleft()
         src = ids[(q, level)]
         c = comp_of[q]

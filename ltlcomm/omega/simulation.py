@@ -33,12 +33,14 @@ import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard, exclusive_letters
+from ltlcomm.omega.tableau import Budget
 
 __all__ = ["difference", "direct_simulation", "letter_classes", "minimized", "reduce_simulation"]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 _ENUMERATE_LIMIT = 12
+_SMALL = 512  # up to this size (letters x guards, states^2 x letters) plain loops win
 
 
 def letter_classes(
@@ -60,6 +62,11 @@ def letter_classes(
         )
         if not distinct:
             return [int(letters[0])]
+        if len(letters) * len(distinct) <= _SMALL:
+            seen: dict[tuple[bool, ...], int] = {}
+            for m in letters.tolist():
+                seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
+            return sorted(seen.values())
         table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
         _, first = np.unique(table, axis=0, return_index=True)
         return sorted(int(letters[i]) for i in first)
@@ -147,18 +154,22 @@ def _marked(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> list[int]:
 
 
 def direct_simulation(
-    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    *,
+    exclusive: bool = False,
+    budget: Budget | None = None,
 ) -> list[int]:
     """The direct simulation relation: ``sim[q]`` is the bitset of the states that
     simulate ``q`` (``q`` itself included). With ``exclusive`` only the exclusive letters
     are read.
 
-    The greatest fixpoint is computed with sparse matrices: for each mark value ``m``,
-    ``P_m`` holds the edges ``(letter class i, r) -> r2`` carrying at least ``m`` and
-    ``D_m`` the edges ``q -> (i, q2)`` carrying exactly ``m``. One round computes which
-    ``r`` can answer on ``i`` into ``sim[q2]`` (``P_m`` times the relation) and removes
-    ``r`` from ``sim[q]`` wherever some edge of ``q`` has no answer (``D_m`` times the
-    complement), until nothing changes.
+    The greatest fixpoint is computed with sparse matrices:
+    for each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
+    carrying at least ``m``, and ``D_m`` the edges ``q -> (i, q2)`` carrying exactly
+    ``m``. One round computes which ``r`` can answer on ``i`` into ``sim[q2]`` (``P_m``
+    times the relation) and removes ``r`` from ``sim[q]`` wherever some edge of ``q`` has
+    no answer (``D_m`` times the complement); after the first round only the rows of
+    the relation that changed are propagated, until nothing changes.
     """
     from scipy import sparse
 
@@ -169,6 +180,8 @@ def direct_simulation(
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
     nl = len(letters)
+    if n * n * nl <= _SMALL:
+        return _small_simulation(aut, marks, letters)
     letters_arr = np.array(letters, dtype=np.int64)
     on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
     mark_values = sorted(set(marks))
@@ -186,16 +199,18 @@ def direct_simulation(
             if m & ~m2 == 0:
                 p_rows[m] += rows
                 p_cols[m] += [e.dst] * len(rows)
-    ones = np.ones
+    # scipy.sparse products do not go through BLAS, whose threads stall on a busy machine
     parts = []
     for m in mark_values:
         if not d_rows[m]:
             continue
         pm = sparse.csr_matrix(
-            (ones(len(p_rows[m]), dtype=np.float32), (p_rows[m], p_cols[m])), shape=(nl * n, n)
+            (np.ones(len(p_rows[m]), dtype=np.int32), (p_rows[m], p_cols[m])),
+            shape=(nl * n, n),
         )
-        dm = sparse.csr_matrix(
-            (ones(len(d_rows[m]), dtype=np.float32), (d_rows[m], d_cols[m])), shape=(n, nl * n)
+        dm = sparse.csc_matrix(
+            (np.ones(len(d_rows[m]), dtype=np.int32), (d_rows[m], d_cols[m])),
+            shape=(n, nl * n),
         )
         parts.append((pm, dm))
     rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
@@ -203,30 +218,72 @@ def direct_simulation(
         acc = np.zeros(n, dtype=bool)
         acc[sorted(aut.accepting)] = True
         rel[acc] &= acc[None, :]
-    while True:
-        before = int(rel.sum())
-        relf = rel.T.astype(np.float32)  # relf[r2, q2]
+    # Only the relation rows that changed in the last round (the columns q2 of ``can``)
+    # can create new violations: each round recomputes just those.
+    changed = np.arange(n)
+    while changed.size:
+        if budget is not None:
+            budget.check("direct simulation")
+        old = rel.copy()
+        k = changed.size
+        rel_t = rel[changed].T.astype(np.int32)  # rel_t[r2, c] = rel[changed[c], r2]
+        cols = (np.arange(nl)[:, None] * n + changed[None, :]).ravel()
         for pm, dm in parts:
-            # can[(i, r), q2]: r has an edge on i carrying >= m into some r2 in sim[q2]
-            can = (pm @ relf) > 0
-            # reorder to [(i, q2), r]
-            cant = ~can.reshape(nl, n, n).transpose(0, 2, 1).reshape(nl * n, n)
-            bad = dm @ cant.astype(np.float32)
+            # can[(i, r), c]: r has an edge on i carrying >= m into sim[changed[c]]
+            can = np.asarray(pm @ rel_t) > 0
+            # reorder to [(i, c), r]
+            cant = ~can.reshape(nl, n, k).transpose(0, 2, 1).reshape(nl * k, n)
+            bad = np.asarray(dm[:, cols] @ cant.astype(np.int32))
             rel &= bad == 0
-        if int(rel.sum()) == before:
-            break
-    weights = [1 << r for r in range(n)]
-    return [sum(w for w, on_ in zip(weights, row, strict=True) if on_) for row in rel.tolist()]
+        changed = np.flatnonzero((old != rel).any(axis=1))
+    packed = np.packbits(rel, axis=1, bitorder="little")
+    return [int.from_bytes(row.tobytes(), "little") for row in packed]
 
 
-def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
+def _small_simulation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], letters: list[int]
+) -> list[int]:
+    """The same greatest fixpoint by plain iteration over pairs (small automata)."""
+    n = aut.num_states
+    succ: list[list[list[tuple[int, int]]]] = [[[] for _ in letters] for _ in range(n)]
+    for k, e in enumerate(aut.edges):
+        for i, m in enumerate(letters):
+            if e.guard.evaluate_mask(m):
+                succ[e.src][i].append((e.dst, marks[k]))
+    sim = [(1 << n) - 1] * n
+    if isinstance(aut, BuchiAutomaton):
+        acc_bits = sum(1 << q for q in aut.accepting)
+        for q in aut.accepting:
+            sim[q] = acc_bits
+    changed = True
+    while changed:
+        changed = False
+        for q in range(n):
+            s = sim[q]
+            for r in range(n):
+                if r == q or not s >> r & 1:
+                    continue
+                for i in range(len(letters)):
+                    answers = succ[r][i]
+                    if not all(
+                        any(m & ~m2 == 0 and sim[q2] >> r2 & 1 for r2, m2 in answers)
+                        for q2, m in succ[q][i]
+                    ):
+                        s &= ~(1 << r)
+                        changed = True
+                        break
+            sim[q] = s
+    return sim
+
+
+def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None = None) -> A:
     """Quotient by direct-simulation equivalence, then prune little brothers (see the
     module docstring). With ``exclusive`` only the exclusive letters matter, and the
     guards of the result are restricted to them."""
     n = aut.num_states
     if n == 0:
         return aut
-    sim = direct_simulation(aut, exclusive=exclusive)
+    sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
     cls = [-1] * n
     reps: list[int] = []
     for q in range(n):
@@ -257,6 +314,8 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
         by_src.setdefault(c, []).append((d, mk, g))
     edges: list[tuple[int, Guard, int, int]] = []
     for c, outs in by_src.items():
+        if budget is not None:
+            budget.check("simulation pruning")
         for d1, m1, g1 in outs:
             g = minimized(g1) if (c, d1, m1) in touched else g1
             for d2, m2, g2 in outs:
@@ -274,6 +333,13 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
                 edges.append((c, g, d1, m1))
     init = sorted({cls[q] for q in aut.initial})
     initial = [c for c in init if not any(d != c and above(c, d) and not above(d, c) for d in init)]
+    if (
+        m == n
+        and set(initial) == set(aut.initial)
+        and len(edges) == len(aut.edges)
+        and all(g == e.guard for (_, g, _, _), e in zip(edges, aut.edges, strict=True))
+    ):
+        return aut  # nothing merged, pruned or restricted: the very same automaton
     names = None if aut.names is None else [aut.names[q] for q in reps]
     if isinstance(aut, GeneralizedBuchiAutomaton):
         return cast(

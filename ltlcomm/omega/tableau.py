@@ -29,9 +29,11 @@ Examples
 
 from __future__ import annotations
 
+import math
+import time
 from collections import deque
 
-from ltlcomm.errors import NotSupportedError
+from ltlcomm.errors import BackendTimeout, NotSupportedError, ParameterError
 from ltlcomm.logic import (
     And,
     Atom,
@@ -49,11 +51,54 @@ from ltlcomm.logic import (
     nnf,
     simplify,
 )
+from ltlcomm.logic.normal import temporal_simplify
 from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
-from ltlcomm.omega.simulation import minimized
 
-__all__ = ["tableau"]
+__all__ = ["Budget", "tableau"]
+
+
+class Budget:
+    """A time budget for one translation: :meth:`check` raises
+    :class:`~ltlcomm.errors.BackendTimeout` once ``timeout`` seconds have passed since
+    the budget was made (``None``: no limit). Every stage of the built-in pipeline checks
+    it in its loops, so a translation stops within one step of its limit and never
+    returns a partial automaton.
+
+    Examples
+    --------
+    >>> Budget(None).check("tableau")
+    >>> Budget(0.5).remaining() <= 0.5
+    True
+    """
+
+    __slots__ = ("deadline", "timeout")
+
+    def __init__(self, timeout: float | None):
+        if timeout is not None:
+            if isinstance(timeout, bool) or not isinstance(timeout, int | float):
+                raise ParameterError(f"timeout must be a number of seconds, got {timeout!r}")
+            if not timeout > 0:
+                raise ParameterError(
+                    f"timeout must be a positive number of seconds, got {timeout!r}"
+                )
+        self.timeout = timeout
+        self.deadline = math.inf if timeout is None else time.monotonic() + float(timeout)
+
+    def remaining(self) -> float:
+        """Seconds left (``inf`` without a limit)."""
+        return self.deadline - time.monotonic()
+
+    def check(self, stage: str) -> None:
+        """Raise BackendTimeout when the budget is spent; ``stage`` names the step."""
+        if self.deadline != math.inf and time.monotonic() > self.deadline:
+            raise BackendTimeout(
+                f"backend 'tableau': the translation ran longer than {self.timeout} s "
+                f"(during {stage}); raise timeout= or use another backend"
+            )
+
+
+_NO_BUDGET = Budget(None)
 
 # a term: (pos, neg, obligations, promises)
 Term = tuple[int, int, frozenset[Formula], frozenset[Formula]]
@@ -65,31 +110,35 @@ def _dominated(t: Term, u: Term) -> bool:
     return u[0] & t[0] == u[0] and u[1] & t[1] == u[1] and u[2] <= t[2] and u[3] <= t[3]
 
 
-def _prune(terms: list[Term]) -> list[Term]:
+def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     uniq = list(dict.fromkeys(terms))
     uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), len(t[2]), len(t[3])))
     kept: list[Term] = []
-    for t in uniq:
+    for k, t in enumerate(uniq):
+        if k % 64 == 63:
+            budget.check("the tableau's expansion")
         if not any(_dominated(t, u) for u in kept):
             kept.append(t)
     return kept
 
 
-def _product(xs: list[Term], ys: list[Term]) -> list[Term]:
+def _product(xs: list[Term], ys: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     out = []
     for p1, n1, o1, r1 in xs:
+        budget.check("the tableau's expansion")
         for p2, n2, o2, r2 in ys:
             p, n = p1 | p2, n1 | n2
             if p & n:
                 continue
             out.append((p, n, o1 | o2, r1 | r2))
-    return _prune(out)
+    return _prune(out, budget)
 
 
 class _Expander:
-    def __init__(self, atoms: tuple[str, ...]):
+    def __init__(self, atoms: tuple[str, ...], budget: Budget = _NO_BUDGET):
         self.bit = {a: 1 << i for i, a in enumerate(atoms)}
         self.memo: dict[Formula, list[Term]] = {}
+        self.budget = budget
 
     def expand(self, f: Formula) -> list[Term]:
         got = self.memo.get(f)
@@ -108,31 +157,36 @@ class _Expander:
                 raise NotSupportedError(f"negation of a non-atom in NNF: {f}")
             return [(0, self.bit[f.operand.name], empty, empty)]
         if isinstance(f, And):
-            return _product(self.expand(f.left), self.expand(f.right))
+            return _product(self.expand(f.left), self.expand(f.right), self.budget)
         if isinstance(f, Or):
-            return _prune(self.expand(f.left) + self.expand(f.right))
+            return _prune(self.expand(f.left) + self.expand(f.right), self.budget)
         me = frozenset((f,))
         # postponing an eventuality promises it; postponing W, R, G promises nothing
         later = [(0, 0, me, me if isinstance(f, Finally | Until | StrongRelease) else empty)]
         if isinstance(f, Finally):
-            return _prune(self.expand(f.operand) + later)
+            return _prune(self.expand(f.operand) + later, self.budget)
         if isinstance(f, Globally):
-            return _product(self.expand(f.operand), later)
+            return _product(self.expand(f.operand), later, self.budget)
         if isinstance(f, Until | WeakUntil):
-            return _prune(self.expand(f.right) + _product(self.expand(f.left), later))
+            return _prune(
+                self.expand(f.right) + _product(self.expand(f.left), later, self.budget),
+                self.budget,
+            )
         if isinstance(f, Release | StrongRelease):
-            return _product(self.expand(f.right), _prune(self.expand(f.left) + later))
+            return _product(
+                self.expand(f.right), _prune(self.expand(f.left) + later, self.budget), self.budget
+            )
         raise NotSupportedError(  # pragma: no cover - nnf removes everything else
             f"the tableau does not handle {type(f).__name__} (formula {f})"
         )
 
-    def expand_state(self, state: frozenset[Formula]) -> list[Term]:
+    def expand_state(self, state: frozenset[Formula], budget: Budget) -> list[Term]:
         terms: list[Term] = [(0, 0, frozenset(), frozenset())]
         for f in sorted(state, key=str):
-            terms = _product(terms, self.expand(f))
+            terms = _product(terms, self.expand(f), budget)
             if not terms:
                 break
-        return _prune([(p, n, _simplify_obligations(o), r) for p, n, o, r in terms])
+        return _prune([(p, n, _simplify_obligations(o), r) for p, n, o, r in terms], budget)
 
 
 def _simplify_obligations(obligations: frozenset[Formula]) -> frozenset[Formula]:
@@ -169,7 +223,11 @@ def _eventualities(f: Formula) -> list[Formula]:
 
 
 def tableau(
-    formula: Formula | str, *, atoms: tuple[str, ...] | None = None
+    formula: Formula | str,
+    *,
+    atoms: tuple[str, ...] | None = None,
+    timeout: float | None = None,
+    budget: Budget | None = None,
 ) -> GeneralizedBuchiAutomaton:
     """Translate a next-free formula into a transition-based generalized Büchi automaton.
 
@@ -180,16 +238,27 @@ def tableau(
     atoms
         The atom order of the result (a superset of the formula's atoms); default: the
         formula's atoms, sorted.
+    timeout
+        Seconds allowed (default: no limit); or pass a running ``budget``.
 
     Returns
     -------
     GeneralizedBuchiAutomaton
         One acceptance set per eventuality; states are named by their obligations.
+
+    Raises
+    ------
+    BackendTimeout
+        The construction ran past ``timeout`` (nothing partial is returned).
     """
+    from ltlcomm.omega.simulation import minimized
+
+    if budget is None:
+        budget = Budget(timeout) if timeout is not None else _NO_BUDGET
     f0 = as_formula(formula)
-    f = nnf(simplify(f0))
+    f = nnf(simplify(temporal_simplify(nnf(simplify(f0)))))
     atoms_t = tuple(sorted(f0.atoms)) if atoms is None else tuple(atoms)
-    ex = _Expander(atoms_t)
+    ex = _Expander(atoms_t, budget)
     events = _eventualities(f)
     start: frozenset[Formula] = frozenset() if f == Constant(True) else frozenset((f,))
     ids: dict[frozenset[Formula], int] = {start: 0}
@@ -199,7 +268,8 @@ def tableau(
     while queue:
         s = queue.popleft()
         src = ids[s]
-        for p, n, nxt, promised in ex.expand_state(s):
+        budget.check("the tableau construction")
+        for p, n, nxt, promised in ex.expand_state(s, budget):
             dst = ids.get(nxt)
             if dst is None:
                 dst = ids[nxt] = len(order)
@@ -208,7 +278,9 @@ def tableau(
             grouped.setdefault((src, dst, promised), []).append((p, n))
     edges = []
     marks = []
-    for (src, dst, promised), cubes in grouped.items():
+    for k, ((src, dst, promised), cubes) in enumerate(grouped.items()):
+        if k % 64 == 0:
+            budget.check("the tableau's guards")
         edges.append(Edge(src, minimized(Guard(tuple(cubes), atoms_t)), dst))
         marks.append(frozenset(i for i, e in enumerate(events) if e not in promised))
     names = [" & ".join(sorted(str(g) for g in s)) if s else "true" for s in order]

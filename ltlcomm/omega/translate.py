@@ -9,15 +9,16 @@ Examples
 
 from __future__ import annotations
 
-from typing import TypeVar, cast
+from typing import TypeVar
 
+from ltlcomm.errors import ParameterError
 from ltlcomm.logic import Formula, as_formula
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.simulation import reduce_simulation
-from ltlcomm.omega.tableau import tableau
-from ltlcomm.omega.trim import saturate_transient_marks, trim
+from ltlcomm.omega.tableau import Budget, tableau
+from ltlcomm.omega.trim import trim
 
 __all__ = ["BACKENDS", "reduce", "translate"]
 
@@ -26,17 +27,21 @@ A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 BACKENDS = ("auto", "tableau", "spot", "ltl2tgba", "ltl2ba", "spin", "lbt")
 
 
-def reduce(aut: A, *, exclusive: bool = False, max_rounds: int = 4) -> A:
+def reduce(
+    aut: A, *, exclusive: bool = False, max_rounds: int = 4, budget: Budget | None = None
+) -> A:
     """Trim, then alternate direct-simulation reduction and trimming until nothing changes.
 
-    The language is unchanged (on exclusive words only, with ``exclusive``).
+    The language is unchanged (on exclusive words only, with ``exclusive``). A ``budget``
+    (:class:`~ltlcomm.omega.tableau.Budget`) is checked in every round.
     """
     aut = restrict_exclusive(aut) if exclusive else trim(aut)
-    if isinstance(aut, GeneralizedBuchiAutomaton):
-        aut = cast(A, saturate_transient_marks(aut))
     for _ in range(max_rounds):
         before = (aut.num_states, len(aut.edges))
-        aut = trim(reduce_simulation(aut, exclusive=exclusive))
+        smaller = reduce_simulation(aut, exclusive=exclusive, budget=budget)
+        if smaller is aut:  # nothing to merge or prune
+            break
+        aut = trim(smaller)
         if (aut.num_states, len(aut.edges)) == before:
             break
     return aut
@@ -58,18 +63,28 @@ def _nonempty_shape(aut: BuchiAutomaton) -> BuchiAutomaton:
 
 
 def translate_tableau(
-    formula: Formula | str, *, exclusive: bool = False, reduced: bool = True
+    formula: Formula | str,
+    *,
+    exclusive: bool = False,
+    reduced: bool = True,
+    timeout: float | None = None,
 ) -> BuchiAutomaton:
-    """The built-in pipeline: tableau, then GBA reduction, degeneralization, BA reduction."""
+    """The built-in pipeline: tableau, then GBA reduction, degeneralization, BA reduction.
+
+    ``timeout`` (seconds, default none) bounds the whole pipeline: every stage checks it
+    in its loops and raises :class:`~ltlcomm.errors.BackendTimeout` when it is spent.
+    """
+    budget = Budget(timeout)
     f = as_formula(formula)
-    gba = tableau(f)
+    gba = tableau(f, budget=budget)
     if reduced:
-        gba = reduce(gba, exclusive=exclusive)
+        gba = reduce(gba, exclusive=exclusive, budget=budget)
     elif exclusive:
         gba = restrict_exclusive(gba)
-    ba = degeneralize(gba)
+    ba = degeneralize(gba, budget=budget)
     if reduced:
-        ba = reduce(ba, exclusive=exclusive)
+        ba = reduce(ba, exclusive=exclusive, budget=budget)
+    budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
     return _nonempty_shape(ba.replace(metadata=meta, names=None))
 
@@ -95,7 +110,8 @@ def translate(
         The automaton will only read exclusive letters (the empty letter and singletons):
         guards are restricted to them and edges no exclusive letter takes are removed.
     timeout
-        Seconds allowed to a command-line tool.
+        Seconds allowed to the translation (a positive number): a command-line tool is
+        stopped after it, and the built-in tableau checks it in every stage.
 
     Returns
     -------
@@ -110,11 +126,12 @@ def translate(
     BackendUnavailable
         The backend is not installed; the message says how to install it.
     BackendTimeout
-        A command-line tool ran past ``timeout``.
+        The translation (the tableau, or a command-line tool) ran past ``timeout``; no
+        partial automaton is returned.
     AutomatonFormatError
         A tool printed something that cannot be read.
-    ValueError
-        An unknown backend name.
+    ParameterError
+        An unknown backend name, or a timeout that is not a positive number.
 
     Examples
     --------
@@ -126,11 +143,12 @@ def translate(
 
     f = as_formula(formula)
     if backend not in BACKENDS:
-        raise ValueError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
+        raise ParameterError(f"unknown backend {backend!r}; choose one of {', '.join(BACKENDS)}")
     if backend == "auto":
         backend = "spot" if backends.spot_available() else "tableau"
+    budget = Budget(timeout)  # validates timeout for every backend
     if backend == "tableau":
-        return translate_tableau(f, exclusive=exclusive)
+        return translate_tableau(f, exclusive=exclusive, timeout=budget.timeout)
     aut = backends.run_backend(backend, f, timeout=timeout)
     atoms = tuple(sorted(f.atoms))
     from ltlcomm.omega.relabel import with_atoms

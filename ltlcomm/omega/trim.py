@@ -22,9 +22,9 @@ from __future__ import annotations
 from typing import Any, TypeVar, cast
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.scc import strongly_connected_components, tarjan
+from ltlcomm.omega.scc import strongly_connected_components
 
-__all__ = ["renumber", "saturate_transient_marks", "trim", "useful_states"]
+__all__ = ["renumber", "trim", "useful_states"]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
@@ -90,55 +90,3 @@ def renumber(aut: A, keep: frozenset[int] | set[int]) -> A:
 def trim(aut: A) -> A:
     """``aut`` restricted to its useful states (see :func:`useful_states`)."""
     return renumber(aut, useful_states(aut))
-
-
-def saturate_transient_marks(gba: GeneralizedBuchiAutomaton) -> GeneralizedBuchiAutomaton:
-    """Every edge between two different SCCs carries every acceptance set, and the edges
-    inside an SCC whose internal edges miss some set carry none.
-
-    A run crosses an edge between SCCs at most once per SCC it leaves, and a run that
-    stays in an SCC missing a set is rejected whatever the marks there: the language is
-    unchanged. Uniform marks let simulation merge more states and compare fewer mark
-    values.
-
-    Examples
-    --------
-    >>> from ltlcomm.omega import Edge, Guard
-    >>> t = Guard.true(("p",))
-    >>> gba = GeneralizedBuchiAutomaton(num_states=2, initial={0}, atoms=("p",),
-    ...     num_sets=2, edges=[Edge(0, t, 1), Edge(1, t, 1)], marks=[set(), {0, 1}])
-    >>> saturate_transient_marks(gba).marks
-    (frozenset({0, 1}), frozenset({0, 1}))
-    """
-    n = gba.num_states
-    adj: list[list[int]] = [[] for _ in range(n)]
-    for e in gba.edges:
-        if e.guard.cubes:
-            adj[e.src].append(e.dst)
-    comp = [0] * n
-    for c, states in enumerate(tarjan(adj)):
-        for q in states:
-            comp[q] = c
-    full = frozenset(range(gba.num_sets))
-    seen: dict[int, set[int]] = {}
-    for e, m in zip(gba.edges, gba.marks, strict=True):
-        if comp[e.src] == comp[e.dst] and e.guard.cubes:
-            seen.setdefault(comp[e.src], set()).update(m)
-    dead = {c for c, got in seen.items() if len(got) < gba.num_sets}
-    empty: frozenset[int] = frozenset()
-    marks = [
-        full if comp[e.src] != comp[e.dst] else empty if comp[e.src] in dead else m
-        for e, m in zip(gba.edges, gba.marks, strict=True)
-    ]
-    if marks == list(gba.marks):
-        return gba
-    return GeneralizedBuchiAutomaton(
-        num_states=n,
-        initial=gba.initial,
-        edges=gba.edges,
-        marks=marks,
-        num_sets=gba.num_sets,
-        atoms=gba.atoms,
-        names=gba.names,
-        metadata=gba.metadata,
-    )

@@ -18,7 +18,7 @@ from ltlcomm.logic import (
     random_word,
     simplify,
 )
-from ltlcomm.logic.normal import RULES, is_nnf
+from ltlcomm.logic.normal import RULES, is_nnf, temporal_simplify
 
 ATOMS = ("a", "b", "c")
 
@@ -209,3 +209,89 @@ def test_nnf_and_simplify_are_equivalent_by_spot(spot_module, seed, size):
     original = spot_module.formula(str(f))
     assert spot_module.are_equivalent(original, spot_module.formula(str(nnf(f))))
     assert spot_module.are_equivalent(original, spot_module.formula(str(simplify(f))))
+
+
+# --- temporal_simplify: rules conditioned on pure eventualities / universality ----------
+
+# one instance of each rule (input, expected), with atoms for the arbitrary parts
+TEMPORAL_CASES = [
+    ("F G F a", "G F a"),  # F e -> e
+    ("G F G a", "F G a"),  # G u -> u
+    ("F(G F a & G F b)", "G F a & G F b"),
+    ("a U F b", "F b"),  # x U e -> e
+    ("a U G F b", "G F b"),
+    ("a R G b", "G b"),  # x R u -> u
+    ("a R F G b", "F G b"),
+    ("F(a | G F b)", "F a | G F b"),  # F(x | e) -> F x | e
+    ("F(a | F b | c)", "F(a | c) | F b"),
+    ("G(a & F G b)", "G a & F G b"),  # G(x & u) -> G x & u
+    ("G(a & G b & c)", "G(a & c) & G b"),
+    ("F(a & G F b)", "F a & G F b"),  # F(x & q) -> F x & q
+    ("F(a & F G b & c)", "F(a & c) & F G b"),
+    ("G(a | F G b)", "G a | F G b"),  # G(x | q) -> G x | q
+    ("G(a | G F b | c)", "G(a | c) | G F b"),
+    ("F G a & b & F G c", "b & F G(a & c)"),  # n-ary F G merge
+    ("G F a | b | G F c", "b | G F(a | c)"),  # n-ary G F merge
+    ("F a | b | F c", "b | F(a | c)"),  # n-ary F merge
+    ("a & b & (c | a)", "a & b"),  # n-ary absorption
+    ("a | (b & c) | (c & d & b)", "a | b & c"),
+    ("(a | b) & (a | c)", "a | b & c"),  # factoring
+    ("(a & b) | (c & a)", "a & (b | c)"),
+    ("(G F a | F G b) & (G F a | F G c)", "G F a | F G(b & c)"),
+    ("G(a -> F b)", "G(a -> F b)"),  # nothing applies
+]
+
+
+@pytest.mark.parametrize(("text", "expected"), TEMPORAL_CASES)
+def test_temporal_simplify_by_hand(text, expected):
+    assert temporal_simplify(nnf(parse(text))) == nnf(parse(expected))
+
+
+@pytest.mark.spot
+@pytest.mark.parametrize(("text", "expected"), TEMPORAL_CASES)
+def test_temporal_rules_are_valid_by_spot(spot_module, text, expected):
+    # each case is a rule with atoms for its arbitrary parts; LTL validity is closed
+    # under substitution (of formulas of the same class for the class-conditioned parts)
+    got = temporal_simplify(nnf(parse(text)))
+    assert spot_module.are_equivalent(spot_module.formula(text), spot_module.formula(str(got)))
+
+
+def test_temporal_simplify_on_instances_with_random_subformulas():
+    # the rules with random formulas for the arbitrary parts: F/G-wrapped random formulas
+    # give the pure eventualities and universal parts
+    rng = np.random.default_rng(151)
+    for _ in range(150):
+        a, b, c = (random_formula(rng, int(rng.integers(1, 6)), ATOMS) for _ in range(3))
+        for text in (
+            "F(({a}) & G F({b}))",
+            "G(({a}) | F G({b}) | ({c}))",
+            "F(({a}) | F({b}))",
+            "G(({a}) & G({b}))",
+            "({a}) U F({b})",
+            "({a}) R G({b})",
+            "(({a}) | ({b})) & (({a}) | ({c}))",
+            "(G F({a}) | F G({b})) & (G F({a}) | F G({c}))",
+            "F G({a}) & ({b}) & F G({c})",
+        ):
+            f = nnf(parse(text.format(a=a, b=b, c=c)))
+            equivalent_on_random_words(f, temporal_simplify(f), rng, 8)
+
+
+@settings(max_examples=200)
+@given(seeds, st.integers(1, 30))
+def test_temporal_simplify_is_equivalent_and_keeps_nnf(seed, size):
+    rng = np.random.default_rng(seed)
+    f = nnf(random_formula(rng, size, ATOMS, constant_probability=0.1))
+    g = temporal_simplify(f)
+    assert is_nnf(g)
+    assert g.atoms <= f.atoms
+    equivalent_on_random_words(f, g, rng)
+
+
+@pytest.mark.spot
+@settings(max_examples=80)
+@given(seeds, st.integers(5, 25))
+def test_temporal_simplify_is_equivalent_by_spot(spot_module, seed, size):
+    f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS))
+    g = temporal_simplify(f)
+    assert spot_module.are_equivalent(spot_module.formula(str(f)), spot_module.formula(str(g)))

@@ -34,3 +34,46 @@ def test_unreduced_tableau_against_holds(corpus):
         for _ in range(20):
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
             assert gba.accepts(u, v) == holds(f, u, v), str(f)
+
+
+# --- the time budget ------------------------------------------------------------------
+
+FAIR6 = " & ".join(f"(G F a{i} | F G b{i})" for i in range(1, 7))
+
+
+def test_budget_stops_the_tableau_and_returns_nothing_partial():
+    import pytest
+
+    from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega import translate
+
+    with pytest.raises(BackendTimeout, match=r"backend 'tableau'.*longer than 0\.2 s"):
+        tableau(FAIR6, timeout=0.2)
+    with pytest.raises(BackendTimeout, match=r"longer than 0\.2 s.*raise timeout="):
+        translate(FAIR6, "tableau", timeout=0.2)
+
+
+def test_a_generous_budget_changes_nothing():
+    from ltlcomm.omega import translate
+
+    for f in ("G F p1 & F p2", "p1 U (p2 U p3)", "(G F a | F G b) & G(c -> F d)"):
+        a, b = tableau(f), tableau(f, timeout=60.0)
+        assert (a.num_states, a.edges, a.marks) == (b.num_states, b.edges, b.marks)
+        t1, t2 = translate(f, "tableau"), translate(f, "tableau", timeout=60.0)
+        assert (t1.num_states, t1.edges, t1.accepting) == (t2.num_states, t2.edges, t2.accepting)
+
+
+def test_budget_rejects_bad_timeouts():
+    import pytest
+
+    from ltlcomm.errors import ParameterError
+    from ltlcomm.omega import translate
+    from ltlcomm.omega.tableau import Budget
+
+    for bad in (-1, 0, -0.5, float("nan"), "3", True):
+        with pytest.raises(ParameterError, match="timeout must be"):
+            Budget(bad)
+        for backend in ("tableau", "spin"):
+            with pytest.raises(ParameterError, match="timeout must be"):
+                translate("G F p", backend, timeout=bad)
+    assert Budget(None).remaining() == float("inf")

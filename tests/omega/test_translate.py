@@ -33,6 +33,12 @@ def needs_tool(name):
     return pytest.mark.skipif(shutil.which(name) is None, reason=f"{name} not on PATH")
 
 
+def budget(backend, tool_seconds):
+    # the short limits are for the command-line tools, exponential on some formulas; the
+    # tableau (which honours timeout= too) gets a limit that only a hang would reach
+    return 120.0 if backend in ("tableau", "spot") else tool_seconds
+
+
 def exclusive_word(rng, atoms, n1, n2):
     def letter():
         k = int(rng.integers(0, len(atoms) + 1))
@@ -115,7 +121,7 @@ def test_classic_families(classic, backend):
         f = parse(text)
         atoms = sorted(f.atoms)
         try:
-            aut = translate(f, backend, timeout=5.0)
+            aut = translate(f, backend, timeout=budget(backend, 5.0))
             if backend in ("tableau", "spot"):
                 exc = translate(f, backend, exclusive=True)
             else:  # what translate(..., exclusive=True) does with a tool's output
@@ -129,8 +135,8 @@ def test_classic_families(classic, backend):
 
 
 def cross_check(f, t1, t2):
-    a = translate(f, t1, timeout=2.0)
-    b = translate(Not(f), t2, timeout=2.0)
+    a = translate(f, t1, timeout=budget(t1, 2.0))
+    b = translate(Not(f), t2, timeout=budget(t2, 2.0))
     both = intersection(a, b)
     assert both.is_empty(), f"{t1}({f}) and {t2}(!({f})) share the word {both.accepting_lasso()}"
     lasso = a.accepting_lasso()
