@@ -40,6 +40,7 @@ __all__ = ["difference", "direct_simulation", "letter_classes", "minimized", "re
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 _ENUMERATE_LIMIT = 12
+_CHUNK = 1 << 21  # entries of the stacked intermediate matrices of one product
 _SMALL = 512  # up to this size (letters x guards, states^2 x letters) plain loops win
 
 
@@ -199,20 +200,32 @@ def direct_simulation(
             if m & ~m2 == 0:
                 p_rows[m] += rows
                 p_cols[m] += [e.dst] * len(rows)
-    # scipy.sparse products do not go through BLAS, whose threads stall on a busy machine
+    # The mark values are stacked into the letter dimension ("letter" j = (value, class)),
+    # in chunks that keep the intermediate matrices moderate. scipy.sparse products do
+    # not go through BLAS, whose threads stall on a busy machine.
+    used = [m for m in mark_values if d_rows[m]]
+    per_chunk = max(1, _CHUNK // max(1, nl * n * n))
     parts = []
-    for m in mark_values:
-        if not d_rows[m]:
-            continue
+    for start in range(0, len(used), per_chunk):
+        chunk = used[start : start + per_chunk]
+        rows: list[int] = []
+        pcols: list[int] = []
+        drows: list[int] = []
+        dcols: list[int] = []
+        for j, m in enumerate(chunk):
+            shift = j * nl * n
+            rows += [shift + x for x in p_rows[m]]
+            pcols += p_cols[m]
+            drows += d_rows[m]
+            dcols += [shift + x for x in d_cols[m]]
+        width = len(chunk) * nl
         pm = sparse.csr_matrix(
-            (np.ones(len(p_rows[m]), dtype=np.int32), (p_rows[m], p_cols[m])),
-            shape=(nl * n, n),
+            (np.ones(len(rows), dtype=np.int32), (rows, pcols)), shape=(width * n, n)
         )
         dm = sparse.csc_matrix(
-            (np.ones(len(d_rows[m]), dtype=np.int32), (d_rows[m], d_cols[m])),
-            shape=(n, nl * n),
+            (np.ones(len(drows), dtype=np.int32), (drows, dcols)), shape=(n, width * n)
         )
-        parts.append((pm, dm))
+        parts.append((width, pm, dm))
     rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
     if isinstance(aut, BuchiAutomaton):
         acc = np.zeros(n, dtype=bool)
@@ -227,12 +240,12 @@ def direct_simulation(
         old = rel.copy()
         k = changed.size
         rel_t = rel[changed].T.astype(np.int32)  # rel_t[r2, c] = rel[changed[c], r2]
-        cols = (np.arange(nl)[:, None] * n + changed[None, :]).ravel()
-        for pm, dm in parts:
-            # can[(i, r), c]: r has an edge on i carrying >= m into sim[changed[c]]
+        for width, pm, dm in parts:
+            cols = (np.arange(width)[:, None] * n + changed[None, :]).ravel()
+            # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[changed[c]]
             can = np.asarray(pm @ rel_t) > 0
-            # reorder to [(i, c), r]
-            cant = ~can.reshape(nl, n, k).transpose(0, 2, 1).reshape(nl * k, n)
+            # reorder to [(j, c), r]
+            cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
             bad = np.asarray(dm[:, cols] @ cant.astype(np.int32))
             rel &= bad == 0
         changed = np.flatnonzero((old != rel).any(axis=1))
