@@ -443,6 +443,14 @@ def _absorb(parts: list[Formula], inner: type[BinaryOperator]) -> list[Formula]:
     return keep
 
 
+def _is_fg(f: Formula) -> bool:
+    return isinstance(f, Finally) and isinstance(f.operand, Globally)
+
+
+def _is_gf(f: Formula) -> bool:
+    return isinstance(f, Globally) and isinstance(f.operand, Finally)
+
+
 def temporal_simplify(formula: Formula | str) -> Formula:
     """Rewrite a formula in negation normal form with Spot-style rules that depend on
     the class of a subformula. With ``e`` a pure eventuality (``e == F e``: ``F x``, ``G F
@@ -532,20 +540,29 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
         parts = list(dict.fromkeys(_flatten(node, outer)))
+        merged: Formula
         if outer is And:
-            fg = [p for p in parts if isinstance(p, Finally) and isinstance(p.operand, Globally)]
+            fg = [
+                p.operand.operand
+                for p in parts
+                if isinstance(p, Finally) and isinstance(p.operand, Globally)
+            ]
             if len(fg) > 1:
-                merged = Finally(Globally(_chain(And, [p.operand.operand for p in fg])))  # type: ignore[attr-defined]
-                parts = [p for p in parts if p not in fg] + [merged]
+                merged = Finally(Globally(_chain(And, fg)))
+                parts = [p for p in parts if not _is_fg(p)] + [merged]
         else:
-            gf = [p for p in parts if isinstance(p, Globally) and isinstance(p.operand, Finally)]
+            gf = [
+                p.operand.operand
+                for p in parts
+                if isinstance(p, Globally) and isinstance(p.operand, Finally)
+            ]
             if len(gf) > 1:
-                merged = Globally(Finally(_chain(Or, [p.operand.operand for p in gf])))  # type: ignore[attr-defined]
-                parts = [p for p in parts if p not in gf] + [merged]
-            fs = [p for p in parts if isinstance(p, Finally)]
+                merged = Globally(Finally(_chain(Or, gf)))
+                parts = [p for p in parts if not _is_gf(p)] + [merged]
+            fs = [p.operand for p in parts if isinstance(p, Finally)]
             if len(fs) > 1:
-                merged = Finally(_chain(Or, [p.operand for p in fs]))  # type: ignore[attr-defined]
-                parts = [p for p in parts if p not in fs] + [merged]
+                merged = Finally(_chain(Or, fs))
+                parts = [p for p in parts if not isinstance(p, Finally)] + [merged]
         inner: type[BinaryOperator] = Or if outer is And else And
         parts = _absorb(parts, inner)
         parts = factor(parts, outer)

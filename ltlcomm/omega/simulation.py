@@ -208,19 +208,19 @@ def direct_simulation(
     parts = []
     for start in range(0, len(used), per_chunk):
         chunk = used[start : start + per_chunk]
-        rows: list[int] = []
+        prows: list[int] = []
         pcols: list[int] = []
         drows: list[int] = []
         dcols: list[int] = []
         for j, m in enumerate(chunk):
             shift = j * nl * n
-            rows += [shift + x for x in p_rows[m]]
+            prows += [shift + x for x in p_rows[m]]
             pcols += p_cols[m]
             drows += d_rows[m]
             dcols += [shift + x for x in d_cols[m]]
         width = len(chunk) * nl
         pm = sparse.csr_matrix(
-            (np.ones(len(rows), dtype=np.int32), (rows, pcols)), shape=(width * n, n)
+            (np.ones(len(prows), dtype=np.int32), (prows, pcols)), shape=(width * n, n)
         )
         dm = sparse.csc_matrix(
             (np.ones(len(drows), dtype=np.int32), (drows, dcols)), shape=(n, width * n)
@@ -233,7 +233,7 @@ def direct_simulation(
         rel[acc] &= acc[None, :]
     # Only the relation rows that changed in the last round (the columns q2 of ``can``)
     # can create new violations: each round recomputes just those.
-    changed = np.arange(n)
+    changed: np.ndarray = np.arange(n)
     while changed.size:
         if budget is not None:
             budget.check("direct simulation")
