@@ -136,6 +136,10 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         import spot
 
         args, xargs = spot_options()
+    # warm up (imports, parser tables, caches) so that the first formula is not charged
+    translate("G F a & F b", "tableau")
+    if backend == "spot":
+        spot.translate("G F a & F b", *args, xargs=xargs)
     while True:
         msg = conn.recv()
         if msg is None:
