@@ -29,14 +29,19 @@ from __future__ import annotations
 from collections.abc import Sequence
 from typing import Any, TypeVar, cast
 
+import numpy as np
+
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard, exclusive_letters
+from ltlcomm.omega.tableau import Budget
 
-__all__ = ["direct_simulation", "letter_classes", "reduce_simulation"]
+__all__ = ["difference", "direct_simulation", "letter_classes", "minimized", "reduce_simulation"]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 _ENUMERATE_LIMIT = 12
+_CHUNK = 1 << 21  # entries of the stacked intermediate matrices of one product
+_SMALL = 512  # up to this size (letters x guards, states^2 x letters) plain loops win
 
 
 def letter_classes(
@@ -53,12 +58,19 @@ def letter_classes(
     """
     distinct = list(dict.fromkeys(guards))
     if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
-        letters = exclusive_letters(atoms) if exclusive else range(1 << len(atoms))
-        seen: dict[tuple[bool, ...], int] = {}
-        for m in letters:
-            sig = tuple(g.evaluate_mask(m) for g in distinct)
-            seen.setdefault(sig, m)
-        return sorted(seen.values())
+        letters = np.array(
+            exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
+        )
+        if not distinct:
+            return [int(letters[0])]
+        if len(letters) * len(distinct) <= _SMALL:
+            seen: dict[tuple[bool, ...], int] = {}
+            for m in letters.tolist():
+                seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
+            return sorted(seen.values())
+        table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
+        _, first = np.unique(table, axis=0, return_index=True)
+        return sorted(int(letters[i]) for i in first)
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
@@ -70,6 +82,65 @@ def letter_classes(
         regions = nxt
     picks = [r.pick() for r in regions]
     return sorted(m for m in picks if m is not None)
+
+
+def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
+    """The boolean vector: which of the letters (bitmasks) satisfy ``g``."""
+    out = np.zeros(len(letters), dtype=bool)
+    for p, n in g.cubes:
+        out |= ((letters & p) == p) & ((letters & n) == 0)
+    return out
+
+
+_MINIMIZED: dict[Guard, Guard] = {}
+
+
+def minimized(g: Guard) -> Guard:
+    """``g.minimize()``, remembered (translations meet the same guards again and again)."""
+    got = _MINIMIZED.get(g)
+    if got is None:
+        if len(_MINIMIZED) > 100_000:
+            _MINIMIZED.clear()
+        got = _MINIMIZED[g] = g.minimize()
+    return got
+
+
+def difference(g: Guard, h: Guard) -> Guard:
+    """``g & ~h`` without complementing ``h``: each cube of ``g`` minus each cube of ``h``
+    by the sharp operation (a cube minus a cube is at most one disjoint cube per literal
+    of the second).
+
+    Examples
+    --------
+    >>> atoms = ("a", "b")
+    >>> str(difference(Guard.true(atoms), Guard.parse("a & b", atoms)).minimize())
+    '!a | !b'
+    """
+    cubes = list(g.cubes)
+    for p2, n2 in h.cubes:
+        nxt: list[tuple[int, int]] = []
+        for p, n in cubes:
+            if p & n2 or n & p2:  # disjoint: nothing removed
+                nxt.append((p, n))
+                continue
+            # c & ~d = OR over the literals l of d not fixed in c: c & ~l, with the
+            # earlier literals of d fixed (keeps the pieces disjoint)
+            fp, fn = p, n
+            rest_p, rest_n = p2 & ~p, n2 & ~n
+            while rest_p:
+                b = rest_p & -rest_p
+                rest_p ^= b
+                nxt.append((fp, fn | b))
+                fp |= b
+            while rest_n:
+                b = rest_n & -rest_n
+                rest_n ^= b
+                nxt.append((fp | b, fn))
+                fn |= b
+        cubes = nxt
+        if not cubes:
+            break
+    return Guard(tuple(cubes), g.atoms)
 
 
 def _overlap(g: Guard, h: Guard) -> bool:
@@ -84,21 +155,115 @@ def _marked(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> list[int]:
 
 
 def direct_simulation(
-    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    *,
+    exclusive: bool = False,
+    budget: Budget | None = None,
 ) -> list[int]:
     """The direct simulation relation: ``sim[q]`` is the bitset of the states that
     simulate ``q`` (``q`` itself included). With ``exclusive`` only the exclusive letters
-    are read."""
+    are read.
+
+    The greatest fixpoint is computed with sparse matrices:
+    for each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
+    carrying at least ``m``, and ``D_m`` the edges ``q -> (i, q2)`` carrying exactly
+    ``m``. One round computes which ``r`` can answer on ``i`` into ``sim[q2]`` (``P_m``
+    times the relation) and removes ``r`` from ``sim[q]`` wherever some edge of ``q`` has
+    no answer (``D_m`` times the complement); after the first round only the rows of
+    the relation that changed are propagated, until nothing changes.
+    """
+    from scipy import sparse
+
     n = aut.num_states
+    if n == 0:
+        return []
     marks = _marked(aut)
-    letters = letter_classes([e.guard for e in aut.edges], aut.atoms, exclusive=exclusive)
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+    nl = len(letters)
+    if n * n * nl <= _SMALL:
+        return _small_simulation(aut, marks, letters)
+    letters_arr = np.array(letters, dtype=np.int64)
+    on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
+    mark_values = sorted(set(marks))
+    p_rows: dict[int, list[int]] = {m: [] for m in mark_values}
+    p_cols: dict[int, list[int]] = {m: [] for m in mark_values}
+    d_rows: dict[int, list[int]] = {m: [] for m in mark_values}
+    d_cols: dict[int, list[int]] = {m: [] for m in mark_values}
+    for k, e in enumerate(aut.edges):
+        m2 = marks[k]
+        cols = [i * n + e.dst for i in on[e.guard]]
+        d_rows[m2] += [e.src] * len(cols)
+        d_cols[m2] += cols
+        rows = [i * n + e.src for i in on[e.guard]]
+        for m in mark_values:
+            if m & ~m2 == 0:
+                p_rows[m] += rows
+                p_cols[m] += [e.dst] * len(rows)
+    # The mark values are stacked into the letter dimension ("letter" j = (value, class)),
+    # in chunks that keep the intermediate matrices moderate. scipy.sparse products do
+    # not go through BLAS, whose threads stall on a busy machine.
+    used = [m for m in mark_values if d_rows[m]]
+    per_chunk = max(1, _CHUNK // max(1, nl * n * n))
+    parts = []
+    for start in range(0, len(used), per_chunk):
+        chunk = used[start : start + per_chunk]
+        prows: list[int] = []
+        pcols: list[int] = []
+        drows: list[int] = []
+        dcols: list[int] = []
+        for j, m in enumerate(chunk):
+            shift = j * nl * n
+            prows += [shift + x for x in p_rows[m]]
+            pcols += p_cols[m]
+            drows += d_rows[m]
+            dcols += [shift + x for x in d_cols[m]]
+        width = len(chunk) * nl
+        pm = sparse.csr_matrix(
+            (np.ones(len(prows), dtype=np.int32), (prows, pcols)), shape=(width * n, n)
+        )
+        dm = sparse.csc_matrix(
+            (np.ones(len(drows), dtype=np.int32), (drows, dcols)), shape=(n, width * n)
+        )
+        parts.append((width, pm, dm))
+    rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
+    if isinstance(aut, BuchiAutomaton):
+        acc = np.zeros(n, dtype=bool)
+        acc[sorted(aut.accepting)] = True
+        rel[acc] &= acc[None, :]
+    # Only the relation rows that changed in the last round (the columns q2 of ``can``)
+    # can create new violations: each round recomputes just those.
+    changed: np.ndarray = np.arange(n)
+    while changed.size:
+        if budget is not None:
+            budget.check("direct simulation")
+        old = rel.copy()
+        k = changed.size
+        rel_t = rel[changed].T.astype(np.int32)  # rel_t[r2, c] = rel[changed[c], r2]
+        for width, pm, dm in parts:
+            cols = (np.arange(width)[:, None] * n + changed[None, :]).ravel()
+            # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[changed[c]]
+            can = np.asarray(pm @ rel_t) > 0
+            # reorder to [(j, c), r]
+            cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
+            bad = np.asarray(dm[:, cols] @ cant.astype(np.int32))
+            rel &= bad == 0
+        changed = np.flatnonzero((old != rel).any(axis=1))
+    packed = np.packbits(rel, axis=1, bitorder="little")
+    return [int.from_bytes(row.tobytes(), "little") for row in packed]
+
+
+def _small_simulation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], letters: list[int]
+) -> list[int]:
+    """The same greatest fixpoint by plain iteration over pairs (small automata)."""
+    n = aut.num_states
     succ: list[list[list[tuple[int, int]]]] = [[[] for _ in letters] for _ in range(n)]
     for k, e in enumerate(aut.edges):
         for i, m in enumerate(letters):
             if e.guard.evaluate_mask(m):
                 succ[e.src][i].append((e.dst, marks[k]))
-    everyone = (1 << n) - 1
-    sim = [everyone] * n
+    sim = [(1 << n) - 1] * n
     if isinstance(aut, BuchiAutomaton):
         acc_bits = sum(1 << q for q in aut.accepting)
         for q in aut.accepting:
@@ -108,36 +273,30 @@ def direct_simulation(
         changed = False
         for q in range(n):
             s = sim[q]
-            rest = s & ~(1 << q)
-            while rest:
-                low = rest & -rest
-                rest ^= low
-                r = low.bit_length() - 1
-                ok = True
+            for r in range(n):
+                if r == q or not s >> r & 1:
+                    continue
                 for i in range(len(letters)):
                     answers = succ[r][i]
-                    for q2, m in succ[q][i]:
-                        need = sim[q2]
-                        if not any(m & ~m2 == 0 and need >> r2 & 1 for r2, m2 in answers):
-                            ok = False
-                            break
-                    if not ok:
+                    if not all(
+                        any(m & ~m2 == 0 and sim[q2] >> r2 & 1 for r2, m2 in answers)
+                        for q2, m in succ[q][i]
+                    ):
+                        s &= ~(1 << r)
+                        changed = True
                         break
-                if not ok:
-                    s &= ~low
-                    changed = True
             sim[q] = s
     return sim
 
 
-def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
+def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None = None) -> A:
     """Quotient by direct-simulation equivalence, then prune little brothers (see the
     module docstring). With ``exclusive`` only the exclusive letters matter, and the
     guards of the result are restricted to them."""
     n = aut.num_states
     if n == 0:
         return aut
-    sim = direct_simulation(aut, exclusive=exclusive)
+    sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
     cls = [-1] * n
     reps: list[int] = []
     for q in range(n):
@@ -155,16 +314,23 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
 
     marks = _marked(aut)
     merged: dict[tuple[int, int, int], Guard] = {}
+    touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
         key = (cls[e.src], cls[e.dst], marks[k])
-        merged[key] = merged[key] | e.guard if key in merged else e.guard
+        if key in merged:
+            merged[key] = merged[key] | e.guard
+            touched.add(key)
+        else:
+            merged[key] = e.guard
     by_src: dict[int, list[tuple[int, int, Guard]]] = {}
     for (c, d, mk), g in merged.items():
         by_src.setdefault(c, []).append((d, mk, g))
     edges: list[tuple[int, Guard, int, int]] = []
     for c, outs in by_src.items():
+        if budget is not None:
+            budget.check("simulation pruning")
         for d1, m1, g1 in outs:
-            g = g1
+            g = minimized(g1) if (c, d1, m1) in touched else g1
             for d2, m2, g2 in outs:
                 if (
                     (d2, m2) != (d1, m1)
@@ -173,12 +339,20 @@ def reduce_simulation(aut: A, *, exclusive: bool = False) -> A:
                     and (not above(d2, d1) or m1 != m2)
                     and _overlap(g, g2)
                 ):
-                    g = g & ~g2
-            g = g.restrict_exclusive() if exclusive else g.minimize()
+                    g = minimized(difference(g, g2))
+            if exclusive:
+                g = g.restrict_exclusive()
             if not g.is_false:
                 edges.append((c, g, d1, m1))
     init = sorted({cls[q] for q in aut.initial})
     initial = [c for c in init if not any(d != c and above(c, d) and not above(d, c) for d in init)]
+    if (
+        m == n
+        and set(initial) == set(aut.initial)
+        and len(edges) == len(aut.edges)
+        and all(g == e.guard for (_, g, _, _), e in zip(edges, aut.edges, strict=True))
+    ):
+        return aut  # nothing merged, pruned or restricted: the very same automaton
     names = None if aut.names is None else [aut.names[q] for q in reps]
     if isinstance(aut, GeneralizedBuchiAutomaton):
         return cast(
