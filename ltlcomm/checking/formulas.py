@@ -76,7 +76,7 @@ def example_word(formula: Formula | str, *, backend: str = "tableau") -> Word | 
     --------
     >>> w = example_word("G F a & G F !a")
     >>> str(w), w.satisfies("G F a & G F !a")
-    ('cycle{a; true; true}', True)
+    ('cycle{a; true}', True)
     >>> example_word("a & !a") is None
     True
     """
