@@ -69,7 +69,7 @@ def test_example_by_hand():
     assert np.allclose(p.system.A, [[1, 0, 0.5, 0], [0, 1, 0, 0.5], [0, 0, 1, 0], [0, 0, 0, 1]])
     assert np.allclose(p.system.B, [[0.125, 0], [0, 0.125], [0.5, 0], [0, 0.5]])
     assert p.system.dt == 0.5
-    # the held (L = 8) LQR gain of PAPER_NOTES point 6, per axis [-0.0807, -0.4098]
+    # the held (L = 8) LQR gain of docs/paper.md, erratum 6, per axis [-0.0807, -0.4098]
     assert np.allclose(p.K, [[-0.0807, 0, -0.4098, 0], [0, -0.0807, 0, -0.4098]], atol=1e-4)
     assert p.system.W.support(np.array([1.0, 0, 0, 0])) == pytest.approx(0.004)
     assert p.system.X.support(np.array([0, 0, 1.0, 0])) == pytest.approx(2.0)

@@ -1,7 +1,7 @@
 """Building the transition system T over all ordered pairs of regions (Section 4.3).
 
-For every ordered pair ``(R_i, R_j)``, ``i != j`` (all ``N_I (N_I - 1)`` of them, PAPER_NOTES
-point 5), Algorithm 1 (:func:`ltlcomm.reach.find_transition`) searches a certified
+For every ordered pair ``(R_i, R_j)``, ``i != j`` (all ``N_I (N_I - 1)`` of them, docs/paper.md,
+erratum 5), Algorithm 1 (:func:`ltlcomm.reach.find_transition`) searches a certified
 trajectory from the initial set of ``R_i`` into the initial set of ``R_j``; a found pair
 becomes the edge ``(s_i, s_j)`` of T with ``w1 = M`` (communications), ``w2 = k_M`` (time
 steps) and the trajectory (:meth:`Trajectory.to_dict`) as payload (30).

@@ -25,7 +25,7 @@ from ltlcomm.problem import Problem
 def test_jobs_cover_all_ordered_pairs(small_problem):
     jobs = make_jobs(small_problem)
     pairs = [(j.source, j.target) for j in jobs]
-    # N_I (N_I - 1) = 6 ordered pairs, in region order (PAPER_NOTES point 5)
+    # N_I (N_I - 1) = 6 ordered pairs, in region order (docs/paper.md, erratum 5)
     assert pairs == [("a", "b"), ("a", "c"), ("b", "a"), ("b", "c"), ("c", "a"), ("c", "b")]
     assert [j.seed for j in jobs] == [pair_seed(3, s, t) for s, t in pairs]
     j = jobs[0]
