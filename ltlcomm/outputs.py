@@ -110,8 +110,10 @@ def simulation_dict(
 
 
 def write_json(path: Path, data: Any) -> Path:
-    """Write ``data`` as indented JSON (one trailing newline); return the path."""
-    path.write_text(json.dumps(data, indent=1) + "\n")
+    """Write ``data`` as indented JSON (one trailing newline), atomically; return the path."""
+    from ltlcomm._write import atomic_write_text
+
+    atomic_write_text(path, json.dumps(data, indent=1) + "\n")
     return path
 
 
@@ -257,7 +259,9 @@ def write_outputs(
         seconds["figures"] = time.perf_counter() - t0
     new = dataclasses.replace(result, seconds=seconds, out_dir=out, files=tuple(files))
     report = out / "report.md"
-    report.write_text(report_markdown(new, figs))
+    from ltlcomm._write import atomic_write_text
+
+    atomic_write_text(report, report_markdown(new, figs))
     files.append(report)
     manifest = write_manifest(out, files, problem=result.problem)
     return dataclasses.replace(new, files=(*files, manifest))

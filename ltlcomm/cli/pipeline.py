@@ -234,6 +234,7 @@ def check_built_from(problem: Problem, ts: TransitionSystem, directory: Path) ->
 def _cmd_simulate(args: argparse.Namespace) -> int:
     import json
 
+    from ltlcomm._write import atomic_write_text
     from ltlcomm.errors import ProblemError
     from ltlcomm.graphs import TransitionSystem
     from ltlcomm.outputs import simulation_dict, update_manifest
@@ -278,7 +279,7 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     )
     out = directory / "simulation.json"
     data = simulation_dict(sims, timing, problem, save_states=args.save_states)
-    out.write_text(json.dumps(data, indent=1) + "\n")
+    atomic_write_text(out, json.dumps(data, indent=1) + "\n")
     update_manifest(directory, [out])
     bad = sum(1 for s in sims if not s.ok)
     rates = sorted({str(s.measured_rate) for s in sims})

@@ -424,13 +424,19 @@ def draw_paper_figures(
     m / k_m against rho_bar over the whole run), ``fig5_cycles`` (m / k_m for the
     satisfying cycles of T, the chosen one drawn on top), as ``fmt`` files (PNG at ``dpi``).
     """
+    import io
+
     import matplotlib.pyplot as plt
+
+    from ltlcomm._write import atomic_write_bytes
 
     out = Path(out)
     paths: dict[str, Path] = {}
     for name, fig in paper_figures(data).items():
         path = out / f"{name}.{fmt}"
-        fig.savefig(path, dpi=dpi, bbox_inches="tight")
+        buffer = io.BytesIO()  # drawn in memory, then written atomically
+        fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches="tight")
         plt.close(fig)
+        atomic_write_bytes(path, buffer.getvalue())
         paths[name] = path
     return paths

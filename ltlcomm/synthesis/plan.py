@@ -393,9 +393,10 @@ def plan_from_dict(data: Mapping[str, Any], *, ts: TransitionSystem | None = Non
 
 
 def write_plan(plan: Plan | NoPlan, path: str | os.PathLike[str]) -> None:
-    """Write the plan document of ``plan`` to ``path`` (indented JSON)."""
-    with open(path, "w", encoding="utf-8") as fh:
-        fh.write(json.dumps(plan.to_dict(), indent=1) + "\n")
+    """Write the plan document of ``plan`` to ``path`` (indented JSON, atomically)."""
+    from ltlcomm._write import atomic_write_text
+
+    atomic_write_text(path, json.dumps(plan.to_dict(), indent=1) + "\n")
 
 
 def read_plan(path: str | os.PathLike[str], *, ts: TransitionSystem | None = None) -> Plan | NoPlan:
