@@ -393,3 +393,16 @@ def test_random_box_regions_agree_with_schema_and_geometry(cells, size, form):
         expect = inside.all(axis=1)
         got = np.array([p.workspace.regions[name].contains(x) for x in pts])
         assert np.array_equal(got, expect)
+
+
+def test_problem_format_page_shows_the_example_verbatim():
+    """docs/problem-format.md writes EXAMPLE out (no literalinclude, so that the page reads on
+    any Markdown viewer); the block must stay equal to the example that the code tests."""
+    import re
+
+    page = (ROOT / "docs" / "problem-format.md").read_text()
+    section = page.split("## A complete example", 1)[1]
+    blocks = re.findall(r"```toml\n(.*?)```", section, flags=re.S)
+    assert blocks, "docs/problem-format.md has no toml block under 'A complete example'"
+    expected = EXAMPLE.removesuffix("# (end of the example)\n").rstrip("\n") + "\n"
+    assert blocks[0] == expected
