@@ -406,3 +406,55 @@ def test_problem_format_page_shows_the_example_verbatim():
     assert blocks, "docs/problem-format.md has no toml block under 'A complete example'"
     expected = EXAMPLE.removesuffix("# (end of the example)\n").rstrip("\n") + "\n"
     assert blocks[0] == expected
+
+
+# --- hostile files: typed errors, never another exception --------------------------------
+
+
+@pytest.mark.parametrize(
+    "content, fragment",
+    [
+        (b'format = "\xff\xfe"\n', "is not UTF-8"),
+        (b"a = " + b"[" * 1000 + b"]" * 1000 + b"\n", "nested too deeply"),
+        (b"[plant\n", "not valid TOML"),
+    ],
+    ids=["non-utf8", "deep-arrays", "bad-toml"],
+)
+def test_hostile_problem_files_are_problem_errors(tmp_path, content, fragment):
+    path = tmp_path / "p.toml"
+    path.write_bytes(content)
+    with pytest.raises(ProblemError, match=fragment):
+        Problem.from_toml(path)
+
+
+def test_a_fifo_in_place_of_a_problem_file_is_refused_without_blocking(tmp_path):
+    import os
+
+    fifo = tmp_path / "p.toml"
+    os.mkfifo(fifo)
+    with pytest.raises(ProblemError, match="not a regular file"):
+        Problem.from_toml(fifo)  # would block forever if it were opened for reading
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.data())
+def test_fuzzed_problem_files_give_a_problem_or_a_problem_error(data):
+    raw = bytearray(EXAMPLE.encode())
+    for _ in range(data.draw(st.integers(1, 4))):
+        i = data.draw(st.integers(0, len(raw) - 1))
+        op = data.draw(st.sampled_from(["flip", "cut", "dup"]))
+        if op == "flip":
+            raw[i] = data.draw(st.integers(0, 255))
+        elif op == "cut":
+            del raw[i : i + data.draw(st.integers(1, 40))]
+        else:
+            raw[i:i] = raw[i : i + data.draw(st.integers(1, 40))]
+    try:
+        text = bytes(raw).decode("utf-8")
+    except UnicodeDecodeError:
+        return  # the file reader's decoding is tested above
+    import contextlib
+
+    # a valid problem, or a ProblemError; any other exception fails the test
+    with contextlib.suppress(ProblemError):
+        Problem.from_text(text, source="fuzz.toml")

@@ -30,6 +30,10 @@ if TYPE_CHECKING:  # pragma: no cover
 __all__ = ["Problem"]
 
 
+#: Problem files larger than this are refused (the paper's example has about 4 kB).
+MAX_PROBLEM_BYTES = 16 * 1024 * 1024
+
+
 @dataclass(frozen=True, eq=False)
 class Problem:
     """A validated problem file (see the module docstring for the format).
@@ -90,19 +94,29 @@ class Problem:
         OSError
             The file cannot be read.
         """
+        from ltlcomm._files import read_text
+
         p = Path(path)
-        with p.open("rb") as fh:
-            raw = fh.read()
-        return cls.from_text(raw.decode("utf-8"), source=str(p))
+        # a regular file only (a FIFO would block), bounded in size, UTF-8 with the offset of
+        # a bad byte named
+        return cls.from_text(
+            read_text(p, error=ProblemError, max_bytes=MAX_PROBLEM_BYTES), source=str(p)
+        )
 
     @classmethod
     def from_text(cls, text: str, *, source: str | None = None) -> Problem:
         """Validate a problem given as TOML text (``source`` names it in errors)."""
+        where = f"{source}: " if source else ""
         try:
             data = tomllib.loads(text)
         except tomllib.TOMLDecodeError as exc:
-            where = f"{source}: " if source else ""
             raise ProblemError(f"{where}not valid TOML: {exc}") from None
+        except RecursionError:
+            # tomllib parses nested arrays and inline tables recursively
+            raise ProblemError(
+                f"{where}arrays or inline tables nested too deeply for the TOML reader; a "
+                "problem file needs at most a matrix (two levels)"
+            ) from None
         return cls.from_dict(data, source=source)
 
     @classmethod
