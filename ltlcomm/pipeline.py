@@ -177,6 +177,8 @@ def run(
     figure_format: FigureFormat = "png",
     save_states: bool = False,
     force: bool = False,
+    scheduler: str | None = None,
+    trust_problem_scheduler: bool = False,
 ) -> RunResult:
     """Build T, synthesize a plan, simulate it; with ``out_dir``, write files and figures.
 
@@ -207,6 +209,11 @@ def run(
     force
         Replace the outputs of an earlier run in ``out_dir`` (otherwise refused, before the
         build starts).
+    scheduler
+        A Dask scheduler address to build T on (trusted code: it comes from the caller).
+    trust_problem_scheduler
+        Use the problem file's ``[executor] scheduler`` when `scheduler` is None (refused
+        otherwise; see :func:`~ltlcomm.abstraction.build_transition_system`).
 
     Returns
     -------
@@ -245,6 +252,8 @@ def run(
         seed=seed,
         transitions=transitions,
         jobs=jobs,
+        scheduler=scheduler,
+        trust_problem_scheduler=trust_problem_scheduler,
     )
     seconds["build"] = time.perf_counter() - t0
 

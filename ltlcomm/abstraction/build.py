@@ -557,7 +557,7 @@ class PairRunner:
         self._executor = executor
         self._made_executor = False
         self._n_jobs = jobs
-        self._scheduler = spec.scheduler if scheduler is None else scheduler
+        self._scheduler = scheduler  # the caller's (build_transition_system decides)
         self._stack = contextlib.ExitStack()
         self._start = time.perf_counter()
 
@@ -707,6 +707,7 @@ def build_transition_system(
     transitions: str | None = None,
     stop: str | None = None,
     scheduler: str | None = None,
+    trust_problem_scheduler: bool = False,
 ) -> tuple[TransitionSystem, BuildReport]:
     """Build T: run Algorithm 1 on every ordered pair of regions (or, on demand, only on
     the pairs a plan can use), in parallel.
@@ -744,8 +745,13 @@ def build_transition_system(
     stop : {"optimal", "feasible"}, optional
         Overrides the spec's ``stop`` (on-demand only).
     scheduler : str, optional
-        Address of a Dask scheduler (``"tcp://host:port"``) to run the pairs on, overriding
-        the spec's (when no `executor` is given).
+        Address of a Dask scheduler (``"tcp://host:port"``) to run the pairs on (when no
+        `executor` is given). A scheduler address is trusted code (Dask unpickles what the
+        scheduler sends), so it comes from the caller, not from the problem file.
+    trust_problem_scheduler : bool
+        Use the spec's ``scheduler`` (the problem file's ``[executor] scheduler``) when
+        `scheduler` is None. Without it, a spec that names a scheduler is refused with a
+        :class:`~ltlcomm.errors.ProblemError` before any pair runs.
 
     Returns
     -------
@@ -761,6 +767,16 @@ def build_transition_system(
         A pair's job failed (the error is re-raised here).
     """
     spec = as_abstraction_spec(spec)
+    if scheduler is None and spec.scheduler is not None and executor is None:
+        if not trust_problem_scheduler:
+            raise ProblemError(
+                f"executor.scheduler: the problem file names the Dask scheduler "
+                f"{spec.scheduler!r}; a scheduler runs code on this machine, so ltlcomm "
+                "takes it only from you: pass --scheduler ADDRESS (or set LTLCOMM_SCHEDULER), "
+                "or --trust-problem-scheduler if you trust the file",
+                path="executor.scheduler",
+            )
+        scheduler = spec.scheduler
     mode = spec.transitions if transitions is None else transitions
     if mode not in TRANSITIONS:
         raise ProblemError(f"transitions must be 'all' or 'on-demand', got {mode!r}")

@@ -47,8 +47,13 @@ def _add_build(sub: Subparsers) -> None:
         metavar="ADDRESS",
         default=os.environ.get("LTLCOMM_SCHEDULER") or None,
         help="run the pairs on this Dask scheduler (tcp://host:port; default: the "
-        "environment variable LTLCOMM_SCHEDULER, else the file's executor, else local "
-        "processes)",
+        "environment variable LTLCOMM_SCHEDULER, else local processes)",
+    )
+    p.add_argument(
+        "--trust-problem-scheduler",
+        action="store_true",
+        help="use the problem file's [executor] scheduler (a scheduler runs code on this "
+        "machine, so a file's address is refused without this flag)",
     )
     p.add_argument(
         "--transitions",
@@ -90,6 +95,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
             jobs=args.jobs,
             transitions=args.transitions,
             scheduler=args.scheduler,
+            trust_problem_scheduler=args.trust_problem_scheduler,
         )
     finally:
         if bar is not None:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -51,6 +52,18 @@ def _add_run(sub: Subparsers) -> None:
         "--checkpoint",
         metavar="DIR",
         help="write one checkpoint per finished pair there and reuse valid ones",
+    )
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDRESS",
+        default=os.environ.get("LTLCOMM_SCHEDULER") or None,
+        help="build T on this Dask scheduler (tcp://host:port; default: the environment "
+        "variable LTLCOMM_SCHEDULER, else local processes)",
+    )
+    p.add_argument(
+        "--trust-problem-scheduler",
+        action="store_true",
+        help="use the problem file's [executor] scheduler (refused without this flag)",
     )
     p.add_argument(
         "--transitions",
@@ -103,6 +116,8 @@ def _cmd_run(args: argparse.Namespace) -> int:
             progress=progress,
             figures=not args.no_figures,
             transitions=args.transitions,
+            scheduler=args.scheduler,
+            trust_problem_scheduler=args.trust_problem_scheduler,
             figure_format=args.figure_format,
             save_states=args.save_states,
             force=args.force,

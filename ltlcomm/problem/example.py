@@ -75,7 +75,7 @@ seed = 0                        # the build's seed; each pair's seed derives fro
 
 [executor]                      # optional: where the region pairs run
 jobs = 2                        # worker processes (default: os.cpu_count())
-# scheduler = "tcp://127.0.0.1:8786"   # a Dask scheduler instead of local processes
+# scheduler = "tcp://127.0.0.1:8786"   # Dask scheduler (needs --trust-problem-scheduler)
 
 [specification]
 formula = "(F p1 & F p2 & F p3 & F p4) & ((G F p1 & G F p2) | (G F p1 & G F p2 & G F p3))"

@@ -200,3 +200,40 @@ def test_problem_without_any_transition(small_dict):
     ts, report = build_transition_system(p)
     assert not report.found and ts.edges == ()
     assert all(r.nodes <= 2 for r in report.pairs)
+
+
+# --- a scheduler address is trusted code --------------------------------------------------
+
+
+def test_a_problem_files_scheduler_is_refused_before_any_pair_runs(small_problem, monkeypatch):
+    import dataclasses
+
+    from ltlcomm.errors import ProblemError
+
+    spec = dataclasses.replace(small_problem.abstraction_spec(), scheduler="tcp://127.0.0.1:9")
+    ran = []
+    monkeypatch.setattr(
+        "ltlcomm.abstraction.build.make_executor", lambda *a, **k: ran.append(a) or 1 / 0
+    )
+    with pytest.raises(ProblemError, match="--trust-problem-scheduler") as info:
+        build_transition_system(spec)
+    assert info.value.path == "executor.scheduler" and not ran
+    # with the flag, the file's address is the one the executor is made for
+    with pytest.raises(ZeroDivisionError):
+        build_transition_system(spec, trust_problem_scheduler=True)
+    assert ran and ran[-1][1] == "tcp://127.0.0.1:9"
+
+
+def test_cli_refuses_a_problem_files_scheduler_with_one_line(tmp_path, capsys):
+    from pathlib import Path
+
+    from ltlcomm.cli import main
+
+    small = (Path(__file__).resolve().parents[2] / "examples" / "small.toml").read_text()
+    text = small.replace("[executor]\n", '[executor]\nscheduler = "tcp://127.0.0.1:9"\n', 1)
+    assert text != small, "examples/small.toml has an [executor] section"
+    problem = tmp_path / "p.toml"
+    problem.write_text(text)
+    assert main(["build", str(problem), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "--trust-problem-scheduler" in err[0]
