@@ -183,9 +183,11 @@ def test_dask_executor_equals_serial(small_problem):
     import distributed  # the dask extra is part of the dev install: CI must exercise it
 
     ts1, _ = build_transition_system(small_problem, jobs=1)
+    # a free port for the scheduler's HTTP server: with dashboard_address=None it still
+    # binds 8787, and a cluster of a test running beside this one makes that a warning
     with (
         distributed.LocalCluster(
-            processes=False, n_workers=1, threads_per_worker=2, dashboard_address=None
+            processes=False, n_workers=1, threads_per_worker=2, dashboard_address="127.0.0.1:0"
         ) as cluster,
         distributed.Client(cluster) as client,
     ):

@@ -59,6 +59,11 @@ def dask_cluster(
                     "--port",
                     str(port),
                     "--no-dashboard",
+                    # its HTTP server (health routes) would take 8787 even without the
+                    # dashboard, and an in-process LocalCluster of another test would then
+                    # warn about the port: a free port instead
+                    "--dashboard-address",
+                    "127.0.0.1:0",
                 ],
                 **common,  # type: ignore[arg-type]
             )

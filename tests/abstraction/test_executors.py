@@ -43,7 +43,7 @@ def test_make_executor_with_a_dask_scheduler():
 
     with (
         distributed.LocalCluster(
-            processes=False, n_workers=1, threads_per_worker=1, dashboard_address=None
+            processes=False, n_workers=1, threads_per_worker=1, dashboard_address="127.0.0.1:0"
         ) as cluster,
         make_executor(scheduler=cluster.scheduler_address) as ex,
     ):
