@@ -458,3 +458,14 @@ def test_fuzzed_problem_files_give_a_problem_or_a_problem_error(data):
     # a valid problem, or a ProblemError; any other exception fails the test
     with contextlib.suppress(ProblemError):
         Problem.from_text(text, source="fuzz.toml")
+
+
+def test_a_huge_gain_hold_is_refused_at_once():
+    import time
+
+    data = tomllib.loads(EXAMPLE)
+    data["gain"] = {"method": "held_dlqr", "Q": 1.0, "R": 1.0, "hold": 10_000_000}
+    start = time.process_time()
+    with pytest.raises(ProblemError, match=r"gain\.hold: must be at most"):
+        Problem.from_dict(data)
+    assert time.process_time() - start < 2.0  # it took a minute before the bound

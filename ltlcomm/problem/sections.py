@@ -333,6 +333,19 @@ class GainSpec:
         return out
 
 
+#: The longest hold a held gain is designed for: the lifted system A^hold is computed by
+#: repeated products at load time (10,000,000 took a minute), and holds beyond a few hundred
+#: steps have no use for a plant that must communicate to stay inside a region.
+MAX_HOLD = 10_000
+
+
+def _hold(value: Any) -> int:
+    hold = v.integer(value, "gain.hold", minimum=1)
+    if hold > MAX_HOLD:
+        raise v.err("gain.hold", f"must be at most {MAX_HOLD} steps, got {hold}")
+    return hold
+
+
 def parse_gain(value: Any, n: int, m: int) -> GainSpec:
     g = v.table(value, "gain", optional=["method", "K", "Q", "R", "hold"])
     method = v.string(
@@ -353,7 +366,7 @@ def parse_gain(value: Any, n: int, m: int) -> GainSpec:
             cast(Literal["dlqr", "held_dlqr"], method),
             Q=v.weight(g["Q"], "gain.Q", n),
             R=v.weight(g["R"], "gain.R", m),
-            hold=v.integer(g["hold"], "gain.hold", minimum=1) if held else None,
+            hold=_hold(g["hold"]) if held else None,
         )
     for key in g:
         if key not in allowed:
