@@ -409,13 +409,21 @@ def read_plan(path: str | os.PathLike[str], *, ts: TransitionSystem | None = Non
     OSError
         The file cannot be read.
     """
-    with open(path, encoding="utf-8") as fh:
-        text = fh.read()
+    from ltlcomm._files import read_text
+
+    # a regular file only, bounded, UTF-8 (a bad byte is named with its line and column)
+    text = read_text(path, error=PlanError)
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise PlanError(
             f"{os.fspath(path)}: not JSON (line {exc.lineno}, column {exc.colno}: {exc.msg}); "
+            "write it with `ltlcomm plan --json` or `ltlcomm run`"
+        ) from None
+    except (RecursionError, ValueError):
+        # Python's parser recurses per nesting level and refuses integers of > 4,300 digits
+        raise PlanError(
+            f"{os.fspath(path)}: nested too deeply or a number too long for a plan document; "
             "write it with `ltlcomm plan --json` or `ltlcomm run`"
         ) from None
     try:

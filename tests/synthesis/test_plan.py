@@ -199,3 +199,34 @@ def test_round_trip_of_synthesized_plans(ts, formula, rho_bar, objective) -> Non
         assert isinstance(back, Plan) and back.rate == result.rate
         assert back.to_dict() == d
         assert all(ts.edge(e.src, e.dst)[:2] == (e.w1, e.w2) for e in back.cycle_edges)
+
+
+@pytest.mark.parametrize(
+    "content, fragment",
+    [
+        (b'{"format": "\xff"}', "is not UTF-8"),
+        (b"[" * 5000 + b"]" * 5000, "nested too deeply"),
+        (b'{"format": "ltlcomm.plan", "version": ' + b"9" * 5000 + b"}", "number too long"),
+    ],
+    ids=["non-utf8", "deep", "long-number"],
+)
+def test_hostile_plan_files_are_plan_errors(tmp_path, content, fragment):
+    from ltlcomm.errors import PlanError
+    from ltlcomm.synthesis import read_plan
+
+    path = tmp_path / "plan.json"
+    path.write_bytes(content)
+    with pytest.raises(PlanError, match=fragment):
+        read_plan(path)
+
+
+def test_a_fifo_in_place_of_a_plan_file_is_refused(tmp_path):
+    import os
+
+    from ltlcomm.errors import PlanError
+    from ltlcomm.synthesis import read_plan
+
+    fifo = tmp_path / "plan.json"
+    os.mkfifo(fifo)
+    with pytest.raises(PlanError, match="not a regular file"):
+        read_plan(fifo)
