@@ -20,6 +20,7 @@ from ltlcomm.cli._common import (
 
 if TYPE_CHECKING:  # pragma: no cover
     from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.omega import BuchiAutomaton
     from ltlcomm.pipeline import RunResult
     from ltlcomm.problem import Problem
 
@@ -355,7 +356,11 @@ def _add_plan(sub: Subparsers) -> None:
         "input.",
     )
     p.add_argument("ts", metavar="TS.json", help="a transition-system file")
-    p.add_argument("formula", help="a next-free LTL formula over the region names")
+    p.add_argument(
+        "formula",
+        help="a next-free LTL formula over the region names, or a HOA file of an automaton of "
+        "the specification ('-': read the HOA from standard input)",
+    )
     p.add_argument(
         "--rho-bar",
         type=_rate_bound,
@@ -390,6 +395,19 @@ def _add_plan(sub: Subparsers) -> None:
     p.set_defaults(handler=_cmd_plan)
 
 
+def _check_automaton_atoms(ts: TransitionSystem, aut: BuchiAutomaton) -> None:
+    """Refuse an automaton over atoms that label no state of `ts` (as check_atoms does)."""
+    from ltlcomm.errors import UnknownAtomError
+
+    labels: set[str] = set().union(*ts.labels.values())
+    unknown = sorted(set(aut.atoms) - labels)
+    if unknown:
+        raise UnknownAtomError(
+            f"the automaton reads {', '.join(unknown)}, which label no state of T "
+            f"(its labels: {', '.join(sorted(labels))})"
+        )
+
+
 def _cmd_plan(args: argparse.Namespace) -> int:
     from ltlcomm.graphs import TransitionSystem
     from ltlcomm.synthesis import Plan, check_atoms, synthesize, write_plan
@@ -405,13 +423,18 @@ def _cmd_plan(args: argparse.Namespace) -> int:
         )
         return EXIT_INPUT
     ts = TransitionSystem.read(args.ts)
-    from ltlcomm.logic import parse
+    from ltlcomm.cli.checking import _formula_or_automaton
+    from ltlcomm.omega import BuchiAutomaton
 
-    formula = parse(args.formula)
-    check_atoms(ts, formula)
+    # a formula, or a HOA file ('-': stdin) holding an automaton of the specification
+    spec = _formula_or_automaton(args.formula, set(), allow_automaton=True, what="FORMULA")
+    if isinstance(spec, BuchiAutomaton):
+        _check_automaton_atoms(ts, spec)
+    else:
+        check_atoms(ts, spec)
     result = synthesize(
         ts,
-        formula,
+        spec,
         rho_bar=args.rho_bar,
         objective=args.objective,
         backend=args.backend,

@@ -177,3 +177,25 @@ def test_least_k_is_said_and_tolerance_and_cap_refine_it(tmp_path, capsys) -> No
     # the default suffix (23 steps) fits a cap of 23, not one of 22
     assert main(["plan", path, "G F c", "--rho-bar", "0.2", "--max-cycle-steps", "23"]) == 0
     assert main(["plan", path, "G F c", "--rho-bar", "0.2", "--max-cycle-steps", "22"]) == 1
+
+
+def test_plan_takes_an_automaton_of_the_specification(tmp_path, capsys, monkeypatch) -> None:
+    # the same plan from the formula and from a HOA file (or stdin) of its automaton
+    import io
+
+    from ltlcomm.omega import translate
+
+    path = _write(tmp_path)
+    assert main(["plan", path, "G F b", "--rho-bar", "0.6"]) == 0
+    expected = capsys.readouterr().out
+    hoa = tmp_path / "spec.hoa"
+    hoa.write_text(translate("G F b", backend="tableau").to_hoa())
+    assert main(["plan", path, str(hoa), "--rho-bar", "0.6"]) == 0
+    assert capsys.readouterr().out == expected
+    monkeypatch.setattr("sys.stdin", io.StringIO(hoa.read_text()))
+    assert main(["plan", path, "-", "--rho-bar", "0.6"]) == 0
+    assert capsys.readouterr().out == expected
+    # an automaton over an atom no state carries is bad input, as a formula's would be
+    hoa.write_text(translate("G F zz", backend="tableau").to_hoa())
+    assert main(["plan", path, str(hoa)]) == 2
+    assert "zz" in capsys.readouterr().err
