@@ -46,7 +46,8 @@ from ltlcomm.errors import CheckpointError, LtlcommError, ProblemError
 
 if TYPE_CHECKING:  # pragma: no cover
     from ltlcomm.abstraction.ondemand import OnDemandGoal
-    from ltlcomm.geometry import HPolytope
+    from ltlcomm.dynamics import LinearSystem
+    from ltlcomm.geometry import HPolytope, Workspace
     from ltlcomm.graphs import TransitionSystem
 
 __all__ = [
@@ -82,6 +83,12 @@ def pair_seed(seed: int, source: str, target: str) -> int:
     return int.from_bytes(hashlib.sha256(text.encode("utf-8")).digest()[:8], "big") >> 1
 
 
+def _poly(hs: Halfspaces) -> HPolytope:
+    from ltlcomm.geometry import HPolytope
+
+    return HPolytope(hs[0], hs[1])
+
+
 @dataclass(frozen=True, eq=False)
 class PairJob:
     """Everything one worker needs for one ordered pair, as plain arrays.
@@ -104,6 +111,28 @@ class PairJob:
     target_set: Halfspaces
     K: FloatArray
     rrt: Mapping[str, Any]
+
+    def plant_and_map(self) -> tuple[LinearSystem, Workspace]:
+        """The plant and the workspace of this job, rebuilt from its arrays (in the worker
+        for Algorithm 1, and again when a checkpoint of the pair is re-certified)."""
+        from ltlcomm.dynamics import LinearSystem
+        from ltlcomm.geometry import Workspace
+
+        system = LinearSystem(
+            self.A,
+            self.B,
+            _poly(self.W),
+            _poly(self.X),
+            None if self.U is None else _poly(self.U),
+            dt=self.dt,
+            require_controllable=False,
+        )
+        workspace = Workspace(
+            _poly(self.X),
+            obstacles=[_poly(o) for o in self.obstacles],
+            regions={name: _poly(hs) for name, hs in self.regions},
+        )
+        return system, workspace
 
 
 @dataclass(frozen=True)
@@ -402,29 +431,11 @@ def solve_pair(job: PairJob) -> PairResult:
     :func:`ltlcomm.reach.find_transition` with the pair's seed, the source's initial set
     and the target's initial set.
     """
-    from ltlcomm.dynamics import LinearSystem
-    from ltlcomm.geometry import HPolytope, Workspace
     from ltlcomm.reach import RRTParams, find_transition
 
     start = time.perf_counter()
 
-    def poly(hs: Halfspaces) -> HPolytope:
-        return HPolytope(hs[0], hs[1])
-
-    system = LinearSystem(
-        job.A,
-        job.B,
-        poly(job.W),
-        poly(job.X),
-        None if job.U is None else poly(job.U),
-        dt=job.dt,
-        require_controllable=False,
-    )
-    workspace = Workspace(
-        poly(job.X),
-        obstacles=[poly(o) for o in job.obstacles],
-        regions={name: poly(hs) for name, hs in job.regions},
-    )
+    system, workspace = job.plant_and_map()
     res = find_transition(
         system,
         workspace,
@@ -433,8 +444,8 @@ def solve_pair(job: PairJob) -> PairResult:
         K=job.K,
         params=RRTParams(**job.rrt),
         seed=job.seed,
-        initial_set=poly(job.initial_set),
-        target_set=poly(job.target_set),
+        initial_set=_poly(job.initial_set),
+        target_set=_poly(job.target_set),
     )
     seconds = time.perf_counter() - start
     traj = res.trajectory if res.found else None

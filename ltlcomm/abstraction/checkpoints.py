@@ -309,8 +309,7 @@ def verify_pair_result(job: PairJob, result: PairResult, *, exact: bool = False)
         )
     if not result.found:
         return None
-    from ltlcomm.dynamics import LinearSystem
-    from ltlcomm.geometry import HPolytope, Workspace
+    from ltlcomm.geometry import HPolytope
     from ltlcomm.reach import Trajectory, certify
 
     d = result.trajectory
@@ -349,20 +348,7 @@ def verify_pair_result(job: PairJob, result: PairResult, *, exact: bool = False)
         return HPolytope(hs[0], hs[1])
 
     try:
-        system = LinearSystem(
-            job.A,
-            job.B,
-            poly(job.W),
-            poly(job.X),
-            None if job.U is None else poly(job.U),
-            dt=job.dt,
-            require_controllable=False,
-        )
-        workspace = Workspace(
-            poly(job.X),
-            obstacles=[poly(o) for o in job.obstacles],
-            regions={name: poly(hs) for name, hs in job.regions},
-        )
+        system, workspace = job.plant_and_map()
         report = certify(
             traj,
             system,
