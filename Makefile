@@ -8,6 +8,10 @@ BIN := $(VENV)/bin
 DEB_PACKAGES := libcdd-dev libgmp-dev build-essential python3-dev python3-venv spin lbt
 STAMP := $(VENV)/.ltlcomm-installed
 JOBS ?= 2
+# One BLAS thread per process: the test workers and the build's workers already use both
+# cores, and threaded BLAS stalled small matrix products for seconds on a loaded machine.
+export OPENBLAS_NUM_THREADS ?= 1
+export OMP_NUM_THREADS ?= 1
 
 .PHONY: all setup system-packages demo test lint typecheck pytest docs bench clean
 
