@@ -16,54 +16,10 @@ import pytest
 from ltlcomm.cli import main
 from ltlcomm.graphs import TransitionSystem
 
-PROBLEM = """\
-name = "cli-small"
-
-[system]
-time = "discrete"
-A = [[1, 0], [0, 1]]
-B = [[1, 0], [0, 1]]
-
-[disturbance]
-radius = 0.01
-
-[constraints]
-state = { lo = [0, 0], hi = [10, 10] }
-
-[[workspace.obstacles]]
-lo = [4, 0]
-hi = [6, 6]
-
-[[regions]]
-name = "a"
-lo = [1, 1]
-hi = [2, 2]
-
-[[regions]]
-name = "b"
-lo = [8, 1]
-hi = [9, 2]
-
-[[regions]]
-name = "c"
-vertices = [[5, 7], [6, 9], [4, 9]]
-
-[initial]
-region = "a"
-x0 = [1.5, 1.5]
-
-[gain]
-K = [[-0.2, 0], [0, -0.2]]
-
-[rrt]
-L_max = 5
-N_max = {n_max}
-sampling = "near"
-seed = 3
-
-[executor]
-jobs = 1
-"""
+# the shared test problem (N_max = 200) with a serial executor; `{n_max}` marks N_max
+PROBLEM = (Path(__file__).parent / "data" / "three_regions.toml").read_text().replace(
+    "N_max = 200", "N_max = {n_max}"
+) + "\n[executor]\njobs = 1\n"
 
 
 def write_problem(tmp_path: Path, n_max: int = 200) -> Path:

@@ -105,51 +105,7 @@ def dask_cluster(
         log.close()
 
 
-PROBLEM = """\
-name = "cluster"
-
-[system]
-time = "discrete"
-A = [[1, 0], [0, 1]]
-B = [[1, 0], [0, 1]]
-
-[disturbance]
-radius = 0.01
-
-[constraints]
-state = { lo = [0, 0], hi = [10, 10] }
-
-[[workspace.obstacles]]
-lo = [4, 0]
-hi = [6, 6]
-
-[[regions]]
-name = "a"
-lo = [1, 1]
-hi = [2, 2]
-
-[[regions]]
-name = "b"
-lo = [8, 1]
-hi = [9, 2]
-
-[[regions]]
-name = "c"
-vertices = [[5, 7], [6, 9], [4, 9]]
-
-[initial]
-region = "a"
-x0 = [1.5, 1.5]
-
-[gain]
-K = [[-0.2, 0], [0, -0.2]]
-
-[rrt]
-L_max = 5
-N_max = 200
-sampling = "near"
-seed = 3
-"""
+PROBLEM = (Path(__file__).parents[1] / "data" / "three_regions.toml").read_text()
 
 
 def test_build_on_a_dask_cluster_equals_the_serial_build(tmp_path, capsys):

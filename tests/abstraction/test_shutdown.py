@@ -23,45 +23,13 @@ import pytest
 from ltlcomm.abstraction import make_executor
 from ltlcomm.abstraction.executors import process_pool
 
-SLOW = """
-format = "ltlcomm.problem"
-version = 1
-name = "slow"
-
-[system]
-time = "discrete"
-A = [[1, 0], [0, 1]]
-B = [[1, 0], [0, 1]]
-
-[disturbance]
-radius = 0.01
-
-[constraints]
-state = { lo = [0, 0], hi = [10, 4] }
-
-[[regions]]
-name = "a"
-lo = [1, 1]
-hi = [2, 2]
-
-[[regions]]
-name = "b"
-lo = [8, 1]
-hi = [9, 2]
-
-[initial]
-region = "a"
-x0 = [1.5, 1.5]
-
-[gain]
-K = [[-0.2, 0], [0, -0.2]]
-
-[rrt]
-L_max = 5
-N_max = 100000
-sampling = "near"
-seed = 3
-"""
+# the shared test problem with pairs that take minutes each (every pair runs all N_max
+# iterations: stop_when_found is off)
+SLOW = (
+    (Path(__file__).parents[1] / "data" / "three_regions.toml")
+    .read_text()
+    .replace("N_max = 200", "N_max = 100000")
+)
 
 
 def _alive(pid: int) -> bool:
