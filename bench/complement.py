@@ -1,7 +1,8 @@
 """Benchmark: Büchi complementation, ltlcomm's built-in construction against Spot's.
 
-Corpus: random Büchi automata in HOA (2-4 states, 1-2 atoms, random guards, acceptance
-marks on states or on edges, seeded). For each, ltlcomm's ``complement`` (built-in:
+Corpus: random Büchi automata (``ltlcomm.omega.generate.random_automaton``: 2-4 states,
+1-2 atoms, 2 edges per state on average, random guards, acceptance marks on states or on
+edges, seeded), written as HOA. For each, ltlcomm's ``complement`` (built-in:
 rank-based on the transition-based input as read, or two-copy when the reduced input
 is deterministic) and Spot's
 ``complement`` followed by ``postprocess(..., "Buchi", "SBAcc")`` (the baseline, same
@@ -24,57 +25,26 @@ from __future__ import annotations
 import argparse
 import csv
 import json
+import os
 import platform
-import random
 import statistics
 import time
 from pathlib import Path
-from typing import Any, cast
+from typing import Any, Literal, cast
 
+import numpy as np
 import spot
 
 import ltlcomm
 from ltlcomm.errors import NotSupportedError
 from ltlcomm.omega import complement, read_hoa_all
+from ltlcomm.omega.generate import random_automaton
 from ltlcomm.omega.translate import reduce
 
 OUT = Path(__file__).resolve().parent / "results"
 
 
-def random_guard(rng: random.Random, k: int) -> str:
-    x = rng.random()
-    if x < 0.1:
-        return "t"
-    cubes = []
-    for _ in range(rng.randint(1, 2)):
-        lits = []
-        for i in range(k):
-            y = rng.random()
-            if y < 0.35:
-                lits.append(str(i))
-            elif y < 0.7:
-                lits.append(f"!{i}")
-        cubes.append("&".join(lits) or "t")
-    return " | ".join(f"({c})" for c in cubes)
-
-
-def random_hoa(rng: random.Random, n: int, k: int, trans: bool) -> str:
-    lines = ["HOA: v1", f"States: {n}", "Start: 0"]
-    lines.append(f"AP: {k} " + " ".join(f'"{a}"' for a in "ab"[:k]))
-    lines += ["Acceptance: 1 Inf(0)", "--BODY--"]
-    for q in range(n):
-        marked = rng.random() < 0.4
-        lines.append(f"State: {q} {{0}}" if marked and not trans else f"State: {q}")
-        for _ in range(rng.randint(1, 3)):
-            mark = " {0}" if trans and rng.random() < 0.4 else ""
-            lines.append(f"[{random_guard(rng, k)}] {rng.randrange(n)}{mark}")
-    lines.append("--END--")
-    return "\n".join(lines) + "\n"
-
-
 def formulas(count: int, seed: int, max_states: int) -> None:
-    import numpy as np
-
     from ltlcomm.logic import random_formula
     from ltlcomm.omega import translate
 
@@ -157,11 +127,14 @@ def main() -> None:
         return
     lo, hi = args.sizes
     stem = "complement" if (lo, hi) == (2, 4) else f"complement-{lo}-{hi}"
-    rng = random.Random(args.seed)
+    rng = np.random.default_rng(args.seed)
     rows: list[dict[str, Any]] = []
     for idx in range(args.count):
-        n, k, trans = rng.randint(lo, hi), rng.randint(1, 2), rng.random() < 0.5
-        text = random_hoa(rng, n, k, trans)
+        n, k, trans = int(rng.integers(lo, hi + 1)), int(rng.integers(1, 3)), rng.random() < 0.5
+        acceptance: Literal["states", "edges"] = "edges" if trans else "states"
+        # 2 edges per state on average, each state or edge marked with probability 0.4
+        aut = random_automaton(n, k, density=2 / n, acceptance=acceptance, marks=0.4, seed=rng)
+        text = aut.to_hoa()
         ours_in = read_hoa_all(text, generalized=True)[0]  # marks as written
         row: dict[str, Any] = {
             "id": idx,
@@ -171,7 +144,7 @@ def main() -> None:
             "states_read": ours_in.num_states,
             "reduced_states": reduce(cast(Any, ours_in)).num_states,
         }
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         try:
             ours = complement(ours_in, max_states=args.max_states)
             row.update(
@@ -183,11 +156,14 @@ def main() -> None:
             ours = None
             row.update(ours_states=None, ours_edges=None, construction="refused", refusal=str(exc))
         row["ours_ms"] = 1000 * (time.perf_counter() - t0)
+        row["ours_cpu_ms"] = 1000 * (time.process_time() - c0)  # the load inflates wall time
         sa = spot.automaton(text)
         sa.purge_unreachable_states()
         t0 = time.perf_counter()
+        c0 = time.process_time()
         theirs = spot.postprocess(spot.complement(sa), "Buchi", "SBAcc")
         row["spot_ms"] = 1000 * (time.perf_counter() - t0)
+        row["spot_cpu_ms"] = 1000 * (time.process_time() - c0)
         row["spot_states"] = theirs.num_states()
         row["spot_edges"] = theirs.num_edges()
         if ours is not None:
@@ -250,9 +226,12 @@ def main() -> None:
     time_ratios = [float(r["ours_ms"]) / float(r["spot_ms"]) for r in done]
     total_ours = sum(float(r["ours_ms"]) for r in rows)
     total_spot = sum(float(r["spot_ms"]) for r in rows)
+    cpu_ours = sum(float(r["ours_cpu_ms"]) for r in rows)
+    cpu_spot = sum(float(r["spot_cpu_ms"]) for r in rows)
     print(
         f"\ntime ours/spot: median {med(time_ratios):.1f}x, max {max(time_ratios):.1f}x; "
-        f"total {total_ours / 1000:.2f} s vs {total_spot / 1000:.2f} s"
+        f"total {total_ours / 1000:.2f} s vs {total_spot / 1000:.2f} s wall, "
+        f"{cpu_ours / 1000:.2f} s vs {cpu_spot / 1000:.2f} s CPU"
     )
     print(f"languages equal to Spot's complement: {len(done) - len(wrong)}/{len(done)}")
     worst = sorted(done, key=lambda r: -float(r["state_ratio"]))[:5]
@@ -279,6 +258,8 @@ def main() -> None:
         "summary": summary,
         "time_ratio_median": med(time_ratios),
         "time_ratio_max": max(time_ratios),
+        "cpu_seconds": {"ours": cpu_ours / 1000, "spot": cpu_spot / 1000},
+        "load_average_1min": os.getloadavg()[0],
         "refusals": [{"id": r["id"], "message": r["refusal"]} for r in refused],
         "mismatches": [r["id"] for r in wrong],
         "rows": rows,
@@ -287,7 +268,8 @@ def main() -> None:
     (OUT / f"{stem}.json").write_text(json.dumps(result, indent=1) + "\n")
     fields = [
         "id", "states_in", "atoms", "marks", "states_read", "reduced_states", "construction",
-        "ours_states", "ours_edges", "ours_ms", "spot_states", "spot_edges", "spot_ms",
+        "ours_states", "ours_edges", "ours_ms", "ours_cpu_ms", "spot_states", "spot_edges",
+        "spot_ms", "spot_cpu_ms",
         "state_ratio", "equivalent", "refusal",
     ]  # fmt: skip
     with (OUT / f"{stem}.csv").open("w", newline="") as fh:

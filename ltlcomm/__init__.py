@@ -73,6 +73,7 @@ _EXPORTS: dict[str, str] = {
     "complement": "ltlcomm.omega",
     "contains": "ltlcomm.omega",
     "are_equivalent": "ltlcomm.omega",
+    "random_automaton": "ltlcomm.omega",
     # graphs and synthesis
     "TransitionSystem": "ltlcomm.graphs",
     "min_cycle_ratio": "ltlcomm.graphs",

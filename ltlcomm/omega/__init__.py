@@ -21,6 +21,7 @@ from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.dot import to_dot, to_text
 from ltlcomm.omega.emptiness import accepting_lasso, accepts, is_empty
 from ltlcomm.omega.exclusive import restrict_exclusive
+from ltlcomm.omega.generate import random_automaton
 from ltlcomm.omega.guard import Guard, exclusive_letters, letter_mask, mask_letter
 from ltlcomm.omega.hoa import read_hoa, read_hoa_all, to_hoa, write_hoa
 from ltlcomm.omega.inclusion import are_equivalent, contains, difference_word
@@ -57,6 +58,7 @@ __all__ = [
     "letter_mask",
     "mask_letter",
     "product",
+    "random_automaton",
     "read_hoa",
     "read_hoa_all",
     "read_lbt",

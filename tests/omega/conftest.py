@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import random
 import stat
 import sys
 from pathlib import Path
@@ -14,6 +15,7 @@ from hypothesis import strategies as st
 
 from ltlcomm.logic import random_formula
 from ltlcomm.omega import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton, Guard
+from ltlcomm.omega.generate import random_automaton
 
 ROOT = Path(__file__).resolve().parents[2]
 AUTOMATA = ROOT / "automata"
@@ -189,45 +191,20 @@ def recorded_index() -> dict[str, dict[str, str]]:
     }
 
 
-def _random_hoa_guard(rng, k: int) -> str:
-    x = rng.random()
-    if x < 0.1:
-        return "t"
-    if x < 0.13:
-        return "f"
-    cubes = []
-    for _ in range(rng.randint(1, 2)):
-        lits = []
-        for i in range(k):
-            y = rng.random()
-            if y < 0.35:
-                lits.append(str(i))
-            elif y < 0.7:
-                lits.append(f"!{i}")
-        cubes.append("&".join(lits) or "t")
-    return " | ".join(f"({c})" for c in cubes)
-
-
-def random_hoa_text(rng, n: int, k: int, *, trans: bool = False, sets: int = 1) -> str:
-    """HOA text of a random automaton: ``n`` states, ``k`` atoms (``a``, ``b``), 1-2
-    start states, 0-3 edges per state (1-3 for state 0) with random guards (``t`` and
-    ``f`` included), Büchi (``sets=1``) or generalized Büchi marks on states or (with
-    ``trans``) on edges."""
-    acc = " & ".join(f"Inf({i})" for i in range(sets))
-    lines = ["HOA: v1", f"States: {n}"]
-    starts = rng.sample(range(n), rng.choice([1, 1, 1, 2]) if n > 1 else 1)
-    lines += [f"Start: {q}" for q in sorted(starts)]
-    lines.append(f"AP: {k} " + " ".join(f'"{a}"' for a in "ab"[:k]))
-    lines += [f"Acceptance: {sets} {acc}", "--BODY--"]
-    for q in range(n):
-        marks = [str(i) for i in range(sets) if rng.random() < 0.5]
-        lines.append(f"State: {q} {{{' '.join(marks)}}}" if marks and not trans else f"State: {q}")
-        for _ in range(rng.randint(0 if q else 1, 3)):
-            tm = [str(i) for i in range(sets) if rng.random() < 0.5]
-            ms = f" {{{' '.join(tm)}}}" if trans and tm else ""
-            lines.append(f"[{_random_hoa_guard(rng, k)}] {rng.randrange(n)}{ms}")
-    lines.append("--END--")
-    return "\n".join(lines) + "\n"
+def random_hoa_text(rng: random.Random, n: int, k: int, *, trans: bool = False, sets: int = 1):
+    """HOA text of :func:`ltlcomm.omega.generate.random_automaton` with ``n`` states, ``k``
+    atoms (``a``, ``b``), 1 start state (2 in a quarter of the cases), 2 edges per state
+    on average, Büchi (``sets=1``) or generalized Büchi marks on states or (with ``trans``)
+    on edges; ``rng`` seeds it."""
+    return random_automaton(
+        n,
+        k,
+        density=2.0 / n,
+        acceptance="edges" if trans else "states",
+        sets=sets,
+        initial=min(n, rng.choice([1, 1, 1, 2])),
+        seed=rng.getrandbits(64),
+    ).to_hoa()
 
 
 @pytest.fixture(scope="session")
