@@ -236,37 +236,64 @@ def _cmd_sat(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _two_formulas(args: argparse.Namespace) -> tuple[Formula, Formula]:
+def _two_sides(
+    args: argparse.Namespace,
+) -> tuple[Formula | BuchiAutomaton, Formula | BuchiAutomaton]:
     from ltlcomm.checking import check_backend
-    from ltlcomm.logic import Formula
 
     check_backend(args.backend)
+    if args.f == args.g == "-":
+        from ltlcomm.errors import ModelCheckError
+
+        raise ModelCheckError("F and G cannot both be '-': standard input can be read only once")
     used: set[str] = set()
-    f = _formula_or_automaton(args.f, used, allow_automaton=False, what="F")
-    g = _formula_or_automaton(args.g, used, allow_automaton=False, what="G")
-    assert isinstance(f, Formula) and isinstance(g, Formula)
+    f = _formula_or_automaton(args.f, used, allow_automaton=True, what="F")
+    g = _formula_or_automaton(args.g, used, allow_automaton=True, what="G")
     return f, g
+
+
+def _difference(
+    a: Formula | BuchiAutomaton, b: Formula | BuchiAutomaton, backend: str
+) -> Word | None:
+    """A word of ``a`` and not ``b``: the formula check when both are formulas, else
+    language inclusion of automata (a formula translated by ``backend``; complemented by
+    Spot with ``--backend spot``, else by the built-in construction)."""
+    from ltlcomm.checking import Word, difference_word
+    from ltlcomm.logic import Formula
+    from ltlcomm.omega import BuchiAutomaton, inclusion, translate
+
+    if isinstance(a, Formula) and isinstance(b, Formula):
+        return difference_word(a, b, backend=backend)
+    aut_a = a if isinstance(a, BuchiAutomaton) else translate(a, backend=backend)
+    aut_b = b if isinstance(b, BuchiAutomaton) else translate(b, backend=backend)
+    complement_backend = "spot" if backend == "spot" else "builtin"
+    lasso = inclusion.difference_word(aut_a, aut_b, backend=complement_backend)
+    return None if lasso is None else Word(*lasso)
+
+
+_SIDE_HELP = _FORMULA_HELP + "; or a HOA file of an automaton (its language is compared)"
 
 
 def _add_equiv(sub: Subparsers) -> None:
     p = sub.add_parser(
         "equiv",
-        help="are two formulas equivalent? prints a word that tells them apart",
+        help="are two formulas (or automata) equivalent? prints a word that tells them apart",
         description="Print 'equivalent', or 'not equivalent' and a word that satisfies one "
-        "formula and not the other. Exit code 0 equivalent, 1 not, 2 bad input.",
+        "side and not the other. F and G are formulas, or HOA automata (files, or '-' for "
+        "one of them): a formula is then translated with --backend and the languages are "
+        "compared by complementing one side (with Spot under --backend spot). Exit code 0 "
+        "equivalent, 1 not, 2 bad input.",
     )
-    p.add_argument("f", metavar="F", help=_FORMULA_HELP)
-    p.add_argument("g", metavar="G", help=_FORMULA_HELP)
+    p.add_argument("f", metavar="F", help=_SIDE_HELP)
+    p.add_argument("g", metavar="G", help=_SIDE_HELP)
     _add_backend(p)
     p.set_defaults(handler=_cmd_equiv)
 
 
 def _cmd_equiv(args: argparse.Namespace) -> int:
-    from ltlcomm.checking import difference_word
-
-    f, g = _two_formulas(args)
+    f, g = _two_sides(args)
     for a, b, name in ((f, g, "F and not G"), (g, f, "G and not F")):
-        word = difference_word(a, b, backend=args.backend)
+        word = _difference(a, b, args.backend)
         if word is not None:
             print("not equivalent")
             print(f"witness ({name}): {word}")
@@ -278,22 +305,24 @@ def _cmd_equiv(args: argparse.Namespace) -> int:
 def _add_implies(sub: Subparsers) -> None:
     p = sub.add_parser(
         "implies",
-        help="does every word of one formula satisfy another? prints a counterexample word",
+        help="does every word of one formula (or automaton) satisfy another? prints a "
+        "counterexample word",
         description="Print 'implies' when every word that satisfies F satisfies G, else "
-        "'does not imply' and a word that satisfies F and not G. Exit code 0 implies, 1 not, "
-        "2 bad input.",
+        "'does not imply' and a word that satisfies F and not G. F and G are formulas, or "
+        "HOA automata (files, or '-' for one of them): then 'implies' means the language of "
+        "F is contained in that of G (a formula is translated with --backend; G is "
+        "complemented, with Spot under --backend spot). Exit code 0 implies, 1 not, 2 bad "
+        "input.",
     )
-    p.add_argument("f", metavar="F", help=_FORMULA_HELP)
-    p.add_argument("g", metavar="G", help=_FORMULA_HELP)
+    p.add_argument("f", metavar="F", help=_SIDE_HELP)
+    p.add_argument("g", metavar="G", help=_SIDE_HELP)
     _add_backend(p)
     p.set_defaults(handler=_cmd_implies)
 
 
 def _cmd_implies(args: argparse.Namespace) -> int:
-    from ltlcomm.checking import difference_word
-
-    f, g = _two_formulas(args)
-    word = difference_word(f, g, backend=args.backend)
+    f, g = _two_sides(args)
+    word = _difference(f, g, args.backend)
     if word is None:
         print("implies")
         return EXIT_OK

@@ -6,10 +6,12 @@ from __future__ import annotations
 import io
 import json
 
+import numpy as np
 import pytest
 
 from ltlcomm.cli import main
 from ltlcomm.graphs import TransitionSystem
+from ltlcomm.logic import holds, parse_word
 from ltlcomm.omega import translate
 
 from .conftest import needs_spot
@@ -167,12 +169,99 @@ def test_equiv_and_implies(capsys, tmp_path):
     assert code == 1 and out.splitlines()[0] == "does not imply"
     word = out.splitlines()[1].removeprefix("witness (F and not G): ")
     assert witness_checks(capsys, "F a", word) and not witness_checks(capsys, "G a", word)
-    hoa = tmp_path / "a.hoa"
-    hoa.write_text(translate("G F a", "tableau").to_hoa())
-    code, _, err = run(capsys, "implies", str(hoa), "F a")
-    assert code == 2 and "HOA automaton" in err
     code, _, err = run(capsys, "equiv", "a U", "a")
     assert code == 2 and "\n" not in err.strip()
+
+
+PAIRS = [
+    ("a W b", "a U b"),
+    ("a U b", "a W b"),
+    ("G F a", "G F F a"),
+    ("F G a", "G F a"),
+    ("G a", "F a"),
+    ("F a", "G a"),
+    ("G (a -> F b)", "G F b | F G !a"),
+    ("G F a", "G F (a & b)"),
+    ("b", "a | b"),
+    ("F (a & !a)", "G a"),
+]
+
+
+def verdict(capsys, command: str, f: str, g: str) -> tuple[int, str, str | None]:
+    """Exit code, verdict line and witness line of ``ltlcomm command f g``."""
+    code, out, err = run(capsys, command, f, g)
+    assert code in (0, 1), err
+    lines = out.splitlines()
+    return code, lines[0], lines[1] if len(lines) > 1 else None
+
+
+@pytest.mark.parametrize(("f", "g"), PAIRS)
+@pytest.mark.parametrize("sides", ["hoa-formula", "formula-hoa", "hoa-hoa"])
+def test_equiv_and_implies_take_automata_with_the_formulas_verdict(capsys, tmp_path, f, g, sides):
+    # oracles: the formula path's verdict, and the semantics of both formulas on the witness
+    files = {}
+    for name, text in (("F", f), ("G", g)):
+        files[name] = tmp_path / f"{name}.hoa"
+        files[name].write_text(translate(text, "tableau").to_hoa())
+    left = str(files["F"]) if sides.startswith("hoa") else f
+    right = str(files["G"]) if sides.endswith("hoa") else g
+    for command in ("equiv", "implies"):
+        expected = verdict(capsys, command, f, g)
+        code, line, witness = verdict(capsys, command, left, right)
+        assert (code, line) == expected[:2], (command, left, right)
+        assert (witness is None) == (code == 0)
+        if witness is None:
+            continue
+        label, word = witness.split(": ", 1)
+        prefix, cycle = parse_word(word)
+        in_f, in_g = holds(f, prefix, cycle), holds(g, prefix, cycle)
+        assert (in_f, in_g) == ((True, False) if "(F and not G)" in label else (False, True))
+
+
+def test_one_side_may_come_from_standard_input(capsys, monkeypatch, tmp_path):
+    monkeypatch.setattr("sys.stdin", io.StringIO(translate("G F a", "tableau").to_hoa()))
+    assert run(capsys, "implies", "G F (a & b)", "-")[:2] == (0, "implies\n")
+    monkeypatch.setattr("sys.stdin", io.StringIO(translate("F G a", "tableau").to_hoa()))
+    code, out, _ = run(capsys, "equiv", "-", "G F a")
+    assert code == 1 and out.startswith("not equivalent\n")
+    code, out, err = run(capsys, "equiv", "-", "-")
+    assert code == 2 and out == "" and "F and G cannot both be '-'" in err
+    assert len(err.strip().splitlines()) == 1
+
+
+def test_a_malformed_automaton_is_one_line_naming_the_file(capsys, tmp_path):
+    bad = tmp_path / "bad.hoa"
+    bad.write_text("HOA: v1\nStates: 2\nStart: 5\n--BODY--\n--END--\n")
+    for command in ("equiv", "implies"):
+        code, out, err = run(capsys, command, "G a", str(bad))
+        assert code == 2 and out == ""
+        assert err.startswith("ltlcomm: error: ") and str(bad) in err
+        assert len(err.strip().splitlines()) == 1
+
+
+@needs_spot
+def test_automata_verdicts_agree_with_spot(capsys, tmp_path):
+    import spot
+
+    from ltlcomm.omega import random_automaton
+
+    rng = np.random.default_rng(17)
+    counts = {"equivalent": 0, "implies": 0, "neither": 0}
+    for j in range(40):
+        a = random_automaton(3, 2, density=0.7, acceptance="edges" if j % 2 else "states", seed=rng)
+        b = random_automaton(2, 2, density=0.9, seed=rng) if j % 3 else a
+        fa, fb = tmp_path / "a.hoa", tmp_path / "b.hoa"
+        fa.write_text(a.to_hoa())
+        fb.write_text(b.to_hoa())
+        sa, sb = spot.automaton(a.to_hoa()), spot.automaton(b.to_hoa())
+        sa.purge_unreachable_states()  # Spot 2.13's contains needs trimmed input
+        sb.purge_unreachable_states()
+        equivalent = spot.are_equivalent(sa, sb)
+        implies = spot.contains(sb, sa)  # L(a) within L(b)
+        assert run(capsys, "equiv", str(fa), str(fb))[0] == (0 if equivalent else 1), j
+        assert run(capsys, "implies", str(fa), str(fb))[0] == (0 if implies else 1), j
+        counts["equivalent" if equivalent else "implies" if implies else "neither"] += 1
+    assert min(counts.values()) >= 3, counts
 
 
 @needs_spot
