@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING
 from ltlcomm.cli._common import EXIT_NO, EXIT_OK, Subparsers
 
 if TYPE_CHECKING:
-    from collections.abc import Hashable
+    from collections.abc import Callable, Hashable
 
     from ltlcomm.checking.system import System
     from ltlcomm.checking.word import Word
@@ -274,9 +274,22 @@ def _difference(
 _SIDE_HELP = _FORMULA_HELP + "; or a HOA file of an automaton (its language is compared)"
 
 
+def _add_two_sided(
+    sub: Subparsers, name: str, handler: Callable[..., int], *, help: str, description: str
+) -> None:
+    """Declare a command over two formulas or automata F and G."""
+    p = sub.add_parser(name, help=help, description=description)
+    p.add_argument("f", metavar="F", help=_SIDE_HELP)
+    p.add_argument("g", metavar="G", help=_SIDE_HELP)
+    _add_backend(p)
+    p.set_defaults(handler=handler)
+
+
 def _add_equiv(sub: Subparsers) -> None:
-    p = sub.add_parser(
+    _add_two_sided(
+        sub,
         "equiv",
+        _cmd_equiv,
         help="are two formulas (or automata) equivalent? prints a word that tells them apart",
         description="Print 'equivalent', or 'not equivalent' and a word that satisfies one "
         "side and not the other. F and G are formulas, or HOA automata (files, or '-' for "
@@ -284,10 +297,6 @@ def _add_equiv(sub: Subparsers) -> None:
         "compared by complementing one side (with Spot under --backend spot). Exit code 0 "
         "equivalent, 1 not, 2 bad input.",
     )
-    p.add_argument("f", metavar="F", help=_SIDE_HELP)
-    p.add_argument("g", metavar="G", help=_SIDE_HELP)
-    _add_backend(p)
-    p.set_defaults(handler=_cmd_equiv)
 
 
 def _cmd_equiv(args: argparse.Namespace) -> int:
@@ -303,8 +312,10 @@ def _cmd_equiv(args: argparse.Namespace) -> int:
 
 
 def _add_implies(sub: Subparsers) -> None:
-    p = sub.add_parser(
+    _add_two_sided(
+        sub,
         "implies",
+        _cmd_implies,
         help="does every word of one formula (or automaton) satisfy another? prints a "
         "counterexample word",
         description="Print 'implies' when every word that satisfies F satisfies G, else "
@@ -314,10 +325,6 @@ def _add_implies(sub: Subparsers) -> None:
         "complemented, with Spot under --backend spot). Exit code 0 implies, 1 not, 2 bad "
         "input.",
     )
-    p.add_argument("f", metavar="F", help=_SIDE_HELP)
-    p.add_argument("g", metavar="G", help=_SIDE_HELP)
-    _add_backend(p)
-    p.set_defaults(handler=_cmd_implies)
 
 
 def _cmd_implies(args: argparse.Namespace) -> int:
