@@ -422,190 +422,255 @@ def _subset_graph(
     return comp, room
 
 
-def _complement_ranks(
-    aut: GeneralizedBuchiAutomaton, meta: dict[str, object], max_states: int, max_letters: int
-) -> BuchiAutomaton:
-    n = aut.num_states
-    # Only a state with an infinite path of unmarked edges can carry an odd rank in the
-    # canonical ranking of a rejected word (an odd-ranked vertex of the run DAG starts
-    # such a path); every other state gets even ranks only.
-    even = _no_fair_escape(aut)
-    even_mask = sum(1 << q for q in even)
-    classes = letter_partition([e.guard for e in aut.edges], aut.atoms, max_letters=max_letters)
-    reps = [g.pick() for g in classes]
-    # succ[c][q] / marked[c][q]: bitmasks of the successors of q on the letters of class
-    # c, over any edge / over a marked edge
-    succ = [[0] * n for _ in classes]
-    marked = [[0] * n for _ in classes]
-    for e, mk in zip(aut.edges, aut.marks, strict=True):
-        for c, m in enumerate(reps):
-            assert m is not None
-            if e.guard.evaluate_mask(m):
-                succ[c][e.src] |= 1 << e.dst
-                if mk:
-                    marked[c][e.src] |= 1 << e.dst
+_Key = tuple  # a macro-state: _SINK, (subset,) or (ranking, breakpoint, even rank)
+_SINK: _Key = ("sink",)
 
-    def members(mask: int) -> list[int]:
-        return [q for q in range(n) if mask >> q & 1]
 
-    ids: dict[tuple, int] = {}
-    names: list[str] = []
-    accepting: set[int] = set()
-    queue: deque[tuple] = deque()
-    SINK = ("sink",)
+class _RankConstruction:
+    """The rank-based complement of one reduced transition-based automaton.
 
-    def too_big(what: str) -> NotSupportedError:
+    The steps: letter classes and successor bitmasks of the input (``__init__``), the
+    subset graph that decides where rankings may be guessed (``run``), the breadth-first
+    exploration of the macro-states (``explore``: subset moves, then ranking moves), and
+    the result's edges over unions of letter classes (``automaton``). Macro-states are
+    numbered in the order they are first reached.
+    """
+
+    def __init__(self, aut: GeneralizedBuchiAutomaton, max_states: int, max_letters: int):
+        self.aut = aut
+        self.max_states = max_states
+        self.n = aut.num_states
+        # Only a state with an infinite path of unmarked edges can carry an odd rank in
+        # the canonical ranking of a rejected word (an odd-ranked vertex of the run DAG
+        # starts such a path); every other state gets even ranks only.
+        self.even = _no_fair_escape(aut)
+        self.even_mask = sum(1 << q for q in self.even)
+        guards = [e.guard for e in aut.edges]
+        self.classes = letter_partition(guards, aut.atoms, max_letters=max_letters)
+        self.succ, self.marked = self._successor_masks()
+        self.ids: dict[_Key, int] = {}
+        self.names: list[str] = []
+        self.accepting: set[int] = set()
+        self.queue: deque[_Key] = deque()
+        self.tight_cache: dict[tuple, list[tuple[int, ...]]] = {}
+        self.subset_scc: dict[int, int] = {}
+        self.room: dict[int, int] = {}
+
+    def _successor_masks(self) -> tuple[list[list[int]], list[list[int]]]:
+        """succ[c][q] / marked[c][q]: bitmasks of the successors of q on the letters of
+        class c, over any edge / over a marked edge."""
+        aut, n = self.aut, self.n
+        reps = [g.pick() for g in self.classes]
+        succ = [[0] * n for _ in self.classes]
+        marked = [[0] * n for _ in self.classes]
+        for e, mk in zip(aut.edges, aut.marks, strict=True):
+            for c, m in enumerate(reps):
+                assert m is not None
+                if e.guard.evaluate_mask(m):
+                    succ[c][e.src] |= 1 << e.dst
+                    if mk:
+                        marked[c][e.src] |= 1 << e.dst
+        return succ, marked
+
+    def members(self, mask: int) -> list[int]:
+        return [q for q in range(self.n) if mask >> q & 1]
+
+    def too_big(self, what: str) -> NotSupportedError:
         return NotSupportedError(
-            f"complement: the rank-based construction for a {n}-state automaton (after "
-            f"reduction; {n - len(even)} states may take odd ranks, {len(classes)} letter "
-            f"classes) passed {what}; "
+            f"complement: the rank-based construction for a {self.n}-state automaton (after "
+            f"reduction; {self.n - len(self.even)} states may take odd ranks, "
+            f"{len(self.classes)} letter classes) passed {what}; "
             "raise max_states or use backend='spot'"
         )
 
-    def state(key: tuple) -> int:
-        v = ids.get(key)
-        if v is None:
-            if len(names) >= max_states:
-                raise too_big(f"max_states={max_states} macro-states")
-            v = ids[key] = len(names)
-            if key == SINK:
-                names.append("sink")
-                accepting.add(v)
-            elif len(key) == 1:
-                names.append("{" + ",".join(map(str, members(key[0]))) + "}")
-            else:
-                f, o, i = key
-                ranked = ",".join(f"{q}:{x}" for q, x in enumerate(f) if x >= 0)
-                names.append(f"{{{ranked}}} O{{{','.join(map(str, members(o)))}}} i{i}")
-                if not o:
-                    accepting.add(v)
-            queue.append(key)
+    def state(self, key: _Key) -> int:
+        """The number of a macro-state, queued for exploration when new."""
+        v = self.ids.get(key)
+        if v is not None:
+            return v
+        names = self.names
+        if len(names) >= self.max_states:
+            raise self.too_big(f"max_states={self.max_states} macro-states")
+        v = self.ids[key] = len(names)
+        if key == _SINK:
+            names.append("sink")
+            self.accepting.add(v)
+        elif len(key) == 1:
+            names.append("{" + ",".join(map(str, self.members(key[0]))) + "}")
+        else:
+            f, o, i = key
+            ranked = ",".join(f"{q}:{x}" for q, x in enumerate(f) if x >= 0)
+            names.append(f"{{{ranked}}} O{{{','.join(map(str, self.members(o)))}}} i{i}")
+            if not o:
+                self.accepting.add(v)
+        self.queue.append(key)
         return v
 
-    tight_cache: dict[tuple, list[tuple[int, ...]]] = {}
-
-    def tight(states: tuple[int, ...], bounds: tuple[int, ...], r: int) -> list:
+    def tight(self, states: tuple[int, ...], bounds: tuple[int, ...], r: int) -> list:
         key = (states, bounds, r)
-        got = tight_cache.get(key)
+        got = self.tight_cache.get(key)
         if got is None:
-            got = tight_cache[key] = list(_tight_rankings(states, bounds, even, r))
+            got = self.tight_cache[key] = list(_tight_rankings(states, bounds, self.even, r))
         return got
 
-    def as_ranking(states: tuple[int, ...], ranks: tuple[int, ...]) -> tuple[int, ...]:
-        f = [-1] * n
+    def as_ranking(self, states: tuple[int, ...], ranks: tuple[int, ...]) -> tuple[int, ...]:
+        f = [-1] * self.n
         for q, x in zip(states, ranks, strict=True):
             f[q] = x
         return tuple(f)
 
-    def even_rank_set(states: tuple[int, ...], ranks: tuple[int, ...], i: int) -> int:
-        return sum(1 << q for q, x in zip(states, ranks, strict=True) if x == i)
+    def run(self, meta: dict[str, object]) -> BuchiAutomaton:
+        start = sum(1 << q for q in self.aut.initial)
+        # The subset automaton first: jumping to the ranking phase only on transitions
+        # inside one of its SCCs stays complete (the subset run of every word ends in an
+        # SCC and takes its internal transitions infinitely often) and saves most of the
+        # guessed rankings.
+        odd_capable = ((1 << self.n) - 1) & ~self.even_mask
+        self.subset_scc, self.room = _subset_graph(start, self.succ, odd_capable)
+        initial = [self.state(_SINK if not start else (start,))]
+        return self.automaton(self.explore(), initial, meta)
 
-    start = sum(1 << q for q in aut.initial)
-    # The subset automaton first: jumping to the ranking phase only on transitions inside
-    # one of its SCCs stays complete (the subset run of every word ends in an SCC and takes
-    # its internal transitions infinitely often) and saves most of the guessed rankings.
-    subset_scc, room = _subset_graph(start, succ, ((1 << n) - 1) & ~even_mask)
-    initial = [state(SINK if not start else (start,))]
-    out: list[dict[int, list[int]]] = []  # per state: dst -> letter classes
-    num_edges = 0
-    while queue:
-        key = queue.popleft()
-        src = ids[key]
-        # states leave the queue in the order of their numbers: out[src - 1] is complete
-        if src:
-            num_edges += len(out[src - 1])
-            if num_edges > _EDGES_PER_STATE * max_states:
-                raise too_big(
-                    f"{_EDGES_PER_STATE * max_states} edges ({_EDGES_PER_STATE} per allowed state)"
-                )
-        out.append({})
-        moves = out[src]
-        if key == SINK:
-            for c in range(len(classes)):
-                moves.setdefault(src, []).append(c)
-            continue
-        if len(key) == 1:  # subset phase
-            s = key[0]
-            for c in range(len(classes)):
-                s2 = 0
-                for q in members(s):
-                    s2 |= succ[c][q]
-                if not s2:
-                    moves.setdefault(state(SINK), []).append(c)
-                    continue
-                moves.setdefault(state((s2,)), []).append(c)
-                if subset_scc[s] != subset_scc[s2]:
-                    continue
-                states = tuple(members(s2))
-                free = min(room[s2], sum(1 for q in states if q not in even))
-                for r in range(1, 2 * free, 2):
-                    bounds = tuple(r if q not in even else r - 1 for q in states)
-                    for ranks in tight(states, bounds, r):
-                        d = state((as_ranking(states, ranks), 0, 0))
-                        moves.setdefault(d, []).append(c)
-            continue
+    def explore(self) -> list[dict[int, list[int]]]:
+        """Per macro-state, its moves: destination -> letter classes."""
+        ids, queue, limit = self.ids, self.queue, _EDGES_PER_STATE * self.max_states
+        out: list[dict[int, list[int]]] = []
+        num_edges = 0
+        while queue:
+            key = queue.popleft()
+            src = ids[key]
+            # states leave the queue in the order of their numbers: out[src - 1] is complete
+            if src:
+                num_edges += len(out[src - 1])
+                if num_edges > limit:
+                    raise self.too_big(f"{limit} edges ({_EDGES_PER_STATE} per allowed state)")
+            moves: dict[int, list[int]] = {}
+            out.append(moves)
+            if key == _SINK:
+                for c in range(len(self.classes)):
+                    moves.setdefault(src, []).append(c)
+            elif len(key) == 1:
+                self.subset_moves(key[0], moves)
+            else:
+                self.ranking_moves(key, moves)
+        return out
+
+    def subset_moves(self, s: int, moves: dict[int, list[int]]) -> None:
+        """The subset phase: the successor subset on each class, and the guessed tight
+        rankings of it when the move stays inside an SCC of the subset graph."""
+        subset_scc, state = self.subset_scc, self.state
+        here = self.members(s)
+        for c, per_class in enumerate(self.succ):
+            s2 = 0
+            for q in here:
+                s2 |= per_class[q]
+            if not s2:
+                moves.setdefault(state(_SINK), []).append(c)
+                continue
+            moves.setdefault(state((s2,)), []).append(c)
+            if subset_scc[s] == subset_scc[s2]:
+                self.guess_rankings(s2, c, moves)
+
+    def guess_rankings(self, s2: int, c: int, moves: dict[int, list[int]]) -> None:
+        even, state = self.even, self.state
+        states = tuple(self.members(s2))
+        free = min(self.room[s2], sum(1 for q in states if q not in even))
+        for r in range(1, 2 * free, 2):
+            bounds = tuple(r if q not in even else r - 1 for q in states)
+            for ranks in self.tight(states, bounds, r):
+                d = state((self.as_ranking(states, ranks), 0, 0))
+                moves.setdefault(d, []).append(c)
+
+    def rank_bounds(self, f: tuple[int, ...], c: int) -> list[int]:
+        """The highest rank each successor may take on class ``c`` (-1: no successor)."""
+        succ, marked = self.succ[c], self.marked[c]
+        bound = [-1] * self.n
+        for q, x in enumerate(f):
+            if x < 0:
+                continue
+            targets = succ[q]
+            # an odd rank may not stay the same across a marked edge
+            drop = marked[q] if x & 1 else 0
+            while targets:
+                low = targets & -targets
+                targets ^= low
+                d = low.bit_length() - 1
+                y = x - 1 if drop & low else x
+                if bound[d] < 0 or y < bound[d]:
+                    bound[d] = y
+        return bound
+
+    def ranking_moves(self, key: _Key, moves: dict[int, list[int]]) -> None:
+        """The ranking phase: on each class, every tight ranking of the successors below
+        the bounds, with the breakpoint set carried along or restarted at the next even
+        rank."""
         f, o, i = key
         r = max(f)
-        for c in range(len(classes)):
-            bound = [-1] * n
-            for q, x in enumerate(f):
-                if x < 0:
-                    continue
-                targets = succ[c][q]
-                # an odd rank may not stay the same across a marked edge
-                drop = marked[c][q] if x & 1 else 0
-                while targets:
-                    low = targets & -targets
-                    targets ^= low
-                    d = low.bit_length() - 1
-                    y = x - 1 if drop & low else x
-                    if bound[d] < 0 or y < bound[d]:
-                        bound[d] = y
+        n, even_mask, room, state = self.n, self.even_mask, self.room, self.state
+        for c in range(len(self.classes)):
+            bound = self.rank_bounds(f, c)
             states = tuple(q for q in range(n) if bound[q] >= 0)
             if not states:
-                moves.setdefault(state(SINK), []).append(c)
+                moves.setdefault(state(_SINK), []).append(c)
                 continue
             if 2 * room[sum(1 << q for q in states)] < r + 1:
                 continue
             bounds = tuple(
                 bound[q] - 1 if (even_mask >> q & 1 and bound[q] & 1) else bound[q] for q in states
             )
+            o_next = 0
             if o:
-                o_next = 0
-                for q in members(o):
-                    o_next |= succ[c][q]
-            for ranks in tight(states, bounds, r):
-                f2 = as_ranking(states, ranks)
+                for q in self.members(o):
+                    o_next |= self.succ[c][q]
+            for ranks in self.tight(states, bounds, r):
+                f2 = self.as_ranking(states, ranks)
                 if o:
-                    key2 = (f2, o_next & even_rank_set(states, ranks, i), i)
+                    key2 = (f2, o_next & _rank_set(states, ranks, i), i)
                 else:
                     i2 = (i + 2) % (r + 1)
-                    key2 = (f2, even_rank_set(states, ranks, i2), i2)
+                    key2 = (f2, _rank_set(states, ranks, i2), i2)
                 moves.setdefault(state(key2), []).append(c)
-    guard_cache: dict[tuple[int, ...], Guard] = {}
 
-    def guard(cs: list[int]) -> Guard:
-        k = tuple(sorted(set(cs)))
-        g = guard_cache.get(k)
-        if g is None:
-            g = Guard.false(aut.atoms)
-            for c in k:
-                g = g | classes[c]
-            g = guard_cache[k] = g.minimize()
-        return g
+    def automaton(
+        self, out: list[dict[int, list[int]]], initial: list[int], meta: dict[str, object]
+    ) -> BuchiAutomaton:
+        """The macro-states as a Büchi automaton, each edge guarded by the union of its
+        letter classes (minimised once per distinct union)."""
+        atoms, classes = self.aut.atoms, self.classes
+        guard_cache: dict[tuple[int, ...], Guard] = {}
 
-    edges = [
-        Edge(src, guard(cs), dst) for src, moves in enumerate(out) for dst, cs in moves.items()
-    ]
-    return BuchiAutomaton(
-        num_states=len(names),
-        initial=initial,
-        edges=edges,
-        accepting=accepting,
-        atoms=aut.atoms,
-        names=names,
-        metadata=meta,
-    )
+        def guard(cs: list[int]) -> Guard:
+            k = tuple(sorted(set(cs)))
+            g = guard_cache.get(k)
+            if g is None:
+                g = Guard.false(atoms)
+                for c in k:
+                    g = g | classes[c]
+                g = guard_cache[k] = g.minimize()
+            return g
+
+        edges = [
+            Edge(src, guard(cs), dst) for src, moves in enumerate(out) for dst, cs in moves.items()
+        ]
+        return BuchiAutomaton(
+            num_states=len(self.names),
+            initial=initial,
+            edges=edges,
+            accepting=self.accepting,
+            atoms=atoms,
+            names=self.names,
+            metadata=meta,
+        )
+
+
+def _rank_set(states: tuple[int, ...], ranks: tuple[int, ...], i: int) -> int:
+    """The bitmask of the states of rank ``i``."""
+    return sum(1 << q for q, x in zip(states, ranks, strict=True) if x == i)
+
+
+def _complement_ranks(
+    aut: GeneralizedBuchiAutomaton, meta: dict[str, object], max_states: int, max_letters: int
+) -> BuchiAutomaton:
+    return _RankConstruction(aut, max_states, max_letters).run(meta)
 
 
 def _complement_spot(aut: Automaton) -> BuchiAutomaton:
