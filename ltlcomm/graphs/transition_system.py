@@ -62,6 +62,117 @@ def _check_weight(value: object, name: str, minimum: int, where: str) -> int:
     return int(value)
 
 
+def _check_states(states: Sequence[State]) -> tuple[list[State], set[State]]:
+    """The states as a list, and as a set; each hashable, none twice."""
+    if isinstance(states, str | bytes):
+        raise TransitionSystemError(
+            f"states must be a sequence of state names, got the string {states!r}"
+        )
+    state_list = list(states)
+    if not state_list:
+        raise TransitionSystemError("a transition system needs at least one state")
+    seen: set[State] = set()
+    for s in state_list:
+        try:
+            hash(s)
+        except TypeError:
+            raise TransitionSystemError(
+                f"state {s!r} is not hashable; use strings as state names"
+            ) from None
+        if s in seen:
+            raise TransitionSystemError(f"state {s!r} is listed twice in states")
+        seen.add(s)
+    return state_list, seen
+
+
+def _check_labels(
+    labels: Mapping[State, Iterable[str]], state_list: list[State], seen: set[State]
+) -> dict[State, frozenset[str]]:
+    """Each state's label as a frozenset of non-empty proposition names."""
+    if not isinstance(labels, Mapping):
+        raise TransitionSystemError(
+            f"labels must map each state to its set of propositions, got {type(labels).__name__}"
+        )
+    for s in labels:
+        if s not in seen:
+            raise TransitionSystemError(
+                f"labels names the state {s!r}, which is not one of the states "
+                f"{_preview(state_list)}"
+            )
+    label_map: dict[State, frozenset[str]] = {}
+    for s in state_list:
+        if s not in labels:
+            raise TransitionSystemError(
+                f"state {s!r} has no label: give labels[{s!r}] = the set of propositions "
+                "true there (an empty set if none)"
+            )
+        label_map[s] = _check_label(s, labels[s])
+    return label_map
+
+
+def _check_label(s: State, raw: Iterable[str]) -> frozenset[str]:
+    if isinstance(raw, str):
+        raise TransitionSystemError(
+            f"labels[{s!r}] must be a set of proposition names, got the string "
+            f"{raw!r}; write {{{raw!r}}}"
+        )
+    try:
+        label = frozenset(raw)
+    except TypeError:
+        raise TransitionSystemError(
+            f"labels[{s!r}] must be a set of proposition names, got {raw!r}"
+        ) from None
+    for atom in label:
+        if not isinstance(atom, str) or not atom:
+            raise TransitionSystemError(
+                f"labels[{s!r}] contains {atom!r}; propositions are non-empty strings"
+            )
+    return label
+
+
+def _check_edge(
+    i: int,
+    e: Sequence[Any],
+    seen: set[State],
+    state_list: list[State],
+    allow_self_loops: bool,
+    allow_rate_above_one: bool,
+) -> EdgeTuple:
+    """Edge ``i`` as ``(src, dst, w1, w2, payload)``, its ends, weights and payload checked
+    (a second edge between the same states is the caller's check)."""
+    if isinstance(e, str | bytes) or not isinstance(e, Sequence) or len(e) not in (4, 5):
+        raise TransitionSystemError(
+            f"edge {i}: expected (src, dst, w1, w2) or (src, dst, w1, w2, payload), got {e!r}"
+        )
+    src, dst, w1, w2 = e[0], e[1], e[2], e[3]
+    payload = e[4] if len(e) == 5 else None
+    where = f"edge {i} ({src!r} -> {dst!r})"
+    for end, name in ((src, "source"), (dst, "target")):
+        if end not in seen:
+            raise TransitionSystemError(
+                f"{where}: the {name} {end!r} is not one of the states {_preview(state_list)}"
+            )
+    if src == dst and not allow_self_loops:
+        raise TransitionSystemError(
+            f"{where}: self-loop; the transition system of the paper has none (a region "
+            "is not reached from itself). Pass allow_self_loops=True if you mean it"
+        )
+    w1 = _check_weight(w1, "w1", 0, where)
+    w2 = _check_weight(w2, "w2", 1, where)
+    if w1 > w2 and not allow_rate_above_one:
+        raise TransitionSystemError(
+            f"{where}: w1 = {w1} communications over w2 = {w2} time steps; the plant "
+            "communicates at most once per time step, so w1 <= w2 (pass "
+            "allow_rate_above_one=True for a weighted graph that is not a T)"
+        )
+    if payload is not None and not isinstance(payload, dict):
+        raise TransitionSystemError(
+            f"{where}: the payload must be a JSON-serialisable dict or None, got "
+            f"{type(payload).__name__}"
+        )
+    return (src, dst, w1, w2, payload)
+
+
 class TransitionSystem:
     """A labelled transition system whose edges carry communications and time steps.
 
@@ -126,110 +237,26 @@ class TransitionSystem:
         allow_self_loops: bool = False,
         allow_rate_above_one: bool = False,
     ) -> None:
-        if isinstance(states, str | bytes):
-            raise TransitionSystemError(
-                f"states must be a sequence of state names, got the string {states!r}"
-            )
-        state_list = list(states)
-        if not state_list:
-            raise TransitionSystemError("a transition system needs at least one state")
-        seen: set[State] = set()
-        for s in state_list:
-            try:
-                hash(s)
-            except TypeError:
-                raise TransitionSystemError(
-                    f"state {s!r} is not hashable; use strings as state names"
-                ) from None
-            if s in seen:
-                raise TransitionSystemError(f"state {s!r} is listed twice in states")
-            seen.add(s)
+        state_list, seen = _check_states(states)
         if initial not in seen:
             raise TransitionSystemError(
                 f"the initial state {initial!r} is not one of the states {_preview(state_list)}"
             )
-        if not isinstance(labels, Mapping):
-            raise TransitionSystemError(
-                f"labels must map each state to its set of propositions, got "
-                f"{type(labels).__name__}"
-            )
-        for s in labels:
-            if s not in seen:
-                raise TransitionSystemError(
-                    f"labels names the state {s!r}, which is not one of the states "
-                    f"{_preview(state_list)}"
-                )
-        label_map: dict[State, frozenset[str]] = {}
-        for s in state_list:
-            if s not in labels:
-                raise TransitionSystemError(
-                    f"state {s!r} has no label: give labels[{s!r}] = the set of propositions "
-                    "true there (an empty set if none)"
-                )
-            raw = labels[s]
-            if isinstance(raw, str):
-                raise TransitionSystemError(
-                    f"labels[{s!r}] must be a set of proposition names, got the string "
-                    f"{raw!r}; write {{{raw!r}}}"
-                )
-            try:
-                label = frozenset(raw)
-            except TypeError:
-                raise TransitionSystemError(
-                    f"labels[{s!r}] must be a set of proposition names, got {raw!r}"
-                ) from None
-            for atom in label:
-                if not isinstance(atom, str) or not atom:
-                    raise TransitionSystemError(
-                        f"labels[{s!r}] contains {atom!r}; propositions are non-empty strings"
-                    )
-            label_map[s] = label
-
+        label_map = _check_labels(labels, state_list, seen)
         graph = nx.DiGraph()
         for s in state_list:
             graph.add_node(s, label=label_map[s])
         edge_list: list[EdgeTuple] = []
         for i, e in enumerate(edges):
-            where = f"edge {i}"
-            if isinstance(e, str | bytes) or not isinstance(e, Sequence) or len(e) not in (4, 5):
-                raise TransitionSystemError(
-                    f"{where}: expected (src, dst, w1, w2) or (src, dst, w1, w2, payload), "
-                    f"got {e!r}"
-                )
-            src, dst, w1, w2 = e[0], e[1], e[2], e[3]
-            payload = e[4] if len(e) == 5 else None
-            where = f"edge {i} ({src!r} -> {dst!r})"
-            for end, name in ((src, "source"), (dst, "target")):
-                if end not in seen:
-                    raise TransitionSystemError(
-                        f"{where}: the {name} {end!r} is not one of the states "
-                        f"{_preview(state_list)}"
-                    )
-            if src == dst and not allow_self_loops:
-                raise TransitionSystemError(
-                    f"{where}: self-loop; the transition system of the paper has none (a region "
-                    "is not reached from itself). Pass allow_self_loops=True if you mean it"
-                )
-            w1 = _check_weight(w1, "w1", 0, where)
-            w2 = _check_weight(w2, "w2", 1, where)
-            if w1 > w2 and not allow_rate_above_one:
-                raise TransitionSystemError(
-                    f"{where}: w1 = {w1} communications over w2 = {w2} time steps; the plant "
-                    "communicates at most once per time step, so w1 <= w2 (pass "
-                    "allow_rate_above_one=True for a weighted graph that is not a T)"
-                )
-            if payload is not None and not isinstance(payload, dict):
-                raise TransitionSystemError(
-                    f"{where}: the payload must be a JSON-serialisable dict or None, got "
-                    f"{type(payload).__name__}"
-                )
+            edge = _check_edge(i, e, seen, state_list, allow_self_loops, allow_rate_above_one)
+            src, dst, w1, w2, payload = edge
             if graph.has_edge(src, dst):
                 raise TransitionSystemError(
-                    f"{where}: a second edge between the same states; keep one edge per "
-                    "ordered pair (the best trajectory)"
+                    f"edge {i} ({src!r} -> {dst!r}): a second edge between the same states; "
+                    "keep one edge per ordered pair (the best trajectory)"
                 )
             graph.add_edge(src, dst, w1=w1, w2=w2, payload=payload)
-            edge_list.append((src, dst, w1, w2, payload))
+            edge_list.append(edge)
 
         self._states: tuple[State, ...] = tuple(state_list)
         self._initial = initial
