@@ -562,6 +562,165 @@ def parse_prefix(cur: Cursor, *, leaf: Callable[[Token], Expr]) -> Expr:
 # --- to Guard ----------------------------------------------------------------------------
 
 
+class _GuardBuilder:
+    """One evaluation of :func:`to_guard`: the atoms' literals, the aliases evaluated so
+    far, and the line of the node at hand (for error messages)."""
+
+    __slots__ = (
+        "alias_done",
+        "aliases",
+        "atoms",
+        "done",
+        "error",
+        "false",
+        "in_progress",
+        "index",
+        "line",
+        "literals",
+        "max_cubes",
+        "true",
+    )
+
+    def __init__(
+        self,
+        atoms: tuple[str, ...],
+        error: Fail,
+        aliases: Mapping[str, Expr],
+        alias_cache: dict[str, Guard],
+        max_cubes: int,
+    ) -> None:
+        self.atoms = atoms
+        self.error = error
+        self.index = {a: i for i, a in enumerate(atoms)}
+        self.aliases = aliases
+        self.alias_done = alias_cache
+        self.max_cubes = max_cubes
+        self.true, self.false = Guard.true(atoms), Guard.false(atoms)
+        self.done: dict[int, Guard] = {}
+        self.in_progress: set[str] = set()
+        self.literals: dict[tuple[str | int, bool], Guard] = {}
+        self.line = 0
+
+    def literal(self, v: Var, positive: bool = True) -> Guard:
+        g = self.literals.get((v.name, positive))
+        if g is not None:
+            return g
+        atoms = self.atoms
+        if isinstance(v.name, int):
+            if not 0 <= v.name < len(atoms):
+                raise self.error(
+                    f"atomic proposition {v.name} is not declared (AP: lists {len(atoms)})",
+                    v.line,
+                )
+            bit = 1 << v.name
+        elif v.name in self.index:
+            bit = 1 << self.index[v.name]
+        else:
+            raise self.error(f"unknown atom {v.name!r}; atoms: {atoms}", v.line)
+        # ~literal is the single negative cube: no complement to compute
+        g = self.literals[v.name, positive] = Guard(((bit, 0) if positive else (0, bit),), atoms)
+        return g
+
+    def too_big(self, n: int) -> NoReturn:
+        raise self.error(
+            f"the expression expands to more than {self.max_cubes} cubes ({n}); "
+            "simplify it or split the edge",
+            self.line,
+        )
+
+    def conj(self, gs: Sequence[Guard]) -> Guard:
+        if all(len(g.cubes) == 1 for g in gs):
+            # a conjunction of cubes (Spot's labels are sums of these) is one cube
+            p = n = 0
+            for g in gs:
+                p |= g.cubes[0][0]
+                n |= g.cubes[0][1]
+            return Guard(((p, n),), self.atoms)
+        out = gs[0]
+        for g in gs[1:]:
+            if len(out.cubes) * len(g.cubes) > self.max_cubes:
+                self.too_big(len(out.cubes) * len(g.cubes))
+            out = out & g
+        return out
+
+    def neg(self, g: Guard) -> Guard:
+        try:
+            return g.invert(max_cubes=self.max_cubes)
+        except AutomatonError:
+            self.too_big(self.max_cubes + 1)
+
+    def constant(self, node: Const | AccSet) -> Guard:
+        """The guard of a constant; an acceptance atom is an error in a label."""
+        if isinstance(node, AccSet):
+            raise self.error(f"acceptance atom {node.kind}({node.index}) in a label", self.line)
+        return self.true if node.value else self.false
+
+    def alias(self, node: Alias, expanded: bool, stack: list[tuple[Expr, bool]]) -> None:
+        """An alias: its cached guard, or its definition evaluated first (once)."""
+        self.line = node.line
+        name, key = node.name, id(node)
+        if name in self.alias_done:
+            self.done[key] = self.alias_done[name]
+        elif expanded:
+            self.in_progress.discard(name)
+            self.alias_done[name] = self.done[key] = self.done[id(self.aliases[name])]
+        else:
+            if name not in self.aliases:
+                raise self.error(f"alias {name} is not defined", node.line)
+            if name in self.in_progress:
+                raise self.error(f"alias {name} is defined in terms of itself", node.line)
+            self.in_progress.add(name)
+            stack.append((node, True))
+            stack.append((self.aliases[name], False))
+
+    def combine(self, node: Expr, kids: list[Guard]) -> Guard:
+        """The guard of an operator node from its operands' guards."""
+        if isinstance(node, Not):
+            return self.neg(kids[0])
+        if isinstance(node, And):
+            return self.conj(kids)
+        if isinstance(node, Or):
+            total = sum(len(g.cubes) for g in kids)
+            if total > self.max_cubes:
+                self.too_big(total)
+            # one absorption pass over all the operands' cubes, not one per '|'
+            return Guard(tuple(c for g in kids for c in g.cubes), self.atoms)
+        a, b = kids
+        na, nb = self.neg(a), self.neg(b)
+        if isinstance(node, Implies):
+            return na | b
+        if isinstance(node, Equiv):
+            return self.conj((a, b)) | self.conj((na, nb))
+        return self.conj((a, nb)) | self.conj((na, b))
+
+    def run(self, expr: Expr) -> Guard:
+        """Post-order over the expression with an explicit stack (no recursion); literals,
+        the bulk of large labels, are handled in the loop itself."""
+        done, literal = self.done, self.literal
+        stack: list[tuple[Expr, bool]] = [(expr, False)]
+        while stack:
+            node, expanded = stack.pop()
+            key = id(node)
+            if key in done:
+                continue
+            if isinstance(node, Var):
+                self.line = node.line
+                done[key] = literal(node)
+            elif isinstance(node, Not) and isinstance(node.arg, Var):
+                self.line = node.arg.line
+                done[key] = literal(node.arg, positive=False)
+            elif isinstance(node, Const | AccSet):
+                done[key] = self.constant(node)
+            elif isinstance(node, Alias):
+                self.alias(node, expanded, stack)
+            elif not expanded:
+                stack.append((node, True))
+                stack.extend((c, False) for c in reversed(_children(node)))
+            else:
+                done[key] = self.combine(node, [done[id(c)] for c in _children(node)])
+        return done[id(expr)]
+
+
 def to_guard(
     expr: Expr,
     atoms: Sequence[str],
@@ -587,118 +746,11 @@ def to_guard(
     >>> str(to_guard(e, ("a", "b", "c"), aliases={"@c": Var("c")}))
     '(a & !b) | c'
     """
-    atoms_t = tuple(atoms)
-    error = fail or _fail_plain
-    index = {a: i for i, a in enumerate(atoms_t)}
-    alias_map = aliases or {}
-    true, false = Guard.true(atoms_t), Guard.false(atoms_t)
-    done: dict[int, Guard] = {}
-    alias_done: dict[str, Guard] = {} if alias_cache is None else alias_cache
-    in_progress: set[str] = set()
-    line = 0
-
-    literals: dict[tuple[str | int, bool], Guard] = {}
-
-    def literal(v: Var, positive: bool = True) -> Guard:
-        g = literals.get((v.name, positive))
-        if g is not None:
-            return g
-        if isinstance(v.name, int):
-            if not 0 <= v.name < len(atoms_t):
-                raise error(
-                    f"atomic proposition {v.name} is not declared (AP: lists {len(atoms_t)})",
-                    v.line,
-                )
-            bit = 1 << v.name
-        elif v.name in index:
-            bit = 1 << index[v.name]
-        else:
-            raise error(f"unknown atom {v.name!r}; atoms: {atoms_t}", v.line)
-        # ~literal is the single negative cube: no complement to compute
-        g = literals[v.name, positive] = Guard(((bit, 0) if positive else (0, bit),), atoms_t)
-        return g
-
-    def too_big(n: int) -> NoReturn:
-        raise error(
-            f"the expression expands to more than {max_cubes} cubes ({n}); "
-            "simplify it or split the edge",
-            line,
-        )
-
-    def conj(gs: Sequence[Guard]) -> Guard:
-        if all(len(g.cubes) == 1 for g in gs):
-            # a conjunction of cubes (Spot's labels are sums of these) is one cube
-            p = n = 0
-            for g in gs:
-                p |= g.cubes[0][0]
-                n |= g.cubes[0][1]
-            return Guard(((p, n),), atoms_t)
-        out = gs[0]
-        for g in gs[1:]:
-            if len(out.cubes) * len(g.cubes) > max_cubes:
-                too_big(len(out.cubes) * len(g.cubes))
-            out = out & g
-        return out
-
-    def neg(g: Guard) -> Guard:
-        try:
-            return g.invert(max_cubes=max_cubes)
-        except AutomatonError:
-            too_big(max_cubes + 1)
-
-    stack: list[tuple[Expr, bool]] = [(expr, False)]
-    while stack:
-        node, expanded = stack.pop()
-        key = id(node)
-        if key in done:
-            continue
-        if isinstance(node, Const):
-            done[key] = true if node.value else false
-        elif isinstance(node, Var):
-            line = node.line
-            done[key] = literal(node)
-        elif isinstance(node, Not) and isinstance(node.arg, Var):
-            line = node.arg.line
-            done[key] = literal(node.arg, positive=False)
-        elif isinstance(node, AccSet):
-            raise error(f"acceptance atom {node.kind}({node.index}) in a label", line)
-        elif isinstance(node, Alias):
-            line = node.line
-            if node.name in alias_done:
-                done[key] = alias_done[node.name]
-            elif expanded:
-                in_progress.discard(node.name)
-                alias_done[node.name] = done[key] = done[id(alias_map[node.name])]
-            else:
-                if node.name not in alias_map:
-                    raise error(f"alias {node.name} is not defined", node.line)
-                if node.name in in_progress:
-                    raise error(f"alias {node.name} is defined in terms of itself", node.line)
-                in_progress.add(node.name)
-                stack.append((node, True))
-                stack.append((alias_map[node.name], False))
-        elif not expanded:
-            stack.append((node, True))
-            stack.extend((c, False) for c in reversed(_children(node)))
-        else:
-            kids = [done[id(c)] for c in _children(node)]
-            if isinstance(node, Not):
-                done[key] = neg(kids[0])
-            elif isinstance(node, And):
-                done[key] = conj(kids)
-            elif isinstance(node, Or):
-                total = sum(len(g.cubes) for g in kids)
-                if total > max_cubes:
-                    too_big(total)
-                # one absorption pass over all the operands' cubes, not one per '|'
-                done[key] = Guard(tuple(c for g in kids for c in g.cubes), atoms_t)
-            else:
-                a, b = kids
-                na, nb = neg(a), neg(b)
-                if isinstance(node, Implies):
-                    done[key] = na | b
-                elif isinstance(node, Equiv):
-                    done[key] = conj((a, b)) | conj((na, nb))
-                else:
-                    done[key] = conj((a, nb)) | conj((na, b))
-    return done[id(expr)]
+    builder = _GuardBuilder(
+        tuple(atoms),
+        fail or _fail_plain,
+        aliases or {},
+        {} if alias_cache is None else alias_cache,
+        max_cubes,
+    )
+    return builder.run(expr)
