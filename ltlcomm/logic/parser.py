@@ -477,68 +477,92 @@ def _open_parentheses(text: str) -> list[int]:
 
 
 def _from_lark(text: str, exc: UnexpectedInput) -> LtlSyntaxError:
+    """The error to show for Lark's: a bad character, an early end, a misplaced
+    parenthesis, or another unexpected token."""
     if isinstance(exc, UnexpectedCharacters):
-        pos = exc.pos_in_stream or 0
-        char = text[pos]
-        if text.startswith("/*", pos):
-            return _ltl_error(
-                text, pos, "unterminated comment", "A comment '/*' needs its closing '*/'."
-            )
-        hint = _CHARACTER_HINTS.get(char, _UNKNOWN_ADVICE)
-        shown = repr(char) if char.isprintable() else f"U+{ord(char):04X}"
-        return _ltl_error(text, pos, f"unexpected character {shown}", hint)
+        return _bad_character(text, exc.pos_in_stream or 0)
     assert isinstance(exc, UnexpectedToken)
     tok = exc.token
     expected = set(exc.expected)
     if tok.type == "$END":
-        pos = len(text.rstrip())
-        stripped = _strip_comments(text).strip()
-        if not stripped:
-            return _ltl_error(
-                text,
-                pos,
-                "the formula is empty",
-                "Write an LTL formula, e.g. 'G F p1 & F p2'.",
-            )
-        opens = _open_parentheses(text)
-        if opens and "_RPAR" in expected:
-            line, column = _line_column(text, opens[-1])
-            return _ltl_error(
-                text,
-                pos,
-                "unbalanced parentheses: unexpected end of the formula",
-                f"The '(' at line {line}, column {column} is never closed: "
-                f"expected {_expected_words(expected)}.",
-            )
-        return _ltl_error(
-            text,
-            pos,
-            "unexpected end of the formula",
-            f"An operator at the end has no right operand: expected {_expected_words(expected)}.",
-        )
+        return _early_end(text, expected)
     pos = tok.start_pos or 0
     if tok.type == "_RPAR":
-        before = text[:pos].rstrip()
-        if before.endswith("("):
-            if text[pos - 1] == "(":
-                return _ltl_error(
-                    text, pos - 1, "'()' (next, Spot's alias of X) is not allowed", _NEXT_ADVICE
-                )
-            return _ltl_error(
-                text, len(before) - 1, "empty parentheses", "Write a formula between '(' and ')'."
-            )
-        if not _open_parentheses(text[:pos]):
-            return _ltl_error(
-                text,
-                pos,
-                "unbalanced parentheses: this ')' has no matching '('",
-                "Remove it, or add the '(' it closes.",
-            )
+        bad = _bad_closing(text, pos)
+        if bad is not None:
+            return bad
     # LALR merges states, so its lists can offer ')' with no '(' open, or the end inside one
     if _open_parentheses(text[:pos]):
         expected.discard("$END")
     else:
         expected.discard("_RPAR")
+    return _unexpected_token(text, pos, tok, expected)
+
+
+def _bad_character(text: str, pos: int) -> LtlSyntaxError:
+    char = text[pos]
+    if text.startswith("/*", pos):
+        return _ltl_error(
+            text, pos, "unterminated comment", "A comment '/*' needs its closing '*/'."
+        )
+    hint = _CHARACTER_HINTS.get(char, _UNKNOWN_ADVICE)
+    shown = repr(char) if char.isprintable() else f"U+{ord(char):04X}"
+    return _ltl_error(text, pos, f"unexpected character {shown}", hint)
+
+
+def _early_end(text: str, expected: set[str]) -> LtlSyntaxError:
+    """The text ended before the formula: empty, an open '(' or a missing operand."""
+    pos = len(text.rstrip())
+    stripped = _strip_comments(text).strip()
+    if not stripped:
+        return _ltl_error(
+            text,
+            pos,
+            "the formula is empty",
+            "Write an LTL formula, e.g. 'G F p1 & F p2'.",
+        )
+    opens = _open_parentheses(text)
+    if opens and "_RPAR" in expected:
+        line, column = _line_column(text, opens[-1])
+        return _ltl_error(
+            text,
+            pos,
+            "unbalanced parentheses: unexpected end of the formula",
+            f"The '(' at line {line}, column {column} is never closed: "
+            f"expected {_expected_words(expected)}.",
+        )
+    return _ltl_error(
+        text,
+        pos,
+        "unexpected end of the formula",
+        f"An operator at the end has no right operand: expected {_expected_words(expected)}.",
+    )
+
+
+def _bad_closing(text: str, pos: int) -> LtlSyntaxError | None:
+    """The error of the ')' at ``pos`` when it closes nothing or empty parentheses."""
+    before = text[:pos].rstrip()
+    if before.endswith("("):
+        if text[pos - 1] == "(":
+            return _ltl_error(
+                text, pos - 1, "'()' (next, Spot's alias of X) is not allowed", _NEXT_ADVICE
+            )
+        return _ltl_error(
+            text, len(before) - 1, "empty parentheses", "Write a formula between '(' and ')'."
+        )
+    if not _open_parentheses(text[:pos]):
+        return _ltl_error(
+            text,
+            pos,
+            "unbalanced parentheses: this ')' has no matching '('",
+            "Remove it, or add the '(' it closes.",
+        )
+    return None
+
+
+def _unexpected_token(text: str, pos: int, tok: Token, expected: set[str]) -> LtlSyntaxError:
+    """An operator without its left operand, two formulas side by side, or any other
+    token Lark did not expect."""
     if expected >= _OPERAND_START and tok.type in _BINARY:
         shown = str(tok)
         if shown.isalpha():
