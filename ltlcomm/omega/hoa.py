@@ -464,8 +464,9 @@ def _acceptance_sets(raw: _Raw) -> list[frozenset[int]] | None:
     return sets
 
 
-def _build(raw: _Raw, generalized: bool) -> Automaton:
-    atoms = tuple(raw.ap or [])
+def _num_states(raw: _Raw) -> int:
+    """The declared state count (or one past the highest state used); every state used
+    must be below it."""
     states_seen = set(raw.seen_states) | set(raw.start)
     for src, _, dst, _, _ in raw.edges:
         states_seen |= {src, dst}
@@ -477,12 +478,19 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
             raise AutomatonFormatError(
                 f"HOA line {line}: state {q} is out of range (States: {n})", line=line
             )
+    return n
+
+
+def _check_marks(raw: _Raw) -> None:
     for marks in [m for *_, m, _ in raw.edges] + list(raw.state_marks.values()):
         for k in marks:
             if k >= raw.acc_sets:
                 msg = f"acceptance set {k} is used but Acceptance: declares {raw.acc_sets} sets"
                 raise _fail(msg, raw.first_line)
-    sets = _acceptance_sets(raw)
+
+
+def _edges(raw: _Raw, atoms: tuple[str, ...]) -> tuple[list[Edge], list[frozenset[int]]]:
+    """The edges with their guards, and each edge's marks (its own and its source's)."""
     edges = []
     raw_marks = []
     alias_cache: dict[str, Guard] = {}
@@ -501,9 +509,10 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
                 raise AutomatonFormatError(f"HOA line {line}: {exc}", line=line) from exc
         edges.append(Edge(src, guard, dst))
         raw_marks.append(marks | raw.state_marks.get(src, frozenset()))
-    names = None
-    if raw.state_names:
-        names = tuple(raw.state_names.get(q, str(q)) for q in range(n))
+    return edges, raw_marks
+
+
+def _metadata(raw: _Raw) -> dict[str, object]:
     metadata: dict[str, object] = {
         "backend": raw.backend or "hoa",
         "formula": raw.name or "",
@@ -512,6 +521,21 @@ def _build(raw: _Raw, generalized: bool) -> Automaton:
         metadata["tool"] = raw.tool
     if raw.acc_name:
         metadata["acc-name"] = raw.acc_name
+    return metadata
+
+
+def _build(raw: _Raw, generalized: bool) -> Automaton:
+    """The automaton of a parsed HOA body: Büchi when the acceptance allows it (and
+    ``generalized`` is off), else generalized Büchi, degeneralized unless ``generalized``."""
+    atoms = tuple(raw.ap or [])
+    n = _num_states(raw)
+    _check_marks(raw)
+    sets = _acceptance_sets(raw)
+    edges, raw_marks = _edges(raw, atoms)
+    names = None
+    if raw.state_names:
+        names = tuple(raw.state_names.get(q, str(q)) for q in range(n))
+    metadata = _metadata(raw)
     # edge-local marks make the acceptance transition-based
     edge_based = any(m for *_, m, _ in raw.edges)
     if sets is None:  # acceptance "f": no run accepts
