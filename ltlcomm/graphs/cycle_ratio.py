@@ -345,23 +345,21 @@ class _Sub:
         self.global_dst = arr.dst[keep]
 
 
-def _certify(
+def _candidates(
     sub: _Sub,
     policy: np.ndarray,
     loc_comp: np.ndarray,
-    act_nodes: np.ndarray,
-    potentials: bool,
-) -> list[CycleRatio]:
-    arr = sub.parent
+    succ: np.ndarray,
+    rep: np.ndarray,
+    cyc_mask: np.ndarray,
+) -> dict[int, tuple[Fraction, int]]:
+    """Per component, the least exact ratio among the policy cycles whose float ratio is
+    within a relative 1e-9 of the component's float minimum, and a node on that cycle."""
     k = loc_comp.size
-    succ = sub.dst[policy]
-    rep, cyc_mask, steps = _policy_structure(succ)
     fnum = np.bincount(rep[cyc_mask], weights=sub.fa[policy][cyc_mask], minlength=k)
     fden = np.bincount(rep[cyc_mask], weights=sub.fb[policy][cyc_mask], minlength=k)
     reps = np.flatnonzero(rep == np.arange(k))
     freps = fnum[reps] / fden[reps]
-    # candidate per component: exact ratios of the policy cycles whose float ratio is
-    # within a relative 1e-9 of the component's float minimum
     comp_of_rep = loc_comp[reps]
     order = np.lexsort((freps, comp_of_rep))
     best: dict[int, tuple[Fraction, int]] = {}
@@ -380,12 +378,28 @@ def _certify(
         ratio = Fraction(num, den)
         if c not in best or ratio < best[c][0]:
             best[c] = (ratio, int(reps[i]))
-    # exact integer costs with each component's candidate p/q
+    return best
+
+
+def _potentials(
+    sub: _Sub,
+    policy: np.ndarray,
+    loc_comp: np.ndarray,
+    best: dict[int, tuple[Fraction, int]],
+    succ: np.ndarray,
+    rep: np.ndarray,
+    steps: int,
+) -> tuple[np.ndarray, set[int]]:
+    """Exact integer costs ``q w1 - p w2`` with each component's candidate ``p/q``, the
+    policy's path sums ``x`` as potentials, and the components where some edge's reduced
+    cost is still negative (the candidate is not the minimum there)."""
+    arr = sub.parent
     comps = sorted(best)
     p_of = {c: best[c][0].numerator for c in comps}
     q_of = {c: best[c][0].denominator for c in comps}
     edge_comp = loc_comp[sub.src]
-    bound = max(q_of[c] * arr.max_w1 + abs(p_of[c]) * arr.max_w2 for c in comps) * max(k, 1)
+    bound = max(q_of[c] * arr.max_w1 + abs(p_of[c]) * arr.max_w2 for c in comps)
+    bound *= max(loc_comp.size, 1)
     use_int = sub.int64 and bound * 4 < _INT64_SAFE
     dtype: Any = np.int64 if use_int else object
     cmap = np.zeros(int(loc_comp.max()) + 1, dtype=np.int64)
@@ -401,15 +415,39 @@ def _certify(
     reduced = cost + x[sub.dst] - x[sub.src]
     bad = reduced < 0
     bad_comps = set(np.unique(edge_comp[bad]).tolist()) if bad.any() else set()
-    node_ids = arr.nodes
-    results: list[CycleRatio] = []
+    return x, bad_comps
+
+
+def _members(loc_comp: np.ndarray) -> dict[int, np.ndarray]:
+    """The local nodes of each component."""
     comp_nodes: dict[int, np.ndarray] = {}
     order_nodes = np.argsort(loc_comp, kind="stable")
     bounds = np.flatnonzero(np.r_[True, loc_comp[order_nodes][1:] != loc_comp[order_nodes][:-1]])
     for i, start in enumerate(bounds):
         end = bounds[i + 1] if i + 1 < bounds.size else order_nodes.size
         comp_nodes[int(loc_comp[order_nodes[start]])] = order_nodes[start:end]
-    for c in comps:
+    return comp_nodes
+
+
+def _certify(
+    sub: _Sub,
+    policy: np.ndarray,
+    loc_comp: np.ndarray,
+    act_nodes: np.ndarray,
+    potentials: bool,
+) -> list[CycleRatio]:
+    """Exact answers from Howard's float policy: the best policy cycle per component,
+    certified by integer potentials, or handed to Lawler's exact search where the
+    potentials show a better cycle."""
+    arr = sub.parent
+    succ = sub.dst[policy]
+    rep, cyc_mask, steps = _policy_structure(succ)
+    best = _candidates(sub, policy, loc_comp, succ, rep, cyc_mask)
+    x, bad_comps = _potentials(sub, policy, loc_comp, best, succ, rep, steps)
+    node_ids = arr.nodes
+    comp_nodes = _members(loc_comp)
+    results: list[CycleRatio] = []
+    for c in sorted(best):
         members = comp_nodes[c]
         names = frozenset(node_ids[int(act_nodes[v])] for v in members)
         if c in bad_comps:
