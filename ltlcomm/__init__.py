@@ -103,6 +103,7 @@ _EXPORTS: dict[str, str] = {
     "Problem": "ltlcomm.problem",
     "preflight": "ltlcomm.problem",
     "run": "ltlcomm.pipeline",
+    "StageProgress": "ltlcomm.pipeline",
     "simulate": "ltlcomm.control",
     "SimulationResult": "ltlcomm.control",
     # model checking and formula checks

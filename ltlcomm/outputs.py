@@ -43,7 +43,7 @@ from ltlcomm.errors import OutputError
 from ltlcomm.synthesis import NoPlan, Plan
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ltlcomm.pipeline import RunResult
+    from ltlcomm.pipeline import RunResult, StageCallback
     from ltlcomm.problem import Problem
 
 __all__ = [
@@ -225,14 +225,21 @@ def write_outputs(
     figure_format: FigureFormat = "png",
     save_states: bool = False,
     force: bool = False,
+    stages: StageCallback | None = None,
 ) -> RunResult:
     """Write every output file of :func:`~ltlcomm.pipeline.run` into ``out``; return the
     result with ``out_dir`` and ``files`` set (and the time of the figures in ``seconds``).
 
     ``out`` is first made ready by :func:`prepare_out_dir` (refusing earlier outputs unless
-    ``force``); ``manifest.json`` is written last.
+    ``force``); ``manifest.json`` is written last. ``stages`` gets the
+    :class:`~ltlcomm.pipeline.StageProgress` events of the stages "figures" (one step per
+    file) and "report" (the JSON documents, report.md, manifest.json).
     """
+    from ltlcomm.pipeline import _Stages
     from ltlcomm.report import report_markdown
+
+    stage = _Stages(stages)
+    t0 = time.perf_counter()
 
     prepare_out_dir(out, force=force)
     result.ts.write(out / "ts.json")
@@ -247,16 +254,24 @@ def write_outputs(
             result.simulations, result.timing_run, result.problem, save_states=save_states
         )
         files.append(write_json(out / "simulation.json", sims))
+    documents = time.perf_counter() - t0  # counted in "report", which ends the run
     figs: dict[str, Path] = {}
     if figures:
         from ltlcomm.control.figures import draw_paper_figures
         from ltlcomm.pipeline import figure_data
 
-        t0 = time.perf_counter()
+        stage.start("figures")
         dpi = PNG_DPI if figure_format == "png" else 100
-        figs = draw_paper_figures(figure_data(result), out, fmt=figure_format, dpi=dpi)
+        figs = draw_paper_figures(
+            figure_data(result),
+            out,
+            fmt=figure_format,
+            dpi=dpi,
+            progress=lambda done, total, path: stage.step(done, total, path.name),
+        )
         files += list(figs.values())
-        seconds["figures"] = time.perf_counter() - t0
+        seconds["figures"] = stage.done(f"{len(figs)} files")
+    stage.start("report", already=documents)
     new = dataclasses.replace(result, seconds=seconds, out_dir=out, files=tuple(files))
     report = out / "report.md"
     from ltlcomm._write import atomic_write_text
@@ -264,4 +279,5 @@ def write_outputs(
     atomic_write_text(report, report_markdown(new, figs))
     files.append(report)
     manifest = write_manifest(out, files, problem=result.problem)
+    stage.done(f"{len(files) + 1} files")
     return dataclasses.replace(new, files=(*files, manifest))

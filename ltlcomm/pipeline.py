@@ -8,6 +8,10 @@ list the satisfying simple cycles of T (:func:`~ltlcomm.synthesis.cycle_options`
 an output directory, write the files of :mod:`ltlcomm.outputs` (the JSON documents, the
 figures of :mod:`ltlcomm.control.figures`, the report of :mod:`ltlcomm.report`).
 
+With a ``stages`` callback, :func:`run` reports its stages in order (preflight, build,
+plan, simulate, figures, report) as :class:`StageProgress` events: each stage's start and
+end (with its wall time), and the steps of the long ones (runs checked, figures written).
+
 The figures need more than the run computed: the RRT tree of Fig. 3(b) (Algorithm 1 re-run
 for one pair, :func:`tree_for_pair`), 100 runs of one transition for Fig. 3(c) and one run
 per cycle for Fig. 5. :func:`figure_data` is that extra step, on its own.
@@ -25,7 +29,7 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -42,7 +46,9 @@ from ltlcomm.reach import TransitionResult
 from ltlcomm.synthesis import CycleOption, NoPlan, Plan, PlanEdge, cycle_options
 
 __all__ = [
+    "STAGES",
     "RunResult",
+    "StageProgress",
     "figure_data",
     "run",
     "schedule_of_walk",
@@ -58,6 +64,74 @@ FIG3_RUNS = 100
 FIG5_MAX_CYCLE = 3
 #: Suffix periods simulated per cycle in Fig. 5 (enough for m / k_m to settle).
 FIG5_PERIODS = 15
+
+
+#: The stages of :func:`run`, in the order they run.
+STAGES = ("preflight", "build", "plan", "simulate", "figures", "report")
+Stage = Literal["preflight", "build", "plan", "simulate", "figures", "report"]
+
+
+@dataclass(frozen=True)
+class StageProgress:
+    """One event of a stage of :func:`run` (see :data:`STAGES`).
+
+    Parameters
+    ----------
+    stage : str
+        One of :data:`STAGES`.
+    state : {"start", "step", "done"}
+        The stage begins, made one step (a run checked, a figure written), or ended.
+    seconds : float or None
+        ``"done"``: the stage's wall time; else the time since it began.
+    done, total : int or None
+        ``"step"``: steps done and their number (runs, figures).
+    detail : str
+        A short phrase: the stage's outcome (``"done"``), the step's object (a figure's
+        file name).
+
+    Examples
+    --------
+    >>> StageProgress("simulate", "step", 0.4, 3, 10).detail
+    ''
+    """
+
+    stage: Stage
+    state: Literal["start", "step", "done"]
+    seconds: float | None = None
+    done: int | None = None
+    total: int | None = None
+    detail: str = ""
+
+
+StageCallback = Callable[[StageProgress], None]
+
+
+class _Stages:
+    """Times the stages of a run and sends their events to a callback (or nowhere)."""
+
+    def __init__(self, callback: StageCallback | None) -> None:
+        self._callback = callback
+        self._stage: Stage | None = None
+        self._t0 = 0.0
+
+    def start(self, stage: Stage, already: float = 0.0) -> None:
+        """Begin `stage` (`already`: seconds of its work done before, counted in it)."""
+        self._stage, self._t0 = stage, time.perf_counter() - already
+        self._send("start")
+
+    def step(self, done: int, total: int, detail: str = "") -> None:
+        self._send("step", done=done, total=total, detail=detail)
+
+    def done(self, detail: str = "") -> float:
+        """End the stage; return its wall time."""
+        seconds = time.perf_counter() - self._t0
+        self._send("done", seconds=seconds, detail=detail)
+        return seconds
+
+    def _send(self, state: Literal["start", "step", "done"], **kw: Any) -> None:
+        if self._callback is not None and self._stage is not None:
+            kw.setdefault("seconds", time.perf_counter() - self._t0)
+            self._callback(StageProgress(self._stage, state, **kw))
 
 
 @dataclass(frozen=True, eq=False)
@@ -128,8 +202,11 @@ def simulate_stage(
     periods: int | None = None,
     disturbance: str | None = None,
     seed: int | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> tuple[tuple[SimulationResult, ...], SimulationResult]:
     """Run the problem's ``[simulation]`` (or the given overrides) on a plan.
+
+    ``progress(done, total)`` is called after each run of the batch is checked.
 
     Returns
     -------
@@ -147,7 +224,9 @@ def simulate_stage(
         "initial_sets": _initial_sets(problem),
     }
     n_runs = spec.runs if runs is None else runs
-    sims = simulate_runs(plan, problem.system, problem.K, problem.x0, runs=n_runs, **kw)
+    sims = simulate_runs(
+        plan, problem.system, problem.K, problem.x0, runs=n_runs, progress=progress, **kw
+    )
     timing = simulate_runs(plan, problem.system, problem.K, problem.x0, runs=1, **kw)[0]
     return sims, timing
 
@@ -179,6 +258,8 @@ def run(
     force: bool = False,
     scheduler: str | None = None,
     trust_problem_scheduler: bool = False,
+    stop: str | None = None,
+    stages: StageCallback | None = None,
 ) -> RunResult:
     """Build T, synthesize a plan, simulate it; with ``out_dir``, write files and figures.
 
@@ -214,6 +295,12 @@ def run(
     trust_problem_scheduler
         Use the problem file's ``[executor] scheduler`` when `scheduler` is None (refused
         otherwise; see :func:`~ltlcomm.abstraction.build_transition_system`).
+    stop
+        When an on-demand build stops, ``"optimal"`` or ``"feasible"`` (default: the
+        file's ``[abstraction] stop``; ignored by a build of all pairs).
+    stages
+        Called with a :class:`StageProgress` at the start and end of each stage (and per
+        run checked, per figure written). Progress never changes a result.
 
     Returns
     -------
@@ -238,36 +325,52 @@ def run(
             "`ltlcomm build` to build T alone)",
             path="specification.formula",
         )
-    preflight(prob, progress=progress)  # fail fast, before any tree grows
+    stage = _Stages(stages)
+    # preflight: the problem's checks and the output directory, before any tree grows
+    stage.start("preflight")
+    preflight(prob, progress=progress)
     if out_dir is not None:
         from ltlcomm.outputs import prepare_out_dir
 
         prepare_out_dir(out_dir, force=force)
+    stage.done()
     seconds: dict[str, float] = {}
-    t0 = time.perf_counter()
+    stage.start("build")
     ts, build = build_transition_system(
         prob.abstraction_spec(),
         progress=progress,
         checkpoint_dir=checkpoint_dir,
         seed=seed,
         transitions=transitions,
+        stop=stop,
         jobs=jobs,
         scheduler=scheduler,
         trust_problem_scheduler=trust_problem_scheduler,
     )
-    seconds["build"] = time.perf_counter() - t0
+    seconds["build"] = stage.done(
+        f"{len(build.found)} transitions from {build.pairs_computed} of "
+        f"{build.pairs_total or build.pairs_computed} pairs"
+    )
 
-    t0 = time.perf_counter()
+    stage.start("plan")
     plan = synthesize(ts, prob.formula, rho_bar=prob.rho_bar, objective=prob.objective)
-    seconds["synthesis"] = time.perf_counter() - t0
+    seconds["synthesis"] = stage.done(
+        f"rate {plan.rate}" if isinstance(plan, Plan) else f"no plan: {plan.reason}"
+    )
 
-    t0 = time.perf_counter()
+    stage.start("simulate")
     sims: tuple[SimulationResult, ...] = ()
     timing: SimulationResult | None = None
     if isinstance(plan, Plan):
-        sims, timing = simulate_stage(prob, plan)
+        sims, timing = simulate_stage(prob, plan, progress=stage.step)
     options = cycle_options(ts, prob.formula, plan)
-    seconds["simulation"] = time.perf_counter() - t0
+    bad = sum(len(s.violations) for s in sims)
+    seconds["simulation"] = stage.done(
+        f"{len(sims)} runs, {sum(bool(s.satisfied) for s in sims)} satisfy the formula, "
+        f"{bad} violations"
+        if sims
+        else "no plan to simulate"
+    )
 
     result = RunResult(prob, ts, build, plan, sims, timing, options, seconds)
     if out_dir is None:
@@ -281,6 +384,7 @@ def run(
         figure_format=figure_format,
         save_states=save_states,
         force=force,
+        stages=stages,
     )
 
 

@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 
 from ltlcomm.abstraction.checkpoints import CheckpointStore, fingerprint, verify_pair_result
 from ltlcomm.abstraction.executors import make_executor
-from ltlcomm.abstraction.progress import BuildProgress
+from ltlcomm.abstraction.progress import BuildProgress, tree_events, tree_reporter
 from ltlcomm.abstraction.spec import (
     TRANSITIONS,
     AbstractionSpec,
@@ -49,6 +49,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ltlcomm.dynamics import LinearSystem
     from ltlcomm.geometry import HPolytope, Workspace
     from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.reach import RRTProgress
 
 __all__ = [
     "BuildReport",
@@ -429,7 +430,8 @@ def solve_pair(job: PairJob) -> PairResult:
 
     Rebuilds the system and the workspace from the job's arrays and calls
     :func:`ltlcomm.reach.find_transition` with the pair's seed, the source's initial set
-    and the target's initial set.
+    and the target's initial set. The tree's growth goes to :func:`tree_reporter` (the
+    build's progress, when someone listens).
     """
     from ltlcomm.reach import RRTParams, find_transition
 
@@ -446,6 +448,7 @@ def solve_pair(job: PairJob) -> PairResult:
         seed=job.seed,
         initial_set=_poly(job.initial_set),
         target_set=_poly(job.target_set),
+        progress=tree_reporter(),
     )
     seconds = time.perf_counter() - start
     traj = res.trajectory if res.found else None
@@ -530,6 +533,10 @@ def _reused(data: Mapping[str, Any], job: PairJob, solver: Solver) -> PairResult
 # --- the build's steps -----------------------------------------------------------------
 
 
+#: How often a build with a local process pool drains its workers' tree events (seconds).
+POLL_SECONDS = 0.5
+
+
 class PairRunner:
     """Computes pairs on demand and keeps their results: each pair from its checkpoint
     when there is a valid one, else on the executor (opened at the first pair that needs
@@ -565,6 +572,8 @@ class PairRunner:
         self.warnings: list[str] = []
         self._progress = progress
         self._nodes = 0
+        self._trees: dict[tuple[str, str], RRTProgress] = {}  # pairs in flight
+        self._relay: Any = None  # the queue pool workers report their trees on
         self._executor = executor
         self._made_executor = False
         self._n_jobs = jobs
@@ -585,12 +594,39 @@ class PairRunner:
                 found=None if result is None else result.found,
                 from_checkpoint=False if result is None else result.from_checkpoint,
                 message=message,
+                communications=None if result is None else result.communications,
+                steps=None if result is None else result.steps,
+                seconds=None if result is None else result.seconds,
+                trees=tuple(self._trees.values()),
             )
         )
+
+    def _on_tree(self, tree: RRTProgress) -> None:
+        """A growing tree's state (from this thread or a worker's relay): a tree event."""
+        pair = (tree.source, tree.target)
+        if pair in self.results or pair not in self.jobs:
+            return  # a late event of a finished pair
+        self._trees[pair] = tree
+        self._event(None, None)
+
+    def _drain_relay(self) -> None:
+        """Pass on the tree events the pool's workers queued (the newest per pair)."""
+        if self._relay is None:
+            return
+        import queue
+
+        latest: dict[tuple[str, str], RRTProgress] = {}
+        with contextlib.suppress(queue.Empty, OSError, EOFError, ValueError):
+            while True:
+                tree = self._relay.get_nowait()
+                latest[(tree.source, tree.target)] = tree
+        for tree in latest.values():
+            self._on_tree(tree)
 
     def _finish(self, result: PairResult) -> None:
         self.results[(result.source, result.target)] = result
         self._nodes += result.nodes
+        self._trees.pop((result.source, result.target), None)
         self._event(result, None)
 
     def _from_checkpoint(self, job: PairJob) -> bool:
@@ -630,21 +666,35 @@ class PairRunner:
     def _pool(self) -> Executor:
         if self._executor is None:
             n = self.spec.jobs if self._n_jobs is None else self._n_jobs
-            self._executor = self._stack.enter_context(make_executor(n, self._scheduler))
+            if self._progress is not None and self._scheduler is None and n != 1:
+                # local workers report their trees on a queue (drained in _submit_all)
+                import multiprocessing
+
+                self._relay = multiprocessing.get_context().Queue()
+                self._stack.callback(self._relay.close)
+            relay = self._relay
+            self._executor = self._stack.enter_context(
+                make_executor(n, self._scheduler, relay=relay)
+            )
             self._made_executor = True
         return self._executor
 
     def _submit_all(self, todo: Sequence[PairJob]) -> None:
         ex = self._pool()
         pending: dict[Future[PairResult], PairJob] = {}
+        # In this thread (a serial executor), the trees report straight to the build.
+        sink = None if self._progress is None else self._on_tree
+        poll = None if self._relay is None else POLL_SECONDS
         try:
             for job in todo:
-                pending[ex.submit(self.solver, job)] = job
+                with tree_events(sink):
+                    pending[ex.submit(self.solver, job)] = job
                 # A serial executor has finished already: save its checkpoint now.
                 for f in [f for f in pending if f.done()]:
                     self._collect(f, pending.pop(f))
             while pending:
-                done, _ = wait(pending, return_when=FIRST_COMPLETED)
+                done, _ = wait(pending, timeout=poll, return_when=FIRST_COMPLETED)
+                self._drain_relay()
                 for f in done:
                     self._collect(f, pending.pop(f))
         except BaseException:

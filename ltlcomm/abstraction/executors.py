@@ -100,13 +100,18 @@ def _watch_parent(parent: int, interval: float) -> None:
             os._exit(1)
 
 
-def _worker_init(parent_pid: int, direct_child: bool) -> None:
+def _worker_init(parent_pid: int, direct_child: bool, relay: Any = None) -> None:
     """Initializer of the pool's worker processes: die with the parent.
 
     ``direct_child`` says whether the worker's parent is the process that made the pool
     (start methods ``fork`` and ``spawn``); with ``forkserver`` it is the fork server,
-    which itself exits when the pool's process does.
+    which itself exits when the pool's process does. ``relay``: a multiprocessing queue
+    the worker's growing trees report on (:func:`ltlcomm.abstraction.progress.relay_to`).
     """
+    if relay is not None:
+        from ltlcomm.abstraction.progress import relay_to
+
+        relay_to(relay)
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # the parent handles Ctrl-C
     signal.signal(signal.SIGTERM, signal.SIG_DFL)  # not the CLI's handler, inherited
     _set_parent_death_signal(signal.SIGTERM)
@@ -121,10 +126,11 @@ def _worker_init(parent_pid: int, direct_child: bool) -> None:
     ).start()
 
 
-def process_pool(jobs: int) -> ProcessPoolExecutor:
+def process_pool(jobs: int, relay: Any = None) -> ProcessPoolExecutor:
     """A process pool of `jobs` workers that die with this process (see the module
     docstring). Use it as a context manager or through :func:`make_executor`, which
-    also kills the workers when the block is left by an exception.
+    also kills the workers when the block is left by an exception. ``relay``: a
+    multiprocessing queue for the workers' tree events (see :func:`_worker_init`).
 
     Examples
     --------
@@ -137,7 +143,7 @@ def process_pool(jobs: int) -> ProcessPoolExecutor:
         max_workers=jobs,
         mp_context=ctx,
         initializer=_worker_init,
-        initargs=(os.getpid(), ctx.get_start_method() != "forkserver"),
+        initargs=(os.getpid(), ctx.get_start_method() != "forkserver", relay),
     )
 
 
@@ -161,7 +167,9 @@ def terminate_pool(pool: ProcessPoolExecutor, timeout: float = 5.0) -> None:
 
 
 @contextlib.contextmanager
-def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iterator[Executor]:
+def make_executor(
+    jobs: int | None = None, scheduler: str | None = None, *, relay: Any = None
+) -> Iterator[Executor]:
     """Create the executor the problem file asks for, and shut it down afterwards.
 
     Parameters
@@ -174,6 +182,9 @@ def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iter
     scheduler : str, optional
         Address of a Dask distributed scheduler (``"tcp://host:8786"``); when given, the
         jobs run on that cluster through ``Client.get_executor()`` and `jobs` is ignored.
+    relay : multiprocessing queue, optional
+        Where a process pool's workers report their growing trees (progress only; a
+        serial executor and a Dask cluster ignore it).
 
     Raises
     ------
@@ -197,7 +208,7 @@ def make_executor(jobs: int | None = None, scheduler: str | None = None) -> Iter
     if n <= 1:
         yield SerialExecutor()
         return
-    pool = process_pool(n)
+    pool = process_pool(n, relay)
     try:
         yield pool
     except BaseException:

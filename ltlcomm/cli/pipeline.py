@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import os
 import sys
 from fractions import Fraction
 from pathlib import Path
@@ -14,6 +13,9 @@ from ltlcomm.cli._common import (
     EXIT_NO,
     EXIT_OK,
     Subparsers,
+    add_build_arguments,
+    add_progress_arguments,
+    check_stop,
     nonneg_int,
     positive_int,
 )
@@ -40,38 +42,7 @@ def _add_run(sub: Subparsers) -> None:
     )
     p.add_argument("problem", metavar="PROBLEM.toml", help="a problem file")
     p.add_argument("--out", required=True, metavar="DIR", help="output directory")
-    p.add_argument(
-        "--jobs",
-        type=positive_int,
-        metavar="N",
-        help="worker processes for the build (default: the file's executor.jobs)",
-    )
-    p.add_argument(
-        "--seed", type=nonneg_int, metavar="S", help="seed of the build (default: rrt.seed)"
-    )
-    p.add_argument(
-        "--checkpoint",
-        metavar="DIR",
-        help="write one checkpoint per finished pair there and reuse valid ones",
-    )
-    p.add_argument(
-        "--scheduler",
-        metavar="ADDRESS",
-        default=os.environ.get("LTLCOMM_SCHEDULER") or None,
-        help="build T on this Dask scheduler (tcp://host:port; default: the environment "
-        "variable LTLCOMM_SCHEDULER, else local processes)",
-    )
-    p.add_argument(
-        "--trust-problem-scheduler",
-        action="store_true",
-        help="use the problem file's [executor] scheduler (refused without this flag)",
-    )
-    p.add_argument(
-        "--transitions",
-        choices=["all", "on-demand"],
-        help="compute every ordered pair, or only the pairs a plan for the formula can use "
-        "(default: the file's [abstraction] transitions, else all)",
-    )
+    add_build_arguments(p, command="run")
     p.add_argument("--no-figures", action="store_true", help="skip the figures")
     p.add_argument(
         "--figure-format",
@@ -89,24 +60,21 @@ def _add_run(sub: Subparsers) -> None:
         action="store_true",
         help="replace the outputs of an earlier run in DIR (only the files a run writes)",
     )
+    add_progress_arguments(p)
     p.set_defaults(handler=_cmd_run)
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from ltlcomm.abstraction import BuildProgress, TqdmProgress
+    from ltlcomm.cli._progress import Reporter, choose_mode
     from ltlcomm.pipeline import run
     from ltlcomm.problem import Problem
 
     problem = Problem.from_toml(args.problem)
-    n = len(problem.region_names)
-    bar = TqdmProgress(n * (n - 1), file=sys.stderr) if sys.stderr.isatty() else None
-
-    def progress(event: BuildProgress) -> None:
-        if bar is not None:
-            bar(event)
-        elif event.message is not None:
-            print(f"ltlcomm: warning: {event.message}", file=sys.stderr)
-
+    refused = check_stop(args, args.transitions or problem.transitions)
+    if refused is not None:
+        print(f"ltlcomm: error: {refused}", file=sys.stderr)
+        return EXIT_INPUT
+    reporter = Reporter(mode=choose_mode(args.quiet), interval=args.progress_interval)
     try:
         result = run(
             problem,
@@ -114,9 +82,11 @@ def _cmd_run(args: argparse.Namespace) -> int:
             jobs=args.jobs,
             seed=args.seed,
             checkpoint_dir=args.checkpoint,
-            progress=progress,
+            progress=reporter.build,
+            stages=reporter.stage,
             figures=not args.no_figures,
             transitions=args.transitions,
+            stop=args.stop,
             scheduler=args.scheduler,
             trust_problem_scheduler=args.trust_problem_scheduler,
             figure_format=args.figure_format,
@@ -124,8 +94,7 @@ def _cmd_run(args: argparse.Namespace) -> int:
             force=args.force,
         )
     finally:
-        if bar is not None:
-            bar.close()
+        reporter.close()
     print(_run_summary(result, args.figure_format))
     return EXIT_OK if result.ok else EXIT_NO
 
@@ -203,6 +172,7 @@ def _add_simulate(sub: Subparsers) -> None:
         action="store_true",
         help="also store every run's states and inputs in simulation.json",
     )
+    add_progress_arguments(p)
     p.set_defaults(handler=_cmd_simulate)
 
 
@@ -285,14 +255,21 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if isinstance(plan, NoPlan):
         print(f"no plan: {plan.reason}")
         return EXIT_NO
-    sims, timing = simulate_stage(
-        problem,
-        plan,
-        runs=args.runs,
-        periods=args.periods,
-        disturbance=args.disturbance,
-        seed=args.seed,
-    )
+    from ltlcomm.cli._progress import Reporter, choose_mode
+
+    reporter = Reporter(mode=choose_mode(args.quiet), interval=args.progress_interval)
+    try:
+        sims, timing = simulate_stage(
+            problem,
+            plan,
+            runs=args.runs,
+            periods=args.periods,
+            disturbance=args.disturbance,
+            seed=args.seed,
+            progress=reporter.runs,
+        )
+    finally:
+        reporter.close()
     out = directory / "simulation.json"
     data = simulation_dict(sims, timing, problem, save_states=args.save_states)
     atomic_write_text(out, json.dumps(data, indent=1) + "\n")

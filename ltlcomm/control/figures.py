@@ -17,7 +17,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TYPE_CHECKING, Any, Literal
@@ -413,6 +413,7 @@ def draw_paper_figures(
     *,
     fmt: FigureFormat = "png",
     dpi: int = 200,
+    progress: Callable[[int, int, Path], None] | None = None,
 ) -> dict[str, Path]:
     """Draw the paper's figures of a run into the directory ``out``; return ``{name: path}``.
 
@@ -423,6 +424,7 @@ def draw_paper_figures(
     (its inputs and communication instants over the prefix and two suffix periods, and
     m / k_m against rho_bar over the whole run), ``fig5_cycles`` (m / k_m for the
     satisfying cycles of T, the chosen one drawn on top), as ``fmt`` files (PNG at ``dpi``).
+    ``progress(done, total, path)`` is called after each file is written.
     """
     import io
 
@@ -432,11 +434,14 @@ def draw_paper_figures(
 
     out = Path(out)
     paths: dict[str, Path] = {}
-    for name, fig in paper_figures(data).items():
+    figs = paper_figures(data)
+    for name, fig in figs.items():
         path = out / f"{name}.{fmt}"
         buffer = io.BytesIO()  # drawn in memory, then written atomically
         fig.savefig(buffer, format=fmt, dpi=dpi, bbox_inches="tight")
         plt.close(fig)
         atomic_write_bytes(path, buffer.getvalue())
         paths[name] = path
+        if progress is not None:
+            progress(len(paths), len(figs), path)
     return paths

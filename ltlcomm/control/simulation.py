@@ -480,6 +480,7 @@ def simulate_runs(
     regions: Regions | None = None,
     formula: Formula | str | None = None,
     initial_sets: Mapping[str, Polytope] | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> tuple[SimulationResult, ...]:
     """Simulate a batch of independent runs of a plan (vectorized; see :func:`simulate`).
 
@@ -489,6 +490,9 @@ def simulate_runs(
         One initial state ``(n,)`` for all ``runs``, or one per run ``(runs, n)``.
     runs
         Number of runs (default: 1, or the number of rows of ``x0``).
+    progress
+        Called as ``progress(done, total)`` after each run is checked (trace, violations,
+        formula): the batch's states are computed together first. Changes no result.
 
     Returns
     -------
@@ -547,6 +551,8 @@ def simulate_runs(
                 labels=tuple(labels),
             )
         )
+        if progress is not None:
+            progress(r + 1, X0.shape[0])
     return tuple(results)
 
 
