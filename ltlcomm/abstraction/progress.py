@@ -209,23 +209,27 @@ class TqdmProgress:
         from tqdm import tqdm
 
         tqdm_kwargs.setdefault("desc", "building T")
+        self._file = file
         self._bar = tqdm(total=total, unit="pair", file=file, **tqdm_kwargs)
 
     def __call__(self, event: BuildProgress) -> None:
         if event.message is not None:
-            self._bar.write(f"warning: {event.message}")
+            self.write(f"warning: {event.message}")
+            return
+        nodes = event.nodes + sum(t.nodes for t in event.trees)
+        text = f"{nodes} nodes"
+        if event.trees:
+            text += f" | {trees_text(event.trees, limit=2)}"
+        # the postfix first: update() redraws the bar
+        self._bar.set_postfix_str(text, refresh=event.kind == "tree")
         if event.pair is not None:
             self._bar.update(event.pairs_done - self._bar.n)
-        if event.message is None:
-            nodes = event.nodes + sum(t.nodes for t in event.trees)
-            text = f"{nodes} nodes"
-            if event.trees:
-                text += f" | {trees_text(event.trees, limit=2)}"
-            self._bar.set_postfix_str(text, refresh=event.kind == "tree")
 
     def write(self, text: str, file: IO[str] | None = None) -> None:
-        """Write a line above the bar."""
-        self._bar.write(text, file=file)
+        """Write a line above the bar (into the bar's file: standard error by default)."""
+        import sys
+
+        self._bar.write(text, file=file or self._file or sys.stderr)
 
     def close(self) -> None:
         """Close the bar."""

@@ -151,8 +151,9 @@ class Reporter:
             return
         if event.pair is not None:
             self._line(_pair_line(event))
-        now = self._status_due()
-        if now is not None and event.pairs_done < event.pairs_total:
+            return
+        now = self._status_due()  # a tree grew: a status line if one is due
+        if now is not None:
             self._line(_status_line(event), now=now)
 
     # --- simulated runs ----------------------------------------------------------------
