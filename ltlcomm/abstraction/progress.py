@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import contextlib
 import contextvars
+import os
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
@@ -128,7 +129,9 @@ def trees_text(trees: tuple[RRTProgress, ...], limit: int = 4) -> str:
 
 # --- tree events, from where the tree grows ----------------------------------------------
 
-_sink: contextvars.ContextVar[TreeSink | None] = contextvars.ContextVar(
+# (the process that set it, the sink): a process forked inside tree_events() (a pool's
+# worker) inherits the context, but the sink is its parent's, not its own to call
+_sink: contextvars.ContextVar[tuple[int, TreeSink] | None] = contextvars.ContextVar(
     "ltlcomm_tree_sink", default=None
 )
 _process_sink: TreeSink | None = None  # a pool worker's relay (set by its initializer)
@@ -159,14 +162,17 @@ def tree_reporter(
     :func:`tree_events` (this thread, a serial build) or to this worker process's relay
     (a local process pool), at most one per `interval` seconds.
     """
-    sink = _process_sink or _sink.get()
+    sink = _process_sink
+    if sink is None:
+        here = _sink.get()
+        sink = here[1] if here is not None and here[0] == os.getpid() else None
     return None if sink is None else _Throttled(sink, interval, clock)
 
 
 @contextlib.contextmanager
 def tree_events(sink: TreeSink | None) -> Iterator[None]:
     """Within the block, :func:`tree_reporter` in this thread reports to `sink`."""
-    token = _sink.set(sink)
+    token = _sink.set(None if sink is None else (os.getpid(), sink))
     try:
         yield
     finally:
@@ -191,7 +197,6 @@ def relay_to(queue: Any) -> None:
     """Make this (worker) process report its trees to `queue` (see :class:`QueueRelay`)."""
     global _process_sink
     _process_sink = None if queue is None else QueueRelay(queue)
-    _sink.set(None)  # a forked worker inherits its parent's sink: not its to call
 
 
 # --- a bar on a terminal -----------------------------------------------------------------

@@ -180,3 +180,28 @@ def test_trees_text_limits_the_list():
         trees_text(t, limit=2)
         == "a -> 0 iteration 1/10, 1 node; a -> 1 iteration 1/10, 1 node; 4 more"
     )
+
+
+def _reporter_in_child() -> bool:
+    return tree_reporter() is not None
+
+
+def test_a_forked_process_does_not_call_its_parent_s_sink():
+    import multiprocessing
+
+    ctx = multiprocessing.get_context("fork")
+    with tree_events(lambda event: None), ctx.Pool(1) as pool:  # forked inside the block
+        assert tree_reporter() is not None
+        assert pool.apply(_reporter_in_child) is False
+
+
+def test_a_user_process_pool_gives_the_same_t_and_no_stray_output(small_problem, capfd):
+    from concurrent.futures import ProcessPoolExecutor
+
+    events: list[BuildProgress] = []
+    with ProcessPoolExecutor(2) as pool:  # not ltlcomm's: no relay, so no tree events
+        ts, _ = build_transition_system(small_problem, executor=pool, progress=events.append)
+    plain, _ = build_transition_system(small_problem, jobs=1)
+    assert ts.to_json() == plain.to_json()
+    assert [e.kind for e in events] == ["pair"] * 6
+    assert capfd.readouterr().err == ""
