@@ -100,29 +100,37 @@ class Budget:
 
 _NO_BUDGET = Budget(None)
 
-# a term: (pos, neg, obligations, promises)
-Term = tuple[int, int, frozenset[Formula], frozenset[Formula]]
+# a term: (pos, neg, obligations, promises); the last two are bitsets over the ids of
+# the hash-consed subformulas (bit i: subformula i)
+Term = tuple[int, int, int, int]
 
-
-def _dominated(t: Term, u: Term) -> bool:
-    """Whether term ``u`` makes ``t`` redundant (weaker guard, fewer obligations, fewer
-    postponed eventualities)."""
-    return u[0] & t[0] == u[0] and u[1] & t[1] == u[1] and u[2] <= t[2] and u[3] <= t[3]
+_TEMPORAL = (Finally, Globally, Until, WeakUntil, Release, StrongRelease)
+_EVENTUALITY = (Finally, Until, StrongRelease)
 
 
 def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
+    """The terms no other term makes redundant (a term ``u`` does when its guard is
+    weaker and it has fewer obligations and fewer postponed eventualities)."""
+    if len(terms) < 2:
+        return terms
     uniq = list(dict.fromkeys(terms))
-    uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), len(t[2]), len(t[3])))
+    uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), t[2].bit_count(), t[3].bit_count()))
     kept: list[Term] = []
     for k, t in enumerate(uniq):
-        if k % 64 == 63:
+        if k & 63 == 63:
             budget.check("the tableau's expansion")
-        if not any(_dominated(t, u) for u in kept):
+        p, n, o, r = t
+        for u in kept:
+            if u[0] & p == u[0] and u[1] & n == u[1] and u[2] & o == u[2] and u[3] & r == u[3]:
+                break
+        else:
             kept.append(t)
     return kept
 
 
 def _product(xs: list[Term], ys: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
+    if len(xs) == 1 and xs[0] == (0, 0, 0, 0):
+        return ys
     out = []
     for p1, n1, o1, r1 in xs:
         budget.check("the tableau's expansion")
@@ -134,92 +142,128 @@ def _product(xs: list[Term], ys: list[Term], budget: Budget = _NO_BUDGET) -> lis
     return _prune(out, budget)
 
 
-class _Expander:
-    def __init__(self, atoms: tuple[str, ...], budget: Budget = _NO_BUDGET):
-        self.bit = {a: 1 << i for i, a in enumerate(atoms)}
-        self.memo: dict[Formula, list[Term]] = {}
+def _bits(x: int) -> list[int]:
+    out = []
+    while x:
+        low = x & -x
+        out.append(low.bit_length() - 1)
+        x ^= low
+    return out
+
+
+class _Table:
+    """The distinct subformulas of one formula in negation normal form, hash-consed
+    (children numbered before parents), with the expansion of each computed once, from
+    its children's, without recursion.
+
+    ``obligations`` sets and ``promises`` are bitsets over these numbers, so that a
+    state is an ``int`` and dominance between terms is four ``&``.
+    """
+
+    def __init__(self, root: Formula, atoms: tuple[str, ...], budget: Budget):
         self.budget = budget
+        self.bit = {a: 1 << i for i, a in enumerate(atoms)}
+        self.nodes: list[Formula] = []
+        self.kids: list[tuple[int, ...]] = []
+        self.root = self._intern(root)
+        self.expansion: list[list[Term]] = []
+        for i in range(len(self.nodes)):
+            self.expansion.append(self._expand(i))
+        self.drops = self._drops()
+        self.memo: dict[int, list[Term]] = {}
 
-    def expand(self, f: Formula) -> list[Term]:
-        got = self.memo.get(f)
-        if got is None:
-            got = self.memo[f] = self._expand(f)
-        return got
+    def _intern(self, root: Formula) -> int:
+        keys: dict[object, int] = {}
+        by_obj: dict[int, int] = {}
+        stack: list[tuple[Formula, bool]] = [(root, False)]
+        while stack:
+            node, ready = stack.pop()
+            if id(node) in by_obj:
+                continue
+            if not ready:
+                stack.append((node, True))
+                stack.extend((c, False) for c in node.children if id(c) not in by_obj)
+                continue
+            ch = tuple(by_obj[id(c)] for c in node.children)
+            key: object = (type(node), ch) if ch else node
+            got = keys.get(key)
+            if got is None:
+                got = keys[key] = len(self.nodes)
+                self.nodes.append(node)
+                self.kids.append(ch)
+            by_obj[id(node)] = got
+        return by_obj[id(root)]
 
-    def _expand(self, f: Formula) -> list[Term]:
-        empty: frozenset[Formula] = frozenset()
+    def _expand(self, i: int) -> list[Term]:
+        f, kids, ex, b = self.nodes[i], self.kids[i], self.expansion, self.budget
         if isinstance(f, Constant):
-            return [(0, 0, empty, empty)] if f.value else []
+            return [(0, 0, 0, 0)] if f.value else []
         if isinstance(f, Atom):
-            return [(self.bit[f.name], 0, empty, empty)]
+            return [(self.bit[f.name], 0, 0, 0)]
         if isinstance(f, Not):
             if not isinstance(f.operand, Atom):  # pragma: no cover - nnf guarantees it
                 raise NotSupportedError(f"negation of a non-atom in NNF: {f}")
-            return [(0, self.bit[f.operand.name], empty, empty)]
+            return [(0, self.bit[f.operand.name], 0, 0)]
         if isinstance(f, And):
-            return _product(self.expand(f.left), self.expand(f.right), self.budget)
+            return _product(ex[kids[0]], ex[kids[1]], b)
         if isinstance(f, Or):
-            return _prune(self.expand(f.left) + self.expand(f.right), self.budget)
-        me = frozenset((f,))
+            return _prune(ex[kids[0]] + ex[kids[1]], b)
+        me = 1 << i
         # postponing an eventuality promises it; postponing W, R, G promises nothing
-        later = [(0, 0, me, me if isinstance(f, Finally | Until | StrongRelease) else empty)]
+        later = [(0, 0, me, me if isinstance(f, _EVENTUALITY) else 0)]
         if isinstance(f, Finally):
-            return _prune(self.expand(f.operand) + later, self.budget)
+            return _prune(ex[kids[0]] + later, b)
         if isinstance(f, Globally):
-            return _product(self.expand(f.operand), later, self.budget)
+            return _product(ex[kids[0]], later, b)
         if isinstance(f, Until | WeakUntil):
-            return _prune(
-                self.expand(f.right) + _product(self.expand(f.left), later, self.budget),
-                self.budget,
-            )
+            return _prune(ex[kids[1]] + _product(ex[kids[0]], later, b), b)
         if isinstance(f, Release | StrongRelease):
-            return _product(
-                self.expand(f.right), _prune(self.expand(f.left) + later, self.budget), self.budget
-            )
+            return _product(ex[kids[1]], _prune(ex[kids[0]] + later, b), b)
         raise NotSupportedError(  # pragma: no cover - nnf removes everything else
             f"the tableau does not handle {type(f).__name__} (formula {f})"
         )
 
-    def expand_state(self, state: frozenset[Formula], budget: Budget) -> list[Term]:
-        terms: list[Term] = [(0, 0, frozenset(), frozenset())]
-        for f in sorted(state, key=str):
-            terms = _product(terms, self.expand(f), budget)
+    def _drops(self) -> dict[int, int]:
+        """For each ``G x``: the bitset of the conjuncts of ``x`` (see
+        :meth:`simplified`)."""
+        drops: dict[int, int] = {}
+        for i, f in enumerate(self.nodes):
+            if isinstance(f, Globally):
+                mask, stack = 0, [self.kids[i][0]]
+                while stack:
+                    c = stack.pop()
+                    if isinstance(self.nodes[c], And):
+                        stack += self.kids[c]
+                    else:
+                        mask |= 1 << c
+                drops[i] = mask
+        return drops
+
+    def simplified(self, obligations: int) -> int:
+        """Drop every conjunct ``c`` of ``G(... & c & ...)`` from the other obligations:
+        the ``G`` implies it and re-creates ``c`` at every step (an eventuality ``c`` is
+        then fulfilled or promised again), so the promise already recorded on the
+        transition keeps the acceptance condition exact."""
+        drop = 0
+        for i in _bits(obligations):
+            drop |= self.drops.get(i, 0)
+        return obligations & ~drop
+
+    def expand_state(self, state: int) -> list[Term]:
+        """The terms of a state: the product of its obligations' expansions (products
+        of equal prefixes are shared between states), obligations simplified."""
+        terms: list[Term] = [(0, 0, 0, 0)]
+        prefix = 0
+        for i in _bits(state):
+            prefix |= 1 << i
+            got = self.memo.get(prefix)
+            if got is None:
+                got = self.memo[prefix] = _product(terms, self.expansion[i], self.budget)
+            terms = got
             if not terms:
                 break
-        return _prune([(p, n, _simplify_obligations(o), r) for p, n, o, r in terms], budget)
-
-
-def _simplify_obligations(obligations: frozenset[Formula]) -> frozenset[Formula]:
-    """Drop every conjunct ``c`` of ``G(... & c & ...)`` from the other obligations: the
-    ``G`` implies it and re-creates ``c`` at every step (an eventuality ``c`` is then
-    fulfilled or promised again), so the promise already recorded on the transition
-    keeps the acceptance condition exact."""
-    drop: set[Formula] = set()
-    for g in obligations:
-        if isinstance(g, Globally):
-            stack = [g.operand]
-            while stack:
-                c = stack.pop()
-                if isinstance(c, And):
-                    stack += [c.left, c.right]
-                else:
-                    drop.add(c)
-    return obligations - drop if drop else obligations
-
-
-def _eventualities(f: Formula) -> list[Formula]:
-    out: list[Formula] = []
-    stack = [f]
-    seen: set[Formula] = set()
-    while stack:
-        g = stack.pop()
-        if g in seen:
-            continue
-        seen.add(g)
-        if isinstance(g, Until | Finally | StrongRelease):
-            out.append(g)
-        stack.extend(g.children)
-    return sorted(out, key=lambda g: (g.size, str(g)))
+        simplified = self.simplified
+        return _prune([(p, n, simplified(o), r) for p, n, o, r in terms], self.budget)
 
 
 def tableau(
@@ -228,6 +272,7 @@ def tableau(
     atoms: tuple[str, ...] | None = None,
     timeout: float | None = None,
     budget: Budget | None = None,
+    names: bool = True,
 ) -> GeneralizedBuchiAutomaton:
     """Translate a next-free formula into a transition-based generalized Büchi automaton.
 
@@ -240,6 +285,9 @@ def tableau(
         formula's atoms, sorted.
     timeout
         Seconds allowed (default: no limit); or pass a running ``budget``.
+    names
+        Name the states by their obligations (default); ``False`` leaves them unnamed
+        (cheaper, for pipelines that drop the names).
 
     Returns
     -------
@@ -251,39 +299,18 @@ def tableau(
     BackendTimeout
         The construction ran past ``timeout`` (nothing partial is returned).
     """
-    from ltlcomm.omega.simulation import minimized
-
     if budget is None:
         budget = Budget(timeout) if timeout is not None else _NO_BUDGET
     f0 = as_formula(formula)
     f = nnf(simplify(temporal_simplify(nnf(simplify(f0)))))
     atoms_t = tuple(sorted(f0.atoms)) if atoms is None else tuple(atoms)
-    ex = _Expander(atoms_t, budget)
-    events = _eventualities(f)
-    start: frozenset[Formula] = frozenset() if f == Constant(True) else frozenset((f,))
-    ids: dict[frozenset[Formula], int] = {start: 0}
-    order = [start]
-    queue = deque([start])
-    grouped: dict[tuple[int, int, frozenset[Formula]], list[tuple[int, int]]] = {}
-    while queue:
-        s = queue.popleft()
-        src = ids[s]
-        budget.check("the tableau construction")
-        for p, n, nxt, promised in ex.expand_state(s, budget):
-            dst = ids.get(nxt)
-            if dst is None:
-                dst = ids[nxt] = len(order)
-                order.append(nxt)
-                queue.append(nxt)
-            grouped.setdefault((src, dst, promised), []).append((p, n))
-    edges = []
-    marks = []
-    for k, ((src, dst, promised), cubes) in enumerate(grouped.items()):
-        if k % 64 == 0:
-            budget.check("the tableau's guards")
-        edges.append(Edge(src, minimized(Guard(tuple(cubes), atoms_t)), dst))
-        marks.append(frozenset(i for i, e in enumerate(events) if e not in promised))
-    names = [" & ".join(sorted(str(g) for g in s)) if s else "true" for s in order]
+    table = _Table(f, atoms_t, budget)
+    order, grouped = _explore(table, budget)
+    events = sorted(
+        (i for i, g in enumerate(table.nodes) if isinstance(g, _EVENTUALITY)),
+        key=lambda i: (table.nodes[i].size, str(table.nodes[i])),
+    )
+    edges, marks = _edges(grouped, events, atoms_t, budget)
     return GeneralizedBuchiAutomaton(
         num_states=len(order),
         initial={0},
@@ -291,6 +318,71 @@ def tableau(
         marks=marks,
         num_sets=len(events),
         atoms=atoms_t,
-        names=names,
+        names=_names(table, order) if names else None,
         metadata={"backend": "tableau", "formula": str(f0)},
     )
+
+
+_Grouped = dict[tuple[int, int, int], list[tuple[int, int]]]
+
+
+def _explore(table: _Table, budget: Budget) -> tuple[list[int], _Grouped]:
+    """The states reachable from the initial one, breadth first, and the cubes of the
+    edges grouped by (source, target, promises)."""
+    root = table.nodes[table.root]
+    start = 0 if root == Constant(True) else 1 << table.root
+    ids: dict[int, int] = {start: 0}
+    order = [start]
+    queue = deque([start])
+    grouped: _Grouped = {}
+    while queue:
+        s = queue.popleft()
+        src = ids[s]
+        budget.check("the tableau construction")
+        for p, n, nxt, promised in table.expand_state(s):
+            dst = ids.get(nxt)
+            if dst is None:
+                dst = ids[nxt] = len(order)
+                order.append(nxt)
+                queue.append(nxt)
+            grouped.setdefault((src, dst, promised), []).append((p, n))
+    return order, grouped
+
+
+def _edges(
+    grouped: _Grouped, events: list[int], atoms: tuple[str, ...], budget: Budget
+) -> tuple[list[Edge], list[frozenset[int]]]:
+    """One edge per group, its guard minimised, marked by the eventualities it does not
+    postpone."""
+    from ltlcomm.omega.simulation import minimized
+
+    guards: dict[tuple[tuple[int, int], ...], Guard] = {}
+    fulfilled: dict[int, frozenset[int]] = {}
+    edges, marks = [], []
+    for k, ((src, dst, promised), cubes) in enumerate(grouped.items()):
+        if k & 63 == 0:
+            budget.check("the tableau's guards")
+        key = tuple(cubes)
+        g = guards.get(key)
+        if g is None:
+            g = guards[key] = minimized(Guard(key, atoms))
+        m = fulfilled.get(promised)
+        if m is None:
+            m = fulfilled[promised] = frozenset(
+                j for j, e in enumerate(events) if not promised >> e & 1
+            )
+        edges.append(Edge(src, g, dst))
+        marks.append(m)
+    return edges, marks
+
+
+def _names(table: _Table, order: list[int]) -> list[str]:
+    text: dict[int, str] = {}
+
+    def name(i: int) -> str:
+        got = text.get(i)
+        if got is None:
+            got = text[i] = str(table.nodes[i])
+        return got
+
+    return [" & ".join(sorted(name(i) for i in _bits(s))) if s else "true" for s in order]

@@ -76,7 +76,7 @@ def translate_tableau(
     """
     budget = Budget(timeout)
     f = as_formula(formula)
-    gba = tableau(f, budget=budget)
+    gba = tableau(f, budget=budget, names=False)
     if reduced:
         gba = reduce(gba, exclusive=exclusive, budget=budget)
     elif exclusive:
