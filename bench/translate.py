@@ -26,8 +26,9 @@ milliseconds and ratio to Spot, timeouts, and the paper's formula with exclusive
 Saves ``bench/results/translate.json`` (or ``--out``).
 
 Usage: .venv/bin/python bench/translate.py [--timeout T] [--random N] [--kmax K]
-       [--families f1,f2] [--out PATH]
-Times are wall clock on a shared machine: ratios are from the same run.
+       [--families f1,f2] [--quick] [--out PATH]
+The table's times are CPU times of the worker processes (``time.process_time``; the JSON
+also has wall times); ratios are from the same run.
 """
 
 from __future__ import annotations
@@ -145,7 +146,7 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         if msg is None:
             return
         f, budget = msg
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         if backend == "spot":
             aut = spot.translate(f, *args, xargs=xargs)
             conn.send(
@@ -153,15 +154,22 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
                     "states": aut.num_states(),
                     "edges": aut.num_edges(),
                     "seconds": time.perf_counter() - t0,
+                    "cpu_seconds": time.process_time() - c0,
                 }
             )
             continue
         try:
             aut = translate(f, "tableau", timeout=budget)
         except BackendTimeout:
-            conn.send({"timeout": True, "seconds": time.perf_counter() - t0})
+            conn.send(
+                {
+                    "timeout": True,
+                    "seconds": time.perf_counter() - t0,
+                    "cpu_seconds": time.process_time() - c0,
+                }
+            )
             continue
-        dt = time.perf_counter() - t0
+        dt, cpu = time.perf_counter() - t0, time.process_time() - c0
         g = parse(f)
         atoms = sorted(g.atoms)
         bad_words = 0
@@ -174,6 +182,7 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
                 "states": aut.num_states,
                 "edges": len(aut.edges),
                 "seconds": dt,
+                "cpu_seconds": cpu,
                 "bad_words": bad_words,
             }
         )
@@ -203,11 +212,27 @@ class Worker:
         self.proc.kill()
         self.proc.join()
         self._start()
-        return {"timeout": True, "killed": True, "seconds": timeout}
+        return {"timeout": True, "killed": True, "seconds": timeout, "cpu_seconds": timeout}
 
     def close(self) -> None:
         self.conn.send(None)
         self.proc.join(5)
+
+
+def _commit() -> str | None:
+    import subprocess
+
+    try:
+        out = subprocess.run(
+            ["git", "rev-parse", "--short", "HEAD"],
+            cwd=Path(ltlcomm.__file__).parent,
+            capture_output=True,
+            text=True,
+            timeout=10,
+        )
+    except OSError:
+        return None
+    return out.stdout.strip() or None
 
 
 def _fmt_ratio(x: float | None) -> str:
@@ -222,7 +247,14 @@ def main() -> None:
     ap.add_argument("--kmax", type=int, default=6)
     ap.add_argument("--families", default="", help="comma-separated subset")
     ap.add_argument("--out", default=str(OUT))
+    ap.add_argument(
+        "--quick",
+        action="store_true",
+        help="a quick subset: k <= 5, 40 random formulas (combine with --families)",
+    )
     args = ap.parse_args()
+    if args.quick:
+        args.kmax, args.random = min(args.kmax, 5), min(args.random, 40)
     import spot
 
     families = {**parametrised(args.kmax), **pattern_lists()}
@@ -238,7 +270,8 @@ def main() -> None:
         f"tableau vs Spot (the spot backend's options), each in a worker with a {args.timeout:g} s "
         f"budget; {WORDS} words per tableau automaton (bad = disagreements with holds);\n"
         "t/o, s/o = timeouts of the tableau, of Spot; states and ms over the formulas both "
-        "finished; >2s = tableau runs over 2 s"
+        "finished;\nms = CPU milliseconds (time.process_time in the worker; wall times in the "
+        "JSON); >2s = tableau runs over 2 s of CPU"
     )
     header = (
         f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
@@ -260,9 +293,11 @@ def main() -> None:
         bad = sum(1 for r in done if r["tableau"]["bad_words"])  # type: ignore[index]
         st = [r["tableau"]["states"] for r in ok]  # type: ignore[index]
         ss = [r["spot"]["states"] for r in ok]  # type: ignore[index]
-        tt = [1000 * r["tableau"]["seconds"] for r in ok]  # type: ignore[index]
-        ts = [1000 * r["spot"]["seconds"] for r in ok]  # type: ignore[index]
-        over = sum(1 for r in fam_rows if r["tableau"]["seconds"] > 2.0)  # type: ignore[index,operator]
+        tt = [1000 * r["tableau"]["cpu_seconds"] for r in ok]  # type: ignore[index]
+        ts = [1000 * r["spot"]["cpu_seconds"] for r in ok]  # type: ignore[index]
+        wt = [1000 * r["tableau"]["seconds"] for r in ok]  # type: ignore[index]
+        ws = [1000 * r["spot"]["seconds"] for r in ok]  # type: ignore[index]
+        over = sum(1 for r in fam_rows if r["tableau"]["cpu_seconds"] > 2.0)  # type: ignore[index,operator]
         spot_to = sum(1 for r in fam_rows if r["spot"].get("timeout"))  # type: ignore[union-attr]
         line = {
             "family": name,
@@ -286,6 +321,8 @@ def main() -> None:
             "max_ms": max(tt) if tt else None,
             "max_ms_spot": max(ts) if ts else None,
             "over_2s": over,
+            "median_wall_ms": statistics.median(wt) if wt else None,
+            "median_wall_ms_spot": statistics.median(ws) if ws else None,
         }
         line["median_time_ratio"] = (
             line["median_ms"] / line["median_ms_spot"] if tt else None  # type: ignore[operator]
@@ -332,7 +369,11 @@ def main() -> None:
             "processor": platform.processor() or platform.machine(),
             "cpus": mp.cpu_count(),
         },
-        "versions": {"ltlcomm": ltlcomm.__version__, "spot": spot.version()},
+        "versions": {
+            "ltlcomm": ltlcomm.__version__,
+            "ltlcomm_commit": _commit(),
+            "spot": spot.version(),
+        },
         "summary": summary,
         "paper_exclusive": paper,
         "rows": rows,

@@ -170,6 +170,7 @@ class _Table:
         for i in range(len(self.nodes)):
             self.expansion.append(self._expand(i))
         self.drops = self._drops()
+        self.with_drops = sum(1 << i for i in self.drops)
         self.memo: dict[int, list[Term]] = {}
 
     def _intern(self, root: Formula) -> int:
@@ -244,9 +245,12 @@ class _Table:
         the ``G`` implies it and re-creates ``c`` at every step (an eventuality ``c`` is
         then fulfilled or promised again), so the promise already recorded on the
         transition keeps the acceptance condition exact."""
+        gs = obligations & self.with_drops
+        if not gs:
+            return obligations
         drop = 0
-        for i in _bits(obligations):
-            drop |= self.drops.get(i, 0)
+        for i in _bits(gs):
+            drop |= self.drops[i]
         return obligations & ~drop
 
     def expand_state(self, state: int) -> list[Term]:
