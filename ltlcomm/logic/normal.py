@@ -459,7 +459,10 @@ def temporal_simplify(formula: Formula | str) -> Formula:
 
     * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``;
     * ``F(x | e) -> F x | e``, ``G(x & u) -> G x & u``, ``F(x & q) -> F x & q``,
-      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out);
+      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out), and
+      ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over ``&``);
+    * first occurrences: ``G x | F(!x & e) -> x W (!x & e)`` and ``F x & G(!x | u) -> !x U
+      (x & u)`` (in n-ary chains);
     * in an n-ary ``&``: the ``F G`` operands merge (``F G x & F G y -> F G(x & y)``); in an
       n-ary ``|``: the ``G F`` and the ``F`` operands merge (``G F(x | y)``, ``F(x | y)``);
     * absorption over n-ary chains (``x & (y | x) -> x``, ``x | (y & x) -> x``) and
@@ -477,6 +480,10 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     '(G a | F G b) & F d'
     >>> str(temporal_simplify(parse("(G F a | F G b) & (G F a | F G c)")))
     'G F a | F G(b & c)'
+    >>> str(temporal_simplify(parse("G(d & (a | F G b) & (c | F G !b))")))
+    'G d & (G a | F G b) & (G c | F G !b)'
+    >>> str(temporal_simplify(parse("G !a | F(a & F b)")))
+    '!a W (a & F b)'
     """
     classes = _Classes()
 
@@ -501,11 +508,7 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         if classes.universal(op):
             return op
         if isinstance(op, And):
-            parts = _flatten(op, And)
-            out = [p for p in parts if classes.universal(p)]
-            rest = [p for p in parts if not classes.universal(p)]
-            if out:
-                return _chain(And, [Globally(_chain(And, rest)), *out])
+            return spread(node, _flatten(op, And))
         if isinstance(op, Or):
             parts = _flatten(op, Or)
             out = [p for p in parts if classes.independent(p)]
@@ -513,6 +516,25 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             if out:
                 return _chain(Or, [Globally(_chain(Or, rest)), *out])
         return node
+
+    def spread(node: Formula, parts: list[Formula]) -> Formula:
+        """``G`` over the conjuncts ``parts``: the universal ones leave it (``G(x & u) ->
+        G x & u``), and so does every conjunct ``y | q`` with a suffix-independent ``q``,
+        with its own ``G``: ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over
+        ``&``). The dual split of ``F`` over ``|`` is not made: it costs states."""
+        out = [p for p in parts if classes.universal(p)]
+        split = [
+            p
+            for p in parts
+            if not classes.universal(p)
+            and isinstance(p, Or)
+            and any(classes.independent(q) for q in _flatten(p, Or))
+        ]
+        if not out and not split:
+            return node
+        rest = [p for p in parts if not classes.universal(p) and p not in split]
+        head = [Globally(_chain(And, rest))] if rest else []
+        return _chain(And, [*head, *(pull(Globally(p)) for p in split), *out])
 
     def factor(parts: list[Formula], outer: type[BinaryOperator]) -> list[Formula]:
         inner: type[BinaryOperator] = Or if outer is And else And
@@ -537,9 +559,51 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             parts = [*others, merged]
         return parts
 
+    def first(parts: list[Formula], outer: type[BinaryOperator]) -> list[Formula]:
+        """``G x | F(!x & e) -> x W (!x & e)`` (``e`` a pure eventuality: it holds at the
+        first ``!x`` when it holds at a later one) and, dually, ``F x & G(!x | u) -> !x U
+        (x & u)`` (``u`` purely universal: at the first ``x`` it holds from then on), over
+        n-ary chains; each operand is used once."""
+        big, small = (Globally, Finally) if outer is Or else (Finally, Globally)
+        if not any(isinstance(p, big) for p in parts) or not any(
+            isinstance(p, small) for p in parts
+        ):
+            return parts
+        inner: type[BinaryOperator] = And if outer is Or else Or
+        cond = classes.eventual if outer is Or else classes.universal
+        used: set[int] = set()
+        out: list[Formula] = []
+        for i, g in enumerate(parts):
+            if i in used or not isinstance(g, big):
+                continue
+            x = g.children[0]
+            nx = nnf(Not(x))
+            nxs = _flatten(nx, inner)
+            for j, h in enumerate(parts):
+                if j in used or j == i or not isinstance(h, small):
+                    continue
+                ops = _flatten(h.children[0], inner)
+                if any(y not in ops for y in nxs):
+                    continue
+                rest = [y for y in ops if y not in nxs]
+                if rest and not cond(_chain(inner, rest)):
+                    continue
+                used |= {i, j}
+                if outer is Or:
+                    out.append(WeakUntil(x, h.children[0]))
+                else:  # with no u: F x & G !x == !x U false == false
+                    u = _chain(Or, rest) if rest else FALSE
+                    out.append(Until(nx, And(x, u)))
+                break
+        if not used:
+            return parts
+        return [p for k, p in enumerate(parts) if k not in used] + out
+
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
-        parts = list(dict.fromkeys(_flatten(node, outer)))
+        parts = first(list(dict.fromkeys(_flatten(node, outer))), outer)
+        if len(parts) == 1:
+            return parts[0]
         merged: Formula
         if outer is And:
             fg = [

@@ -239,6 +239,19 @@ TEMPORAL_CASES = [
     ("(a & b) | (c & a)", "a & (b | c)"),
     ("(G F a | F G b) & (G F a | F G c)", "G F a | F G(b & c)"),
     ("G(a -> F b)", "G(a -> F b)"),  # nothing applies
+    ("G(a & (b | F G c))", "G a & (G b | F G c)"),  # G over & with G(y | q) pulled
+    ("G((a | F G c) & (b | G F !c))", "(G a | F G c) & (G b | G F !c)"),
+    ("G !a | F(a & F b)", "!a W (a & F b)"),  # first occurrence: G x | F(!x & e)
+    ("c | G a | F(!a & F b & G F d)", "c | G a | (F(!a & F b) & G F d)"),
+    ("G a | F(!a & b)", "G a | F(!a & b)"),  # b is not an eventuality: kept
+    ("G(a | b) | F(!a & !b & F c)", "(a | b) W (!a & !b & F c)"),
+    ("G(a & b) | F(!a & !b & F c)", "G(a & b) | F(!a & !b & F c)"),  # not the first !x
+    ("G a | F !a", "a W !a"),
+    ("F a & G(!a | G b)", "!a U (a & G b)"),  # dual: F x & G(!x | u)
+    ("F a & G(!a | G b | G c)", "!a U (a & (G b | G c))"),
+    ("F a & G !a", "!a U (a & false)"),
+    ("F a & G(!a | b)", "F a & G(!a | b)"),  # b is not universal: kept
+    ("(a | F b) & G(!a & G !b | c)", "(a | F b) & G(!a & G !b | c)"),
 ]
 
 
@@ -256,25 +269,50 @@ def test_temporal_rules_are_valid_by_spot(spot_module, text, expected):
     assert spot_module.are_equivalent(spot_module.formula(text), spot_module.formula(str(got)))
 
 
+# templates of the rules: random formulas go in for a, b, c (F/G-wrapped where a rule
+# needs a pure eventuality or a universal part)
+INSTANCE_TEMPLATES = (
+    "F(({a}) & G F({b}))",
+    "G(({a}) | F G({b}) | ({c}))",
+    "F(({a}) | F({b}))",
+    "G(({a}) & G({b}))",
+    "({a}) U F({b})",
+    "({a}) R G({b})",
+    "(({a}) | ({b})) & (({a}) | ({c}))",
+    "(G F({a}) | F G({b})) & (G F({a}) | F G({c}))",
+    "F G({a}) & ({b}) & F G({c})",
+    "G(({a}) & (({b}) | F G({c})))",
+    "G((({a}) | G F({b})) & (({c}) | F G({b})))",
+    "G({a}) | F(!({a}) & F({b}))",
+    "({c}) | G({a}) | F(!({a}) & G F({b}) & F({c}))",
+    "F({a}) & G(!({a}) | G({b}))",
+    "F({a}) & ({c}) & G(!({a}) | F G({b}) | G({c}))",
+)
+
+
 def test_temporal_simplify_on_instances_with_random_subformulas():
     # the rules with random formulas for the arbitrary parts: F/G-wrapped random formulas
     # give the pure eventualities and universal parts
     rng = np.random.default_rng(151)
     for _ in range(150):
         a, b, c = (random_formula(rng, int(rng.integers(1, 6)), ATOMS) for _ in range(3))
-        for text in (
-            "F(({a}) & G F({b}))",
-            "G(({a}) | F G({b}) | ({c}))",
-            "F(({a}) | F({b}))",
-            "G(({a}) & G({b}))",
-            "({a}) U F({b})",
-            "({a}) R G({b})",
-            "(({a}) | ({b})) & (({a}) | ({c}))",
-            "(G F({a}) | F G({b})) & (G F({a}) | F G({c}))",
-            "F G({a}) & ({b}) & F G({c})",
-        ):
+        for text in INSTANCE_TEMPLATES:
             f = nnf(parse(text.format(a=a, b=b, c=c)))
             equivalent_on_random_words(f, temporal_simplify(f), rng, 8)
+
+
+@pytest.mark.spot
+def test_temporal_simplify_on_instances_by_spot(spot_module):
+    # the same templates, proved equivalent by Spot (not only on sampled words)
+    rng = np.random.default_rng(152)
+    for _ in range(12):
+        a, b, c = (random_formula(rng, int(rng.integers(1, 6)), ATOMS) for _ in range(3))
+        for text in INSTANCE_TEMPLATES:
+            f = nnf(parse(text.format(a=a, b=b, c=c)))
+            g = temporal_simplify(f)
+            assert spot_module.are_equivalent(
+                spot_module.formula(str(f)), spot_module.formula(str(g))
+            ), (str(f), str(g))
 
 
 @settings(max_examples=200)
