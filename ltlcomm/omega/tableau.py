@@ -128,17 +128,43 @@ def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     return kept
 
 
+def _support(terms: list[Term]) -> tuple[int, int]:
+    """The atoms and the obligations that occur in some term."""
+    lits = obls = 0
+    for p, n, o, _ in terms:
+        lits |= p | n
+        obls |= o
+    return lits, obls
+
+
 def _product(xs: list[Term], ys: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
+    """The pruned conjunction of two pruned term lists. When they share no atom and no
+    obligation (promises are obligations too) the cross product is already pruned: a
+    term dominating another would dominate it in each factor."""
     if len(xs) == 1 and xs[0] == (0, 0, 0, 0):
         return ys
+    if len(ys) == 1 and ys[0] == (0, 0, 0, 0):
+        return xs
+    (lx, ox), (ly, oy) = _support(xs), _support(ys)
+    if not (lx & ly or ox & oy):
+        return [
+            (p1 | p2, n1 | n2, o1 | o2, r1 | r2) for p1, n1, o1, r1 in xs for p2, n2, o2, r2 in ys
+        ]
     out = []
-    for p1, n1, o1, r1 in xs:
-        budget.check("the tableau's expansion")
+    for k, x in enumerate(xs):
+        if k & 15 == 0:
+            budget.check("the tableau's expansion")
+        p1, n1, o1, r1 = x
         for p2, n2, o2, r2 in ys:
-            p, n = p1 | p2, n1 | n2
-            if p & n:
-                continue
-            out.append((p, n, o1 | o2, r1 | r2))
+            if p2 & p1 == p2 and n2 & n1 == n2 and o2 & o1 == o2 and r2 & r1 == r2:
+                # x & y == x for this y: x dominates x & y' for every other y'
+                out.append(x)
+                break
+        else:
+            for p2, n2, o2, r2 in ys:
+                p, n = p1 | p2, n1 | n2
+                if not p & n:
+                    out.append((p, n, o1 | o2, r1 | r2))
     return _prune(out, budget)
 
 
@@ -225,8 +251,8 @@ class _Table:
         )
 
     def _drops(self) -> dict[int, int]:
-        """For each ``G x``: the bitset of the conjuncts of ``x`` (see
-        :meth:`simplified`)."""
+        """For each ``G x`` with a temporal conjunct in ``x`` (only those can be
+        obligations): the bitset of these conjuncts (see :meth:`simplified`)."""
         drops: dict[int, int] = {}
         for i, f in enumerate(self.nodes):
             if isinstance(f, Globally):
@@ -235,9 +261,10 @@ class _Table:
                     c = stack.pop()
                     if isinstance(self.nodes[c], And):
                         stack += self.kids[c]
-                    else:
+                    elif isinstance(self.nodes[c], _TEMPORAL):
                         mask |= 1 << c
-                drops[i] = mask
+                if mask:
+                    drops[i] = mask
         return drops
 
     def simplified(self, obligations: int) -> int:
@@ -254,11 +281,13 @@ class _Table:
         return obligations & ~drop
 
     def expand_state(self, state: int) -> list[Term]:
-        """The terms of a state: the product of its obligations' expansions (products
-        of equal prefixes are shared between states), obligations simplified."""
+        """The terms of a state: the product of its obligations' expansions, largest
+        subformulas first (their terms often carry the smaller ones already, which then
+        add nothing), products of equal prefixes shared between states; obligations
+        simplified."""
         terms: list[Term] = [(0, 0, 0, 0)]
         prefix = 0
-        for i in _bits(state):
+        for i in reversed(_bits(state)):
             prefix |= 1 << i
             got = self.memo.get(prefix)
             if got is None:
@@ -267,7 +296,10 @@ class _Table:
             if not terms:
                 break
         simplified = self.simplified
-        return _prune([(p, n, simplified(o), r) for p, n, o, r in terms], self.budget)
+        out = [(p, n, simplified(o), r) for p, n, o, r in terms]
+        if all(t[2] == u[2] for t, u in zip(terms, out, strict=True)):
+            return terms  # nothing simplified: the product is pruned already
+        return _prune(out, self.budget)
 
 
 def tableau(
@@ -312,7 +344,7 @@ def tableau(
     order, grouped = _explore(table, budget)
     events = sorted(
         (i for i, g in enumerate(table.nodes) if isinstance(g, _EVENTUALITY)),
-        key=lambda i: (table.nodes[i].size, str(table.nodes[i])),
+        key=lambda i: (table.nodes[i].size, i),
     )
     edges, marks = _edges(grouped, events, atoms_t, budget)
     return GeneralizedBuchiAutomaton(
