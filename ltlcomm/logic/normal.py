@@ -307,17 +307,28 @@ def _instantiate(
     return normalize(type(pattern)(*kids))
 
 
+_Shape = tuple[type[Formula] | None, ...]
+
+
 class _Simplifier:
     def __init__(self, rules: tuple[Rule, ...]):
-        self.by_class: dict[type[Formula], list[tuple[Formula, Formula]]] = {}
+        # per root class: (lhs, rhs, the classes its children must have, None for "any")
+        self.by_class: dict[type[Formula], list[tuple[Formula, Formula, _Shape]]] = {}
         for rule in rules:
             lhs, rhs = rule.patterns
-            self.by_class.setdefault(type(lhs), []).append((lhs, rhs))
+            shape = tuple(
+                None if isinstance(c, Atom) and c.name in _METAVARIABLES else type(c)
+                for c in lhs.children
+            )
+            self.by_class.setdefault(type(lhs), []).append((lhs, rhs, shape))
 
     def node(self, node: Formula) -> Formula:
         """Rewrite at the root of ``node``, whose children are already simplified."""
         while True:
-            for lhs, rhs in self.by_class.get(type(node), ()):
+            kinds = tuple(type(c) for c in node.children)
+            for lhs, rhs, shape in self.by_class.get(type(node), ()):
+                if any(t is not None and t is not k for t, k in zip(shape, kinds, strict=True)):
+                    continue  # a child of the wrong class: no match
                 binding: dict[str, Formula] = {}
                 if _match(lhs, node, binding):
                     node = _instantiate(rhs, binding, self.node)
@@ -630,7 +641,8 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         inner: type[BinaryOperator] = Or if outer is And else And
         parts = _absorb(parts, inner)
         parts = factor(parts, outer)
-        return _chain(outer, parts)
+        result = _chain(outer, parts)
+        return node if result == node else result  # unchanged: keep the object
 
     def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
         if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):

@@ -100,6 +100,23 @@ class Budget:
 
 _NO_BUDGET = Budget(None)
 
+
+def rewritten(formula: Formula) -> Formula:
+    """The formula the tableau translates: simplified (:func:`~ltlcomm.logic.simplify`),
+    in negation normal form, rewritten by
+    :func:`~ltlcomm.logic.normal.temporal_simplify`, and simplified again when that
+    changed something (:func:`~ltlcomm.logic.simplify` keeps negation normal form).
+
+    Examples
+    --------
+    >>> str(rewritten(as_formula("G(a & (b | F G c)) & true")))
+    'G a & (G b | F G c)'
+    """
+    f = nnf(simplify(formula))
+    g = temporal_simplify(f)
+    return f if g is f else simplify(g)
+
+
 # a term: (pos, neg, obligations, promises); the last two are bitsets over the ids of
 # the hash-consed subformulas (bit i: subformula i)
 Term = tuple[int, int, int, int]
@@ -338,7 +355,7 @@ def tableau(
     if budget is None:
         budget = Budget(timeout) if timeout is not None else _NO_BUDGET
     f0 = as_formula(formula)
-    f = nnf(simplify(temporal_simplify(nnf(simplify(f0)))))
+    f = rewritten(f0)
     atoms_t = tuple(sorted(f0.atoms)) if atoms is None else tuple(atoms)
     table = _Table(f, atoms_t, budget)
     order, grouped = _explore(table, budget)

@@ -333,3 +333,18 @@ def test_temporal_simplify_is_equivalent_by_spot(spot_module, seed, size):
     f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS))
     g = temporal_simplify(f)
     assert spot_module.are_equivalent(spot_module.formula(str(f)), spot_module.formula(str(g)))
+
+
+@settings(max_examples=200)
+@given(seeds, st.integers(1, 30))
+def test_simplify_keeps_negation_normal_form(seed, size):
+    # the tableau relies on it: it does not put the simplified formula in NNF again
+    f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS, constant_probability=0.2))
+    assert is_nnf(simplify(f))
+    assert is_nnf(simplify(temporal_simplify(f)))
+
+
+def test_temporal_simplify_returns_its_input_when_nothing_applies():
+    for text in ("G(a -> F b)", "a U (b R c)", "G F a & F b", "a W b"):
+        f = nnf(parse(text))
+        assert temporal_simplify(f) is f

@@ -77,3 +77,16 @@ def test_budget_rejects_bad_timeouts():
             with pytest.raises(ParameterError, match="timeout must be"):
                 translate("G F p", backend, timeout=bad)
     assert Budget(None).remaining() == float("inf")
+
+
+def test_the_rewritten_formula_is_equivalent_and_in_nnf(corpus):
+    from ltlcomm.logic.normal import is_nnf
+    from ltlcomm.omega.tableau import rewritten
+
+    rng = np.random.default_rng(9)
+    for f, atoms in corpus[:200]:
+        g = rewritten(f)
+        assert is_nnf(g), str(f)
+        for _ in range(10):
+            u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
+            assert holds(g, u, v) == holds(f, u, v), (str(f), str(g))
