@@ -363,6 +363,7 @@ def tableau(
         (i for i, g in enumerate(table.nodes) if isinstance(g, _EVENTUALITY)),
         key=lambda i: (table.nodes[i].size, i),
     )
+    events = _needed(events, grouped)
     edges, marks = _edges(grouped, events, atoms_t, budget)
     return GeneralizedBuchiAutomaton(
         num_states=len(order),
@@ -377,6 +378,21 @@ def tableau(
 
 
 _Grouped = dict[tuple[int, int, int], list[tuple[int, int]]]
+
+
+def _needed(events: list[int], grouped: _Grouped) -> list[int]:
+    """The eventualities whose acceptance sets matter: a set with every edge is always
+    met, and of sets with the same edges one is enough."""
+    promised = [r for _, _, r in grouped]
+    seen: set[tuple[bool, ...]] = set()
+    out = []
+    for e in events:
+        column = tuple(not r >> e & 1 for r in promised)
+        if all(column) or column in seen:
+            continue
+        seen.add(column)
+        out.append(e)
+    return out
 
 
 def _explore(table: _Table, budget: Budget) -> tuple[list[int], _Grouped]:

@@ -2,8 +2,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from ltlcomm.logic import holds, random_word
+from ltlcomm.logic import holds, random_word, subformulas
 from ltlcomm.omega import tableau
+from ltlcomm.omega.tableau import rewritten
 
 
 def test_hand_checked_until():
@@ -81,7 +82,6 @@ def test_budget_rejects_bad_timeouts():
 
 def test_the_rewritten_formula_is_equivalent_and_in_nnf(corpus):
     from ltlcomm.logic.normal import is_nnf
-    from ltlcomm.omega.tableau import rewritten
 
     rng = np.random.default_rng(9)
     for f, atoms in corpus[:200]:
@@ -90,3 +90,23 @@ def test_the_rewritten_formula_is_equivalent_and_in_nnf(corpus):
         for _ in range(10):
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
             assert holds(g, u, v) == holds(f, u, v), (str(f), str(g))
+
+
+def test_acceptance_sets_are_distinct_and_none_is_trivial(corpus):
+    # a set with every edge, or a copy of another set, is dropped (the language is the
+    # same: test_unreduced_tableau_against_holds); "a U b" keeps its one set
+    dropped = 0
+    for f, _ in corpus[:300]:
+        gba = tableau(f)
+        columns = [
+            frozenset(k for k, m in enumerate(gba.marks) if j in m) for j in range(gba.num_sets)
+        ]
+        assert len(set(columns)) == len(columns), str(f)
+        assert all(len(c) < len(gba.edges) for c in columns), str(f)
+        events = {g for g in subformulas(rewritten(f)) if type(g).__name__ in EVENTUALITIES}
+        dropped += len(events) - gba.num_sets
+    assert dropped > 0  # the corpus has such formulas
+    assert tableau("a U b").num_sets == 1
+
+
+EVENTUALITIES = ("Until", "Finally", "StrongRelease")
