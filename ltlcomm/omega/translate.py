@@ -78,7 +78,10 @@ def translate_tableau(
     f = as_formula(formula)
     gba = tableau(f, budget=budget, names=False)
     if reduced:
-        gba = reduce(gba, exclusive=exclusive, budget=budget)
+        # one simulation round on the generalized automaton: further rounds changed the
+        # final state count of none of 280 benchmark formulas (150 random, the pattern
+        # lists, the families up to k = 4); the Büchi stage keeps four rounds
+        gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
     elif exclusive:
         gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)
