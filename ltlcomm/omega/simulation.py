@@ -159,10 +159,12 @@ def direct_simulation(
     *,
     exclusive: bool = False,
     budget: Budget | None = None,
+    within: Sequence[int] | None = None,
 ) -> list[int]:
     """The direct simulation relation: ``sim[q]`` is the bitset of the states that
     simulate ``q`` (``q`` itself included). With ``exclusive`` only the exclusive letters
-    are read.
+    are read. With ``within`` (one bitset per state, each holding its own state) the
+    result is the largest simulation contained in it: ``sim[q] & ~within[q] == 0``.
 
     The greatest fixpoint is computed with sparse matrices:
     for each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
@@ -182,7 +184,7 @@ def direct_simulation(
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
     nl = len(letters)
     if n * n * nl <= _SMALL:
-        return _small_simulation(aut, marks, letters)
+        return _small_simulation(aut, marks, letters, within)
     letters_arr = np.array(letters, dtype=np.int64)
     on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
     mark_values = sorted(set(marks))
@@ -231,6 +233,8 @@ def direct_simulation(
         acc = np.zeros(n, dtype=bool)
         acc[sorted(aut.accepting)] = True
         rel[acc] &= acc[None, :]
+    if within is not None:
+        rel &= _unpack(within, n)
     # Only the relation rows that changed in the last round (the columns q2 of ``can``)
     # can create new violations: each round recomputes just those.
     changed: np.ndarray = np.arange(n)
@@ -253,8 +257,18 @@ def direct_simulation(
     return [int.from_bytes(row.tobytes(), "little") for row in packed]
 
 
+def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
+    """The boolean matrix ``m[q, r] = bitsets[q] >> r & 1``."""
+    raw = b"".join(int(b).to_bytes((n + 7) // 8, "little") for b in bitsets)
+    rows = np.frombuffer(raw, dtype=np.uint8).reshape(n, (n + 7) // 8)
+    return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
+
+
 def _small_simulation(
-    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], letters: list[int]
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    within: Sequence[int] | None = None,
 ) -> list[int]:
     """The same greatest fixpoint by plain iteration over pairs (small automata)."""
     n = aut.num_states
@@ -268,6 +282,8 @@ def _small_simulation(
         acc_bits = sum(1 << q for q in aut.accepting)
         for q in aut.accepting:
             sim[q] = acc_bits
+    if within is not None:
+        sim = [s & w for s, w in zip(sim, within, strict=True)]
     changed = True
     while changed:
         changed = False
