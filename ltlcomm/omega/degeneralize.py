@@ -9,10 +9,14 @@ language-preserving:
 * the counter only matters inside a strongly connected component: an edge that enters a
   new SCC resets it (to a copy of the target that already exists when there is one);
 * in a non-accepting SCC (whose internal edges miss some set) no copy is needed at all;
-* sets that every internal edge of an SCC carries are skipped there, and an accepting
-  SCC is entered at the accepting level (one extra accepting visit per entry into an SCC
-  changes no run's acceptance, and the accepting copy of a state has the same successors
-  as its level-0 copy: ``G(a -> F b)`` gets 2 states, not 3).
+* sets that every internal edge of an SCC carries are skipped there;
+* an accepting SCC may be entered at any level (the counter starts anywhere at most once
+  per entry, and a run enters SCCs finitely often): the entry levels are chosen per SCC
+  so that its copies are fewest, reusing a copy of an entry state that the other entries
+  already reach (a level cache), and the order of the SCC's sets is chosen the same way
+  (every order for up to 3 sets, else the given one or its reverse). Entering at the
+  accepting level gives ``G(a -> F b)`` 2 states, not 3; entering at level 0 gives
+  ``G(a -> G(b -> F c))`` 3 states, not 4.
 
 Examples
 --------
@@ -32,6 +36,7 @@ Examples
 
 from __future__ import annotations
 
+import itertools
 from collections import deque
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
@@ -39,6 +44,128 @@ from ltlcomm.omega.scc import tarjan
 from ltlcomm.omega.tableau import Budget
 
 __all__ = ["degeneralize"]
+
+
+class _Sccs:
+    """The SCC structure the construction needs: the component of each state, which
+    components are accepting, and the sets that matter in each (in order)."""
+
+    def __init__(self, gba: GeneralizedBuchiAutomaton):
+        n, k = gba.num_states, gba.num_sets
+        self.out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]  # (dst, marks, edge)
+        for idx, (e, mk) in enumerate(zip(gba.edges, gba.marks, strict=True)):
+            if e.guard.cubes:
+                self.out[e.src].append((e.dst, sum(1 << x for x in mk), idx))
+        comps = tarjan([[d for d, _, _ in o] for o in self.out])
+        self.comp_of = [0] * n
+        for c, states in enumerate(comps):
+            for q in states:
+                self.comp_of[q] = c
+        full = (1 << k) - 1
+        # per SCC: marks on all internal edges (AND), marks on some internal edge (OR)
+        every = [full] * len(comps)
+        some = [0] * len(comps)
+        internal = [False] * len(comps)
+        for q in range(n):
+            c = self.comp_of[q]
+            for d, m, _ in self.out[q]:
+                if self.comp_of[d] == c:
+                    internal[c] = True
+                    every[c] &= m
+                    some[c] |= m
+        self.accepting = [internal[c] and some[c] == full for c in range(len(comps))]
+        self.relevant = [
+            [i for i in range(k) if not every[c] >> i & 1] if self.accepting[c] else []
+            for c in range(len(comps))
+        ]
+        self.members = comps
+
+    def step(self, q: int, level: int, m: int) -> int:
+        """The level after an internal edge with marks ``m`` from ``(q, level)``: from the
+        accepting level start over, then advance over every set in order the edge
+        carries (skipping levels)."""
+        rel = self.relevant[self.comp_of[q]]
+        r = 0 if level == len(rel) else level
+        while r < len(rel) and m >> rel[r] & 1:
+            r += 1
+        return r
+
+    def closure(
+        self,
+        seeds: dict[int, int],
+        c: int,
+        budget: Budget | None,
+        seen: set[tuple[int, int]] | None = None,
+    ) -> set[tuple[int, int]]:
+        """The copies ``(q, level)`` of SCC ``c`` reachable inside it from ``seeds``;
+        with ``seen`` (a set closed already), that set extended in place."""
+        seen = set() if seen is None else seen
+        stack = [s for s in seeds.items() if s not in seen]
+        seen.update(stack)
+        while stack:
+            if budget is not None and len(seen) % 64 == 0:
+                budget.check("degeneralization")
+            q, lv = stack.pop()
+            for d, m, _ in self.out[q]:
+                if self.comp_of[d] == c:
+                    nxt = (d, self.step(q, lv, m))
+                    if nxt not in seen:
+                        seen.add(nxt)
+                        stack.append(nxt)
+        return seen
+
+
+def _entries(gba: GeneralizedBuchiAutomaton, sccs: _Sccs) -> dict[int, list[int]]:
+    """The states of each accepting SCC that a run enters it by (initial states, targets
+    of edges from other SCCs), in a fixed order."""
+    found: dict[int, dict[int, None]] = {}
+    for q in sorted(gba.initial):
+        found.setdefault(sccs.comp_of[q], {})[q] = None
+    for q in range(gba.num_states):
+        for d, _, _ in sccs.out[q]:
+            c = sccs.comp_of[d]
+            if c != sccs.comp_of[q]:
+                found.setdefault(c, {})[d] = None
+    return {c: list(qs) for c, qs in found.items() if sccs.accepting[c]}
+
+
+def _orders(sets: list[int]) -> list[list[int]]:
+    """The orders of an SCC's sets that are tried: all of them for up to 3 sets, else
+    the given order and its reverse."""
+    if len(sets) <= 3:
+        return [list(p) for p in itertools.permutations(sets)]
+    return [sets, sets[::-1]]
+
+
+def _choose_levels(
+    sccs: _Sccs, c: int, entries: list[int], budget: Budget | None
+) -> dict[int, int]:
+    """The order of the sets of SCC ``c`` (stored in ``sccs.relevant[c]``) and the level
+    at which each entry state is entered, chosen so that the copies of ``c`` are as few
+    as possible (a level cache).
+
+    Any entry level keeps the language: the counter starts anywhere at most once per
+    entry into the SCC, and a run enters SCCs finitely often; any order of the sets does
+    too. For every order and candidate start level (the accepting level first), the
+    entries are seeded in turn, each reusing a copy of its state that the earlier seeds
+    already reach, else the candidate level; the fewest copies win."""
+    best: tuple[int, list[int], dict[int, int]] | None = None
+    for order in _orders(sccs.relevant[c]):
+        sccs.relevant[c] = order
+        top = len(order)
+        for start in [top, *range(top)]:
+            seeds: dict[int, int] = {}
+            reached: set[tuple[int, int]] = set()
+            for q in entries:
+                have = [lv for lv in range(top, -1, -1) if (q, lv) in reached]
+                seeds[q] = have[0] if have else start
+                if not have:
+                    sccs.closure({q: start}, c, budget, reached)
+            if best is None or len(reached) < best[0]:
+                best = (len(reached), order, seeds)
+    assert best is not None
+    sccs.relevant[c] = best[1]
+    return best[2]
 
 
 def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None) -> BuchiAutomaton:
@@ -58,42 +185,14 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
         State names are ``q`` or ``q.l`` (state of ``gba``, counter level); metadata is
         copied.
     """
-    n, k = gba.num_states, gba.num_sets
-    out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]  # (dst, marks, edge)
-    for idx, (e, mk) in enumerate(zip(gba.edges, gba.marks, strict=True)):
-        if e.guard.cubes:
-            out[e.src].append((e.dst, sum(1 << x for x in mk), idx))
-    adj = [[d for d, _, _ in o] for o in out]
-    comps = tarjan(adj)
-    comp_of = [0] * n
-    for c, states in enumerate(comps):
-        for q in states:
-            comp_of[q] = c
-    full = (1 << k) - 1
-    # per SCC: marks on all internal edges (AND), marks on some internal edge (OR)
-    every: list[int] = [full] * len(comps)
-    some: list[int] = [0] * len(comps)
-    has_internal = [False] * len(comps)
-    for q in range(n):
-        for d, m, _ in out[q]:
-            c = comp_of[q]
-            if comp_of[d] == c:
-                has_internal[c] = True
-                every[c] &= m
-                some[c] |= m
-    accepting_scc = [has_internal[c] and some[c] == full for c in range(len(comps))]
-    # the sets that matter in each accepting SCC, in order
-    relevant = [
-        [i for i in range(k) if not every[c] >> i & 1] if accepting_scc[c] else []
-        for c in range(len(comps))
-    ]
-    # level r (0..len(relevant)) of an accepting SCC; r == len(relevant) is accepting.
-    # Non-accepting SCCs use the single level -1.
+    sccs = _Sccs(gba)
+    chosen: dict[int, int] = {}
+    for c, qs in _entries(gba, sccs).items():
+        chosen.update(_choose_levels(sccs, c, qs, budget))
     ids: dict[tuple[int, int], int] = {}
     names: list[str] = []
     accepting: set[int] = set()
     queue: deque[tuple[int, int]] = deque()
-    first_level: dict[int, int] = {}
 
     def state(q: int, level: int) -> int:
         key = (q, level)
@@ -101,20 +200,14 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
         if v is None:
             v = ids[key] = len(names)
             names.append(gba.state_name(q) if level < 0 else f"{gba.state_name(q)}.{level}")
-            c = comp_of[q]
-            if accepting_scc[c] and level == len(relevant[c]):
+            c = sccs.comp_of[q]
+            if sccs.accepting[c] and level == len(sccs.relevant[c]):
                 accepting.add(v)
-            first_level.setdefault(q, level)
             queue.append(key)
         return v
 
     def entry_level(q: int) -> int:
-        c = comp_of[q]
-        if not accepting_scc[c]:
-            return -1
-        if q in first_level:
-            return first_level[q]
-        return len(relevant[c])
+        return chosen.get(q, -1)  # -1: the single copy of a non-accepting SCC
 
     initial = [state(q, entry_level(q)) for q in sorted(gba.initial)]
     edges: list[Edge] = []
@@ -125,20 +218,16 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
             budget.check("degeneralization")
         q, level = queue.popleft()
         src = ids[(q, level)]
-        c = comp_of[q]
-        for d, m, idx in out[q]:
+        c = sccs.comp_of[q]
+        for d, m, idx in sccs.out[q]:
             guard = gba.edges[idx].guard
-            if comp_of[d] != c:
-                edges.append(Edge(src, guard, state(d, entry_level(d))))
-                continue
-            if not accepting_scc[c]:
-                edges.append(Edge(src, guard, state(d, -1)))
-                continue
-            rel = relevant[c]
-            r = 0 if level == len(rel) else level
-            while r < len(rel) and m >> rel[r] & 1:
-                r += 1
-            edges.append(Edge(src, guard, state(d, r)))
+            if sccs.comp_of[d] != c:
+                dst = state(d, entry_level(d))
+            elif not sccs.accepting[c]:
+                dst = state(d, -1)
+            else:
+                dst = state(d, sccs.step(q, level, m))
+            edges.append(Edge(src, guard, dst))
     return BuchiAutomaton(
         num_states=len(names),
         initial=initial,

@@ -1,9 +1,11 @@
 from __future__ import annotations
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlcomm.omega import Edge, GeneralizedBuchiAutomaton, Guard, degeneralize
+from ltlcomm.omega import Edge, GeneralizedBuchiAutomaton, Guard, degeneralize, read_hoa_all
+from ltlcomm.omega.backends import spot_available
 
 A = ("a", "b")
 
@@ -47,3 +49,75 @@ def test_same_language_as_the_generalized_automaton(data, automaton_strategy, wo
         u, v = data.draw(word_strategy(A))
         assert ba.accepts(u, v) == gba.accepts(u, v)
     assert ba.is_empty() == gba.is_empty()
+
+
+def _pipeline_states(formula: str) -> int:
+    from ltlcomm.omega.cosimulation import reduce_iterated
+    from ltlcomm.omega.tableau import tableau
+
+    return degeneralize(reduce_iterated(tableau(formula))).num_states
+
+
+def test_entry_levels_and_set_order_are_chosen_per_scc():
+    # entering the SCC of G(b -> F c) at level 0 reuses the copy its edges create
+    assert _pipeline_states("G(a -> G(b -> F c))") == 3
+    # entering at the accepting level: the accepting copy is the only one needed
+    assert _pipeline_states("G(a -> F b)") == 2
+    # two sets; in the tableau's order 4 copies, in the other order 3 (Spot's count)
+    assert _pipeline_states("G(p0 -> (!p1 U (p1 U (p1 & p2))))") == 3
+
+
+def test_entries_reuse_existing_copies():
+    # two entries into one SCC {1, 2} with one set: 1 is entered at level 0, its copies
+    # reach 2 at the accepting level, which the second entry reuses (3 states, not 4)
+    t = Guard.true(A)
+    gba = GeneralizedBuchiAutomaton(
+        num_states=3,
+        initial={0},
+        atoms=A,
+        num_sets=1,
+        edges=[Edge(0, t, 1), Edge(0, t, 2), Edge(1, t, 2), Edge(2, t, 1)],
+        marks=[set(), set(), {0}, set()],
+    )
+    ba = degeneralize(gba)
+    assert ba.num_states == 3 and len(ba.accepting) == 1
+    assert ba.accepts([], [set()])
+
+
+@settings(max_examples=150)
+@given(data=st.data())
+def test_same_language_with_three_sets(data, automaton_strategy, word_strategy):
+    from hypothesis import assume
+
+    gba = data.draw(automaton_strategy(max_states=5, atoms=A, generalized=True))
+    assume(gba.num_sets >= 1)
+    # spread the marks over three sets: every order of the sets is tried
+    three = GeneralizedBuchiAutomaton(
+        num_states=gba.num_states,
+        initial=gba.initial,
+        atoms=A,
+        num_sets=3,
+        edges=gba.edges,
+        marks=[m | ({2} if k % 2 else set()) for k, m in enumerate(gba.marks)],
+    )
+    ba = degeneralize(three)
+    for _ in range(6):
+        u, v = data.draw(word_strategy(A))
+        assert ba.accepts(u, v) == three.accepts(u, v)
+    assert ba.is_empty() == three.is_empty()
+
+
+@pytest.mark.skipif(not spot_available(), reason="Spot's Python bindings absent")
+def test_against_spot_on_random_generalized_automata(random_hoa):
+    import random
+
+    import spot
+
+    rng = random.Random(1516)
+    for _ in range(250):
+        text = random_hoa(
+            rng, rng.randint(1, 7), rng.randint(1, 2), trans=True, sets=rng.randint(1, 3)
+        )
+        gba = read_hoa_all(text, generalized=True)[0]
+        ba = degeneralize(gba)
+        assert spot.are_equivalent(spot.automaton(ba.to_hoa()), spot.automaton(text)), text
