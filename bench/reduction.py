@@ -14,8 +14,10 @@ Per stage: states, edges and CPU milliseconds (``time.process_time``; wall time 
 as the machine is shared). Spot's state count (the ``spot`` backend's options) is the
 baseline, and every new automaton is checked equivalent to Spot's with
 ``spot.are_equivalent`` (column ``bad``). A formula whose tableau or pipeline runs past
-``--timeout`` seconds counts as a timeout for both. Saves ``bench/results/reduction.json``
-and ``reduction.txt`` (or ``--out``) with the machine, versions, seed and baseline.
+``--timeout`` seconds counts as a timeout for both; Spot runs in a child process that is
+killed past ``--timeout`` + 10 s (translation and equivalence check). Saves
+``bench/results/reduction.json`` and ``reduction.txt`` (or ``--out``) with the machine,
+versions, seed and baseline.
 
 Usage: .venv/bin/python bench/reduction.py [--timeout T] [--random N] [--kmax K]
        [--families f1,f2] [--baseline REV] [--out PATH]
@@ -25,6 +27,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import multiprocessing as mp
 import platform
 import statistics
 import subprocess
@@ -94,11 +97,59 @@ def run_pipeline(gba, budget: Budget, stages) -> dict[str, object]:
     return out
 
 
-def one_formula(f: str, timeout: float, old_degen, spot) -> dict[str, object]:
+def _spot_worker(conn) -> None:
+    """Spot in a child process: translate a formula (the spot backend's options) and,
+    when given our automaton's HOA text, check the two equivalent."""
+    import spot
+
     args, xargs = SPOT_OPTIONS
+    spot.translate("G F a & F b", *args, xargs=xargs)  # warm up
+    while True:
+        msg = conn.recv()
+        if msg is None:
+            return
+        f, hoa = msg
+        theirs, c, w = _timed(lambda f=f: spot.translate(f, *args, xargs=xargs))
+        out: dict[str, object] = {
+            "states": theirs.num_states(),
+            "edges": theirs.num_edges(),
+            "cpu_ms": c,
+            "ms": w,
+        }
+        if hoa is not None:
+            out["equivalent"] = bool(spot.are_equivalent(spot.automaton(hoa), theirs))
+        conn.send(out)
+
+
+class SpotWorker:
+    """Spot in a child process, killed and restarted when it runs past the limit (Spot
+    too is exponential on some families)."""
+
+    def __init__(self) -> None:
+        self.ctx = mp.get_context("fork")
+        self._start()
+
+    def _start(self) -> None:
+        self.conn, child = self.ctx.Pipe()
+        self.proc = self.ctx.Process(target=_spot_worker, args=(child,), daemon=True)
+        self.proc.start()
+
+    def run(self, f: str, hoa: str | None, timeout: float) -> dict[str, object] | None:
+        self.conn.send((f, hoa))
+        if self.conn.poll(timeout):
+            return self.conn.recv()
+        self.proc.kill()
+        self.proc.join()
+        self._start()
+        return None
+
+    def close(self) -> None:
+        self.conn.send(None)
+        self.proc.join(5)
+
+
+def one_formula(f: str, timeout: float, old_degen, spot: SpotWorker) -> dict[str, object]:
     row: dict[str, object] = {"formula": f}
-    theirs, c, w = _timed(lambda: spot.translate(f, *args, xargs=xargs))
-    row["spot"] = {"states": theirs.num_states(), "edges": theirs.num_edges(), "cpu_ms": c, "ms": w}
     try:
         budget = Budget(timeout)
         gba, c, w = _timed(lambda: tableau(f, budget=budget))
@@ -124,10 +175,15 @@ def one_formula(f: str, timeout: float, old_degen, spot) -> dict[str, object]:
     except BackendTimeout as exc:
         row["timeout"] = str(exc)
         return row
-    mine = spot.automaton(new.pop("automaton").to_hoa())
+    hoa = new.pop("automaton").to_hoa()
     old.pop("automaton")
     row["old"], row["new"] = old, new
-    row["bad"] = not spot.are_equivalent(mine, theirs)
+    theirs = spot.run(f, hoa, timeout + 10.0)  # translation and equivalence check
+    if theirs is None:
+        row["spot_timeout"] = True
+        return row
+    row["bad"] = not theirs.pop("equivalent")
+    row["spot"] = theirs
     return row
 
 
@@ -136,7 +192,7 @@ def _med(xs: list[float]) -> float:
 
 
 def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
-    done = [r for r in rows if "timeout" not in r]
+    done = [r for r in rows if "timeout" not in r and "spot_timeout" not in r]
     sp = [r["spot"]["states"] for r in done]
     old = [r["old"]["states"] for r in done]
     new = [r["new"]["states"] for r in done]
@@ -147,7 +203,8 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
     return {
         "family": name,
         "n": len(rows),
-        "timeouts": len(rows) - len(done),
+        "timeouts": sum("timeout" in r for r in rows),
+        "spot_timeouts": sum("spot_timeout" in r for r in rows),
         "bad": sum(bool(r["bad"]) for r in done),
         "median_states": {"old": _med(old), "new": _med(new), "spot": _med(sp)},
         "max_ratio": {
@@ -176,7 +233,8 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
 
 
 HEADER = (
-    f"{'family':10} {'n':>3} {'t/o':>3} {'bad':>3} | {'old':>5} {'new':>5} {'spot':>5} | "
+    f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
+    f"{'old':>5} {'new':>5} {'spot':>5} | "
     f"{'maxr old':>8} {'new':>5} | {'>spot old':>9} {'new':>4} | "
     f"{'cpu tab':>8} {'old':>7} {'new':>7} {'gba':>6} {'degen':>6} {'ba':>6} | "
     f"{'tot old':>8} {'new':>8} {'wall':>8}"
@@ -187,7 +245,7 @@ def line(s: dict[str, object]) -> str:
     m, r, a = s["median_states"], s["max_ratio"], s["above_spot"]
     c, t = s["median_cpu_ms"], s["total_cpu_ms"]
     return (
-        f"{s['family']:10} {s['n']:3} {s['timeouts']:3} {s['bad']:3} | "
+        f"{s['family']:10} {s['n']:3} {s['timeouts']:3} {s['spot_timeouts']:3} {s['bad']:3} | "
         f"{m['old']:5.1f} {m['new']:5.1f} {m['spot']:5.1f} | "
         f"{r['old']:8.2f} {r['new']:5.2f} | {a['old']:9} {a['new']:4} | "
         f"{c['tableau']:8.1f} {c['old']:7.1f} {c['new']:7.1f} "
@@ -208,6 +266,7 @@ def main() -> None:
     args = ap.parse_args()
     import spot
 
+    worker = SpotWorker()
     old_degen, commit = baseline_degeneralize(args.baseline)
     families = {**translate_bench.parametrised(args.kmax), **translate_bench.pattern_lists()}
     families["random"] = translate_bench.random_family(args.random, args.seed)
@@ -218,6 +277,8 @@ def main() -> None:
         f"reductions after the tableau: old (reduce, degeneralize of {args.baseline} "
         f"{commit[:7]}, reduce) vs new (reduce_iterated, degeneralize, reduce_iterated); "
         f"{args.timeout:g} s per formula;",
+        "t/o: the tableau or a pipeline ran past the limit; s/o: Spot did (limit + 10 s, with "
+        "the equivalence check);\n"
         "states: medians over the formulas that finished; maxr = max states / Spot's; "
         ">spot = formulas above Spot's count; bad = new automaton not equivalent to Spot's;",
         "cpu: median CPU ms per formula (tableau; old and new reduction pipelines; new stages),"
@@ -226,14 +287,16 @@ def main() -> None:
         "-" * len(HEADER),
     ]
     print("\n".join(lines), flush=True)
+    one_formula("(G F a | F G b) & F c", args.timeout, old_degen, worker)  # warm up
     summary, rows_out = [], {}
     for name, fs in families.items():
-        rows = [one_formula(f, args.timeout, old_degen, spot) for f in fs]
+        rows = [one_formula(f, args.timeout, old_degen, worker) for f in fs]
         s = summarize(name, rows)
         summary.append(s)
         rows_out[name] = rows
         lines.append(line(s))
         print(lines[-1], flush=True)
+    worker.close()
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     meta = {

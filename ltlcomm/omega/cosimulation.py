@@ -203,21 +203,25 @@ def reduce_iterated(
     aut: A, *, exclusive: bool = False, max_rounds: int = 6, budget: Budget | None = None
 ) -> A:
     """Trim, then alternate forward direct-simulation reduction (quotient and little
-    brothers, :func:`~ltlcomm.omega.simulation.reduce_simulation`), trimming and the
-    backward-simulation quotient until nothing changes (at most ``max_rounds`` rounds).
+    brothers, :func:`~ltlcomm.omega.simulation.reduce_simulation`) and the
+    backward-simulation quotient, trimming after each, until neither removes a state or
+    an edge (at most ``max_rounds`` rounds of both).
 
     The language is unchanged (on exclusive words only, with ``exclusive``). A
     ``budget`` is checked in every stage.
     """
     aut = restrict_exclusive(aut) if exclusive else trim(aut)
-    for _ in range(max_rounds):
-        before = (aut.num_states, len(aut.edges))
-        forward = reduce_simulation(aut, exclusive=exclusive, budget=budget)
-        if forward is not aut:
-            aut = trim(forward)
-        backward = reduce_cosimulation(aut, exclusive=exclusive, budget=budget)
-        if backward is not aut:
-            aut = trim(backward)
-        if (aut.num_states, len(aut.edges)) == before:
+    stages = (reduce_simulation, reduce_cosimulation)
+    clean = 0  # how many stages in a row removed no state and no edge
+    for k in range(2 * max_rounds):
+        smaller = stages[k % 2](aut, exclusive=exclusive, budget=budget)
+        if smaller is not aut:
+            smaller = trim(smaller)
+        if (smaller.num_states, len(smaller.edges)) == (aut.num_states, len(aut.edges)):
+            clean += 1
+        else:
+            clean = 0
+        aut = smaller
+        if clean == 2:  # neither stage finds more to remove
             break
     return aut

@@ -57,20 +57,37 @@ def letter_classes(
     [0, 1, 3]
     """
     distinct = list(dict.fromkeys(guards))
+    # the classes depend on the set of guards only (any letter of a class represents it):
+    # the forward and backward simulations of one automaton share them
+    key = (frozenset(distinct), tuple(atoms), exclusive)
+    got = _LETTER_CLASSES.get(key)
+    if got is None:
+        if len(_LETTER_CLASSES) > 1_000:
+            _LETTER_CLASSES.clear()
+        got = _LETTER_CLASSES[key] = _letter_classes(distinct, atoms, exclusive)
+    return list(got)
+
+
+_LETTER_CLASSES: dict[tuple[frozenset[Guard], tuple[str, ...], bool], tuple[int, ...]] = {}
+
+
+def _letter_classes(
+    distinct: list[Guard], atoms: Sequence[str], exclusive: bool
+) -> tuple[int, ...]:
     if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
         letters = np.array(
             exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
         )
         if not distinct:
-            return [int(letters[0])]
+            return (int(letters[0]),)
         if len(letters) * len(distinct) <= _SMALL:
             seen: dict[tuple[bool, ...], int] = {}
             for m in letters.tolist():
                 seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
-            return sorted(seen.values())
+            return tuple(sorted(seen.values()))
         table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
         _, first = np.unique(table, axis=0, return_index=True)
-        return sorted(int(letters[i]) for i in first)
+        return tuple(sorted(int(letters[i]) for i in first))
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
@@ -81,7 +98,7 @@ def letter_classes(
                     nxt.append(part)
         regions = nxt
     picks = [r.pick() for r in regions]
-    return sorted(m for m in picks if m is not None)
+    return tuple(sorted(m for m in picks if m is not None))
 
 
 def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
