@@ -117,7 +117,13 @@ def _spot_worker(conn) -> None:
             "ms": w,
         }
         if hoa is not None:
-            out["equivalent"] = bool(spot.are_equivalent(spot.automaton(hoa), theirs))
+            mine = spot.automaton(hoa)
+            try:
+                out["equivalent"] = bool(spot.are_equivalent(mine, theirs))
+            except RuntimeError:  # Spot's limit of 32 acceptance sets in a complement
+                # one direction only: no word of ours satisfies the negation
+                neg = spot.translate(spot.formula.Not(spot.formula(f)))
+                out["equivalent"] = None if mine.intersects(neg) is False else False
         conn.send(out)
 
 
@@ -137,7 +143,10 @@ class SpotWorker:
     def run(self, f: str, hoa: str | None, timeout: float) -> dict[str, object] | None:
         self.conn.send((f, hoa))
         if self.conn.poll(timeout):
-            return self.conn.recv()
+            try:
+                return self.conn.recv()
+            except EOFError:  # the child failed: counted as Spot not answering
+                pass
         self.proc.kill()
         self.proc.join()
         self._start()
@@ -182,7 +191,9 @@ def one_formula(f: str, timeout: float, old_degen, spot: SpotWorker) -> dict[str
     if theirs is None:
         row["spot_timeout"] = True
         return row
-    row["bad"] = not theirs.pop("equivalent")
+    same = theirs.pop("equivalent")
+    row["bad"] = same is False
+    row["one_sided"] = same is None
     row["spot"] = theirs
     return row
 
@@ -206,6 +217,7 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
         "timeouts": sum("timeout" in r for r in rows),
         "spot_timeouts": sum("spot_timeout" in r for r in rows),
         "bad": sum(bool(r["bad"]) for r in done),
+        "one_sided": sum(bool(r["one_sided"]) for r in done),
         "median_states": {"old": _med(old), "new": _med(new), "spot": _med(sp)},
         "max_ratio": {
             "old": max((o / s for o, s in zip(old, sp, strict=True) if s), default=0.0),
@@ -279,8 +291,11 @@ def main() -> None:
         f"{args.timeout:g} s per formula;",
         "t/o: the tableau or a pipeline ran past the limit; s/o: Spot did (limit + 10 s, with "
         "the equivalence check);\n"
+        "bad: new automaton not equivalent to Spot's (where Spot's complement is past its 32 "
+        "sets, only the inclusion in the formula's language is checked: see one_sided in the "
+        "JSON);\n"
         "states: medians over the formulas that finished; maxr = max states / Spot's; "
-        ">spot = formulas above Spot's count; bad = new automaton not equivalent to Spot's;",
+        ">spot = formulas above Spot's count;",
         "cpu: median CPU ms per formula (tableau; old and new reduction pipelines; new stages),"
         " tot = total CPU ms, wall = total wall ms of the new pipeline",
         HEADER,

@@ -151,6 +151,8 @@ def _choose_levels(
     already reach, else the candidate level; the fewest copies win."""
     best: tuple[int, list[int], dict[int, int]] | None = None
     for order in _orders(sccs.relevant[c]):
+        if budget is not None:
+            budget.check("degeneralization (levels)")
         sccs.relevant[c] = order
         top = len(order)
         for start in [top, *range(top)]:
@@ -185,6 +187,8 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
         State names are ``q`` or ``q.l`` (state of ``gba``, counter level); metadata is
         copied.
     """
+    if budget is not None:
+        budget.check("degeneralization")
     sccs = _Sccs(gba)
     chosen: dict[int, int] = {}
     for c, qs in _entries(gba, sccs).items():

@@ -196,6 +196,8 @@ def direct_simulation(
     n = aut.num_states
     if n == 0:
         return []
+    if budget is not None:
+        budget.check("direct simulation")
     marks = _marked(aut)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)

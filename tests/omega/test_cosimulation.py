@@ -246,3 +246,23 @@ def test_fg_gf_disjunction_reaches_spots_size():
         f = " | ".join(f"(F G a{i} & G F b{i})" for i in range(1, k + 1))
         ba = reduce_iterated(degeneralize(reduce_iterated(tableau(f))))
         assert ba.num_states == 1 + 2 * k, (f, ba.num_states)
+
+
+def test_a_spent_budget_stops_every_stage():
+    import time
+
+    from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega.degeneralize import degeneralize
+    from ltlcomm.omega.tableau import Budget
+
+    gba = tableau("(G F a1 | F G b1) & (G F a2 | F G b2)")
+    spent = Budget(0.001)
+    time.sleep(0.01)
+    for stage in (
+        lambda: reduce_iterated(gba, budget=spent),
+        lambda: reduce_cosimulation(gba, budget=spent),
+        lambda: backward_simulation(_waiting_states(), budget=spent),
+        lambda: degeneralize(gba, budget=spent),
+    ):
+        with pytest.raises(BackendTimeout, match=r"longer than 0\.001 s"):
+            stage()
