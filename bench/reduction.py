@@ -8,7 +8,9 @@ tableau's generalized Büchi automaton is built once, then both pipelines run on
   accepting SCC at the accepting level), ``reduce`` on the Büchi automaton;
 * new: ``reduce_iterated`` (forward simulation, trimming and the backward-simulation
   quotient, alternated) on the GBA, ``degeneralize`` with the per-SCC choice of entry
-  levels and set order, ``reduce_iterated`` on the Büchi automaton.
+  levels and set order, ``reduce_iterated`` on the Büchi automaton;
+* and, measured beside them: the delayed-simulation quotient (``reduce_delayed``, then
+  ``reduce_iterated``) on the new automaton (column ``+dly``).
 
 Per stage: states, edges and CPU milliseconds (``time.process_time``; wall time beside it,
 as the machine is shared). Spot's state count (the ``spot`` backend's options) is the
@@ -47,6 +49,7 @@ from ltlcomm.errors import BackendTimeout  # noqa: E402
 from ltlcomm.omega.backends import SPOT_OPTIONS  # noqa: E402
 from ltlcomm.omega.cosimulation import reduce_iterated  # noqa: E402
 from ltlcomm.omega.degeneralize import degeneralize  # noqa: E402
+from ltlcomm.omega.delayed import reduce_delayed  # noqa: E402
 from ltlcomm.omega.tableau import Budget, tableau  # noqa: E402
 from ltlcomm.omega.translate import reduce  # noqa: E402
 
@@ -157,6 +160,11 @@ class SpotWorker:
         self.proc.join(5)
 
 
+def _delayed_then_iterated(ba, budget: Budget):
+    more = reduce_delayed(ba, budget=budget)
+    return more if more is ba else reduce_iterated(more, budget=budget)
+
+
 def one_formula(f: str, timeout: float, old_degen, spot: SpotWorker) -> dict[str, object]:
     row: dict[str, object] = {"formula": f}
     try:
@@ -184,7 +192,14 @@ def one_formula(f: str, timeout: float, old_degen, spot: SpotWorker) -> dict[str
     except BackendTimeout as exc:
         row["timeout"] = str(exc)
         return row
-    hoa = new.pop("automaton").to_hoa()
+    ba = new.pop("automaton")
+    try:  # the delayed-simulation quotient after the new pipeline: does it pay?
+        budget = Budget(timeout)
+        more, c, w = _timed(lambda: _delayed_then_iterated(ba, budget))
+        row["delayed"] = {"states": more.num_states, "edges": len(more.edges), "cpu_ms": c}
+    except BackendTimeout:
+        row["delayed"] = {"states": ba.num_states, "edges": len(ba.edges), "timeout": True}
+    hoa = ba.to_hoa()
     old.pop("automaton")
     row["old"], row["new"] = old, new
     theirs = spot.run(f, hoa, timeout + 10.0)  # translation and equivalence check
@@ -207,6 +222,7 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
     sp = [r["spot"]["states"] for r in done]
     old = [r["old"]["states"] for r in done]
     new = [r["new"]["states"] for r in done]
+    dly = [r["delayed"]["states"] for r in done]
 
     def stage(which: str, key: str, what: str = "cpu_ms") -> float:
         return _med([r[which][key][what] for r in done])
@@ -218,7 +234,12 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
         "spot_timeouts": sum("spot_timeout" in r for r in rows),
         "bad": sum(bool(r["bad"]) for r in done),
         "one_sided": sum(bool(r["one_sided"]) for r in done),
-        "median_states": {"old": _med(old), "new": _med(new), "spot": _med(sp)},
+        "median_states": {
+            "old": _med(old),
+            "new": _med(new),
+            "spot": _med(sp),
+            "new_delayed": _med(dly),
+        },
         "max_ratio": {
             "old": max((o / s for o, s in zip(old, sp, strict=True) if s), default=0.0),
             "new": max((o / s for o, s in zip(new, sp, strict=True) if s), default=0.0),
@@ -226,6 +247,7 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
         "above_spot": {
             "old": sum(o > s for o, s in zip(old, sp, strict=True)),
             "new": sum(o > s for o, s in zip(new, sp, strict=True)),
+            "new_delayed": sum(o > s for o, s in zip(dly, sp, strict=True)),
         },
         "median_cpu_ms": {
             "tableau": _med([r["tableau"]["cpu_ms"] for r in done]),
@@ -234,6 +256,7 @@ def summarize(name: str, rows: list[dict[str, object]]) -> dict[str, object]:
             "new_reduce_gba": stage("new", "reduce_gba"),
             "new_degeneralize": stage("new", "degeneralize"),
             "new_reduce_ba": stage("new", "reduce_ba"),
+            "delayed": _med([r["delayed"].get("cpu_ms", 0.0) for r in done]),
         },
         "total_cpu_ms": {
             "tableau": sum(r["tableau"]["cpu_ms"] for r in done),
@@ -249,7 +272,7 @@ HEADER = (
     f"{'old':>5} {'new':>5} {'spot':>5} | "
     f"{'maxr old':>8} {'new':>5} | {'>spot old':>9} {'new':>4} | "
     f"{'cpu tab':>8} {'old':>7} {'new':>7} {'gba':>6} {'degen':>6} {'ba':>6} | "
-    f"{'tot old':>8} {'new':>8} {'wall':>8}"
+    f"{'tot old':>8} {'new':>8} {'wall':>8} | {'+dly':>5} {'>sp':>3} {'cpu':>5}"
 )
 
 
@@ -262,8 +285,20 @@ def line(s: dict[str, object]) -> str:
         f"{r['old']:8.2f} {r['new']:5.2f} | {a['old']:9} {a['new']:4} | "
         f"{c['tableau']:8.1f} {c['old']:7.1f} {c['new']:7.1f} "
         f"{c['new_reduce_gba']:6.1f} {c['new_degeneralize']:6.1f} {c['new_reduce_ba']:6.1f} | "
-        f"{t['old']:8.0f} {t['new']:8.0f} {t['new_wall']:8.0f}"
+        f"{t['old']:8.0f} {t['new']:8.0f} {t['new_wall']:8.0f} | "
+        f"{m['new_delayed']:5.1f} {a['new_delayed']:3} {c['delayed']:5.1f}"
     )
+
+
+def _rounded(x: object) -> object:
+    """``x`` with every float rounded to 0.01 (milliseconds, ratios): a smaller file."""
+    if isinstance(x, float):
+        return round(x, 2)
+    if isinstance(x, dict):
+        return {k: _rounded(v) for k, v in x.items()}
+    if isinstance(x, list):
+        return [_rounded(v) for v in x]
+    return x
 
 
 def main() -> None:
@@ -297,7 +332,9 @@ def main() -> None:
         "states: medians over the formulas that finished; maxr = max states / Spot's; "
         ">spot = formulas above Spot's count;",
         "cpu: median CPU ms per formula (tableau; old and new reduction pipelines; new stages),"
-        " tot = total CPU ms, wall = total wall ms of the new pipeline",
+        " tot = total CPU ms, wall = total wall ms of the new pipeline;\n"
+        "+dly: median states after the delayed-simulation quotient (then reduce_iterated) on "
+        "the new automaton, >sp its formulas above Spot, cpu its median CPU ms",
         HEADER,
         "-" * len(HEADER),
     ]
@@ -328,7 +365,8 @@ def main() -> None:
         "baseline": {"rev": args.baseline, "commit": commit},
         "date": time.strftime("%Y-%m-%d %H:%M:%S UTC", time.gmtime()),
     }
-    out.write_text(json.dumps({"meta": meta, "summary": summary, "rows": rows_out}, indent=1))
+    data = _rounded({"meta": meta, "summary": summary, "rows": rows_out})
+    out.write_text(json.dumps(data, separators=(",", ":")) + "\n")
     out.with_suffix(".txt").write_text("\n".join(lines) + "\n")
     print(f"saved {out} and {out.with_suffix('.txt')}")
 
