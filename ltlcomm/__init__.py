@@ -97,6 +97,7 @@ _EXPORTS: dict[str, str] = {
     "RRTParams": "ltlcomm.reach",
     "Trajectory": "ltlcomm.reach",
     "certify": "ltlcomm.reach",
+    "step_lower_bound": "ltlcomm.reach.bounds",
     "build_transition_system": "ltlcomm.abstraction",
     "AbstractionSpec": "ltlcomm.abstraction",
     # end to end

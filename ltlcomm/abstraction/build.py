@@ -429,12 +429,29 @@ def solve_pair(job: PairJob) -> PairResult:
 
     Rebuilds the system and the workspace from the job's arrays and calls
     :func:`ltlcomm.reach.find_transition` with the pair's seed, the source's initial set
-    and the target's initial set.
+    and the target's initial set; unless the step lower bound
+    (:func:`~ltlcomm.abstraction.ondemand.job_step_bound`) proves that no trajectory of
+    at most ``N_max L_max`` steps can reach the target, then the pair is recorded as not
+    found, with ``stats["unreachable"]`` saying why, and no tree is grown.
     """
+    from ltlcomm.abstraction.ondemand import job_step_bound
     from ltlcomm.reach import RRTParams, find_transition
 
     start = time.perf_counter()
-
+    bound = job_step_bound(job)
+    if bound.unreachable:  # no tree of N_max iterations can reach the target: skip it
+        why = bound.reason()
+        return PairResult(
+            job.source,
+            job.target,
+            job.seed,
+            False,
+            None,
+            None,
+            None,
+            {"unreachable": why, "rejections": {"unreachable by the input bound": 1}},
+            time.perf_counter() - start,
+        )
     system, workspace = job.plant_and_map()
     res = find_transition(
         system,
@@ -823,4 +840,9 @@ def _on_demand_goal(spec: AbstractionSpec, stop: str | None) -> OnDemandGoal:
             'a plan for the formula can use (or use transitions = "all")',
             path="specification.formula",
         )
-    return OnDemandGoal(spec.formula, spec.rho_bar, spec.stop if stop is None else stop)  # type: ignore[arg-type]
+    return OnDemandGoal(
+        spec.formula,
+        spec.rho_bar,
+        spec.stop if stop is None else stop,  # type: ignore[arg-type]
+        spec.objective,
+    )

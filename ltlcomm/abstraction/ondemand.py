@@ -26,6 +26,38 @@ weights: replacing ``(M, k)`` by ``(k'/L_max, k')`` with ``k' >= k`` moves
 of the walk). A shorter optimistic time would *not* be a bound: a long edge of rate near
 ``1 / L_max`` pulls a walk's rate down more than a short one.
 
+**Why the rate objective needs (almost) every pair.** A pair not computed yet may have a
+trajectory of rate ``1 / L_max`` (every hold as long as allowed), over as many steps as a
+tree can take; no bound on ``k_M`` from above is known before its tree has grown. Any
+computed accepting cycle of rate above ``1 / L_max`` can then be beaten by a cycle through
+that pair, so ``stop="optimal"`` with the rate objective computes every pair that lies on
+an accepting cycle, or a path to one, of the optimistic product. That is a fact of the
+objective, not a weakness of the bound. What is sound, and done here:
+
+- pairs that cannot exist are never grown: :func:`job_step_bound` (an LP per number of
+  steps, :mod:`ltlcomm.reach.bounds`) proves that no ``k <= N_max L_max`` steps reach the
+  target, and :func:`~ltlcomm.abstraction.solve_pair` then records the pair as
+  "unreachable by the input bound" without running Algorithm 1 (in both modes);
+- pairs no plan can use are never computed: :func:`useful_pairs` are those with a product
+  edge on a path from an initial state to an accepting component of the optimistic
+  product; every candidate plan lies in them, so the other pairs are never asked for.
+
+**Objective "time", exact** (``objective="time"``, ``stop="optimal"``). The least total
+time subject to ``rate < rho_bar`` is planned on a *relaxed* system: the computed pairs
+with their true weights, every pair not computed yet with ``w2`` = its step lower bound
+(:func:`job_step_bound`, at first 1) and no rate constraint on the cycles through it
+(:func:`~ltlcomm.synthesis.time.least_time_lasso` with ``relaxed``). Every lasso of the
+full T is a lasso of the relaxed system, no longer and admitted there (a cycle of computed
+pairs keeps its rate; one through a pair not computed is admitted whatever its rate), so
+the relaxed optimum is at most the full build's least time. Each round takes the relaxed
+optimum; its uncomputed pairs first get their LP bound (a pair the bound proves
+unreachable is computed at once, which costs the LP only), and once every one of them has
+its bound, they are computed. **Stopping rule**: when the relaxed optimum uses computed
+pairs only, it is a lasso of the full T with the rate constraint met, of time at most the
+full build's least time: it *is* the least time (and when the relaxed system has no
+admitted lasso, neither has the full T). Each round computes or bounds at least one pair,
+so the loop ends.
+
 Each pair has the same seed as in the full build (:func:`~ltlcomm.abstraction.pair_seed`),
 so each computed pair gives exactly the full build's answer, and checkpoints are shared
 between the two modes.
@@ -40,34 +72,54 @@ from typing import TYPE_CHECKING, Literal
 from ltlcomm.errors import ProblemError
 
 if TYPE_CHECKING:  # pragma: no cover
-    from ltlcomm.abstraction.build import PairResult, PairRunner
+    from ltlcomm.abstraction.build import PairJob, PairResult, PairRunner
     from ltlcomm.abstraction.spec import AbstractionSpec
     from ltlcomm.graphs import TransitionSystem
+    from ltlcomm.omega import BuchiAutomaton
+    from ltlcomm.reach.bounds import StepBound
     from ltlcomm.synthesis import NoPlan, Plan
+
+Pair = tuple[str, str]
 
 __all__ = [
     "OnDemandGoal",
     "OnDemandLog",
     "expected_system",
+    "job_step_bound",
     "optimistic_system",
     "optimistic_weights",
+    "relaxed_time_system",
     "run_on_demand",
+    "useful_pairs",
 ]
 
 Stop = Literal["optimal", "feasible"]
+Objective = Literal["rate", "time"]
 
 
 @dataclass(frozen=True)
 class OnDemandGoal:
-    """What the plan must satisfy: the formula, the rate bound and when to stop."""
+    """What the plan must satisfy: the formula, the rate bound, when to stop and what
+    "optimal" means (the least rate, or the least time under ``rho_bar``)."""
 
     formula: str
     rho_bar: float | Fraction | str | None = None
     stop: Stop = "optimal"
+    objective: Objective = "rate"
 
     def __post_init__(self) -> None:
         if self.stop not in ("optimal", "feasible"):
             raise ProblemError(f"on-demand stop must be 'optimal' or 'feasible', got {self.stop!r}")
+        if self.objective not in ("rate", "time"):
+            raise ProblemError(
+                f"on-demand objective must be 'rate' or 'time', got {self.objective!r}"
+            )
+        if self.objective == "time" and self.rho_bar is None:
+            raise ProblemError(
+                "specification.rho_bar: missing; objective 'time' minimises the time subject "
+                "to rate < rho_bar, so an on-demand build for it needs rho_bar",
+                path="specification.rho_bar",
+            )
 
 
 @dataclass(frozen=True)
@@ -76,6 +128,8 @@ class OnDemandLog:
 
     rounds: tuple[tuple[tuple[str, str], ...], ...]
     plan: Plan | NoPlan
+    bounds: dict[Pair, int] | None = None
+    """Objective "time": the step lower bounds of the pairs that got one (LP solved)."""
 
 
 def optimistic_weights(spec: AbstractionSpec) -> tuple[int, int]:
@@ -153,6 +207,157 @@ def expected_system(
     )
 
 
+def job_step_bound(job: PairJob) -> StepBound:
+    """The step lower bound of one pair (:func:`ltlcomm.reach.bounds.step_lower_bound`
+    with ``k_max = N_max L_max``, the state constraint ``X`` of the job, its ``U`` and
+    ``W``): every trajectory Algorithm 1 can certify for the pair takes at least
+    ``.lower`` steps, and none exists when ``.unreachable``."""
+    from ltlcomm.reach.bounds import step_lower_bound
+
+    k_max = int(job.rrt["N_max"]) * int(job.rrt["L_max"])
+    return step_lower_bound(
+        job.A, job.B, job.initial_set, job.target_set, k_max=k_max, U=job.U, X=job.X, W=job.W
+    )
+
+
+def useful_pairs(
+    spec: AbstractionSpec, results: dict[Pair, PairResult], formula: str
+) -> frozenset[Pair]:
+    """The pairs a plan for ``formula`` could use: those with an edge of the optimistic
+    product (:func:`optimistic_system` x the formula's automaton, reachable part) from
+    which an accepting component can be reached. A plan is a path from an initial state
+    into an accepting component and a cycle inside it, so it never takes another pair,
+    and adding the true weights of other pairs to T changes no plan: leaving them out is
+    sound in every mode and for both objectives."""
+    import networkx as nx
+
+    from ltlcomm.graphs import accepting_components, product
+    from ltlcomm.omega import translate
+
+    ts = optimistic_system(spec, results)
+    P = product(ts, translate(formula, "auto", exclusive=ts.is_exclusive))
+    targets = set().union(*accepting_components(P.graph, P.accepting))
+    live = set(targets)
+    for v in targets:
+        if v in live:
+            live |= nx.ancestors(P.graph, v)
+    return frozenset((str(u[0]), str(v[0])) for u, v in P.graph.edges if v in live and u in live)
+
+
+def relaxed_time_system(
+    spec: AbstractionSpec, results: dict[Pair, PairResult], bounds: dict[Pair, int]
+) -> tuple[TransitionSystem, frozenset[Pair]]:
+    """The relaxed system of objective "time" (module docstring) and its relaxed edges:
+    the computed pairs at their true weights, every other pair at ``w2 = bounds.get(pair,
+    1)`` (``w1 = ceil(w2 / L_max)``, which the relaxation ignores)."""
+    from ltlcomm.graphs import TransitionSystem
+
+    L = spec.rrt.L_max
+    edges: list[tuple[str, str, int, int]] = []
+    relaxed: list[Pair] = []
+    for pair in spec.pairs:
+        r = results.get(pair)
+        if r is None:
+            k = max(1, int(bounds.get(pair, 1)))
+            edges.append((*pair, -(-k // L), k))
+            relaxed.append(pair)
+        elif r.found:
+            assert r.communications is not None and r.steps is not None
+            edges.append((*pair, r.communications, r.steps))
+    ts = TransitionSystem(
+        states=list(spec.regions),
+        initial=spec.initial_region,
+        labels={name: frozenset({name}) for name in spec.regions},
+        edges=edges,
+    )
+    return ts, frozenset(relaxed)
+
+
+def _time_budget(
+    ts: TransitionSystem,
+    computed: TransitionSystem,
+    aut: BuchiAutomaton,
+    relaxed: frozenset[Pair],
+    goal: OnDemandGoal,
+) -> int | None:
+    """An admitted lasso's time on the relaxed system (an upper bound of its optimum), or
+    None when it has none: the rate plan of the computed pairs, and for every accepting
+    component with a relaxed edge ``u -> v``, the lasso ``init .. u -> v .. f .. u``
+    through an accepting ``f`` of it."""
+    import networkx as nx
+
+    from ltlcomm.graphs import accepting_components, product
+    from ltlcomm.synthesis import Plan, synthesize
+
+    best: int | None = None
+    plan = synthesize(computed, aut, rho_bar=goal.rho_bar, objective="rate")
+    if isinstance(plan, Plan):
+        best = plan.total_steps
+    P = product(ts, aut)
+    if not P.initial:
+        return best
+    dist = nx.multi_source_dijkstra_path_length(P.graph, set(P.initial), weight="w2")
+    for comp in accepting_components(P.graph, P.accepting):
+        C = P.graph.subgraph(comp)
+        loose = [(u, v) for u, v in C.edges if (u[0], v[0]) in relaxed and u in dist]
+        if not loose:
+            continue
+        f = min((c for c in comp if c in P.accepting), key=repr)
+        to_f = nx.single_source_dijkstra_path_length(C.reverse(copy=False), f, weight="w2")
+        from_f = nx.single_source_dijkstra_path_length(C, f, weight="w2")
+        for u, v in loose:
+            t = dist[u] + C.edges[u, v]["w2"] + to_f[v] + from_f[u]
+            best = t if best is None else min(best, t)
+    return None if best is None else int(best)
+
+
+def _run_time(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
+    """Objective "time", ``stop="optimal"``: the loop of the module docstring."""
+    import itertools
+
+    from ltlcomm.omega import translate
+    from ltlcomm.synthesis import NoPlan, Plan, synthesize
+    from ltlcomm.synthesis.synthesize import as_rate_bound
+    from ltlcomm.synthesis.time import least_time_lasso
+
+    spec = runner.spec
+    rho = as_rate_bound(goal.rho_bar)
+    assert rho is not None  # OnDemandGoal checks it
+    step_bound = getattr(runner.solver, "step_bound", job_step_bound)
+    bounds: dict[Pair, int] = {}
+    rounds: list[tuple[Pair, ...]] = []
+    aut = translate(goal.formula, "auto", exclusive=True)  # each region labelled by its name
+    while True:
+        ts, relaxed = relaxed_time_system(spec, runner.results, bounds)
+        computed = optimistic_system(spec, runner.results, optimistic=False)
+        budget = _time_budget(ts, computed, aut, relaxed, goal)
+        found = None if budget is None else least_time_lasso(ts, aut, rho, budget, relaxed=relaxed)
+        needed: list[Pair] = []
+        if found is not None:
+            _, prefix, cycle, _ = found
+            walk = [*prefix, *cycle, cycle[0]]
+            needed = list(dict.fromkeys(p for p in itertools.pairwise(walk) if p in relaxed))
+        if not needed:  # the least time of the full T, or no admitted lasso at all
+            plan = synthesize(computed, aut, rho_bar=rho, objective="time")
+            assert found is None or isinstance(plan, Plan), "the relaxed optimum is admitted"
+            assert found is not None or isinstance(plan, NoPlan), "a plan is admitted relaxed"
+            return OnDemandLog(tuple(rounds), plan, dict(bounds))
+        fresh = [p for p in needed if p not in bounds]
+        if not fresh:
+            runner.compute(needed)
+            rounds.append(tuple(needed))
+            continue
+        ruled_out = []
+        for pair in fresh:
+            b = step_bound(runner.jobs[pair])
+            bounds[pair] = b.lower
+            if b.unreachable:
+                ruled_out.append(pair)
+        if ruled_out:  # the solver records them (solve_pair: without growing a tree)
+            runner.compute(ruled_out)
+            rounds.append(tuple(ruled_out))
+
+
 def _plan_pairs(plan: Plan) -> list[tuple[str, str]]:
     seen: dict[tuple[str, str], None] = {}
     for e in (*plan.prefix_edges, *plan.cycle_edges):
@@ -201,6 +406,8 @@ def run_on_demand(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
     """
     from ltlcomm.synthesis import Plan
 
+    if goal.objective == "time" and goal.stop == "optimal":
+        return _run_time(runner, goal)
     spec = runner.spec
     rounds: list[tuple[tuple[str, str], ...]] = []
     while True:

@@ -61,8 +61,11 @@ class AbstractionSpec:
     formula, rho_bar : str or None, number or None
         The specification an on-demand build plans for (unused by a full build).
     stop : {"optimal", "feasible"}
-        When an on-demand build stops: at the least rate, or at the first plan whose rate
+        When an on-demand build stops: at the optimum, or at the first plan whose rate
         is below ``rho_bar``.
+    objective : {"rate", "time"}
+        What the optimum of an on-demand build is: the least rate, or the least time
+        subject to ``rate < rho_bar``.
     identity : mapping
         JSON-ready data that determines T (for a problem file: its canonical content less
         the specification, simulation and executor); the checkpoints' fingerprint hashes it.
@@ -84,6 +87,7 @@ class AbstractionSpec:
     formula: str | None = None
     rho_bar: float | None = None
     stop: Literal["optimal", "feasible"] = "optimal"
+    objective: Literal["rate", "time"] = "rate"
 
     def __post_init__(self) -> None:
         missing = [r for r in self.regions if r not in self.initial_sets]

@@ -152,6 +152,7 @@ class Problem:
             formula=self.formula,
             rho_bar=self.rho_bar,
             stop=self.sections.abstraction.stop,
+            objective=self.objective,
         )
 
     # -- derived views ---------------------------------------------------------------------

@@ -142,7 +142,12 @@ def _good_mask(M: Relation, n: int) -> int:
 
 
 def least_time_lasso(
-    ts: TransitionSystem, automaton: Any, rho_bar: Fraction, budget: int
+    ts: TransitionSystem,
+    automaton: Any,
+    rho_bar: Fraction,
+    budget: int,
+    *,
+    relaxed: frozenset[tuple[State, State]] = frozenset(),
 ) -> tuple[int, tuple[State, ...], tuple[State, ...], int] | None:
     """The accepting lasso of `ts` of least total time with cycle rate below `rho_bar`.
 
@@ -154,6 +159,12 @@ def least_time_lasso(
     rho_bar : Fraction
     budget : int
         Largest total time considered (the rate-optimal plan's time is a valid bound).
+    relaxed : frozenset of (state, state)
+        Edges of `ts` whose weights are only bounds (the on-demand build's pairs not yet
+        computed): a cycle that takes one of them is admitted whatever its rate. Each gets
+        the cost ``-(budget * c_max + 1)``, ``c_max`` the largest cost of another edge: a
+        closed walk within the budget has at most `budget` edges (``w2 >= 1``), so its
+        other edges cannot bring its cost back to 0.
 
     Returns
     -------
@@ -165,10 +176,12 @@ def least_time_lasso(
     p, q = rho_bar.numerator, rho_bar.denominator
     L = _Letters(ts, automaton)
     G = ts.graph
-    out = {
-        s: [(v, q * d["w1"] - p * d["w2"], int(d["w2"])) for v, d in G.adj[s].items()]
-        for s in ts.states
-    }
+    edge_cost = {(u, v): q * d["w1"] - p * d["w2"] for u, v, d in G.edges(data=True)}
+    if relaxed:
+        c_max = max([0, *(c for e, c in edge_cost.items() if e not in relaxed)])
+        waive = -(budget * c_max + 1)
+        edge_cost |= {e: waive for e in edge_cost if e in relaxed}
+    out = {s: [(v, edge_cost[s, v], int(d["w2"])) for v, d in G.adj[s].items()] for s in ts.states}
     # prefix: Dijkstra over (x, S)
     start = (ts.initial, L.init_mask)
     dist: dict[tuple[State, int], int] = {start: 0}
