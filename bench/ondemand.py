@@ -41,6 +41,7 @@ import csv
 import json
 import os
 import platform
+import resource
 import sys
 import tempfile
 import time
@@ -91,7 +92,7 @@ def cells() -> list[tuple[float, float]]:
     return out
 
 
-def problem(n_regions: int, seed: int) -> Problem:
+def problem(n_regions: int, seed: int, n_max: int = 200, objective: str = "rate") -> Problem:
     data = tomllib.loads((ROOT / "examples" / "paper.toml").read_text())
     rng = np.random.default_rng(seed)
     grid = cells()
@@ -106,8 +107,12 @@ def problem(n_regions: int, seed: int) -> Problem:
     ]
     x, y = grid[chosen[3]]
     data["initial"] = {"region": "p4", "x0": [x, y, 0.0, 0.0]}
-    data["rrt"] |= {"N_max": 200, "stop_when_found": True, "seed": seed}
-    data["specification"] = {"formula": FORMULA, "rho_bar": float(Fraction(RHO_BAR))}
+    data["rrt"] |= {"N_max": n_max, "stop_when_found": True, "seed": seed}
+    data["specification"] = {
+        "formula": FORMULA,
+        "rho_bar": float(Fraction(RHO_BAR)),
+        "objective": objective,
+    }
     data.pop("simulation", None)
     return Problem.from_dict(copy.deepcopy(data))
 
@@ -122,51 +127,81 @@ def infimum(ts: Any) -> str:
     return str(plan.infimum) if isinstance(plan, Plan) else "no plan"
 
 
-def one(n_regions: int, jobs: int, seed: int, modes: list[str]) -> list[dict[str, Any]]:
-    p = problem(n_regions, seed)
+def least_time(ts: Any) -> str:
+    plan = synthesize(ts, FORMULA, rho_bar=Fraction(RHO_BAR), objective="time")
+    return str(plan.total_steps) if isinstance(plan, Plan) else "no plan"
+
+
+def children_cpu() -> float:
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+def timed_build(p: Problem, **kw: Any) -> tuple[Any, Any, float, float]:
+    """Build, returning T, the report, wall seconds and CPU seconds (this process plus
+    its finished worker processes)."""
+    start, cpu0, child0 = time.perf_counter(), time.process_time(), children_cpu()
+    ts, rep = build_transition_system(p, **kw)
+    wall = time.perf_counter() - start
+    cpu = time.process_time() - cpu0 + children_cpu() - child0
+    return ts, rep, wall, cpu
+
+
+def one(n_regions: int, jobs: int, seed: int, modes: list[str], n_max: int) -> list[dict[str, Any]]:
+    p = problem(n_regions, seed, n_max)
+    p_time = problem(n_regions, seed, n_max, objective="time")
     warnings = preflight(p)
-    rows = []
     runs = []
     with tempfile.TemporaryDirectory() as tmp:
         if "feasible" in modes:
-            start = time.perf_counter()
-            ts_f, rep_f = build_transition_system(
-                p,
-                jobs=jobs,
-                transitions="on-demand",
-                stop="feasible",
-                checkpoint_dir=Path(tmp, "a"),
-            )
-            runs.append(("feasible", ts_f, rep_f, f"{time.perf_counter() - start:.1f}"))
+            kw = {"transitions": "on-demand", "stop": "feasible", "checkpoint_dir": Path(tmp, "a")}
+            runs.append(("feasible", *timed_build(p, jobs=jobs, **kw), "cold"))
+        if "time" in modes:
+            kw = {"transitions": "on-demand", "stop": "optimal", "checkpoint_dir": Path(tmp, "c")}
+            runs.append(("time", *timed_build(p_time, jobs=jobs, **kw), "cold"))
         if "full" in modes:
-            start = time.perf_counter()
-            ts, rep = build_transition_system(p, jobs=jobs, checkpoint_dir=Path(tmp, "b"))
-            runs.insert(0, ("full", ts, rep, f"{time.perf_counter() - start:.1f}"))
+            runs.insert(
+                0, ("full", *timed_build(p, jobs=jobs, checkpoint_dir=Path(tmp, "b")), "cold")
+            )
             if "optimal" in modes:
-                ts_o, rep_o = build_transition_system(
-                    p,
-                    jobs=jobs,
-                    transitions="on-demand",
-                    stop="optimal",
-                    checkpoint_dir=Path(tmp, "b"),
-                )
-                runs.append(("optimal", ts_o, rep_o, "(checkpoints)"))
+                kw = {
+                    "transitions": "on-demand",
+                    "stop": "optimal",
+                    "checkpoint_dir": Path(tmp, "b"),
+                }
+                runs.append(("optimal", *timed_build(p, jobs=jobs, **kw), "on full's checkpoints"))
     total = n_regions * (n_regions - 1)
-    for mode, t, r, seconds in runs:
-        rows.append(
-            {
-                "N_I": n_regions,
-                "mode": mode,
-                "pairs": total,
-                "pairs_computed": r.pairs_computed,
-                "found": len(r.found),
-                "ratio": f"{total / max(1, r.pairs_computed):.1f}",
-                "wall_s": seconds,
-                "rate": rate(t),
-                "infimum": infimum(t),
-                "preflight_warnings": len(warnings),
-            }
-        )
+    full = next((r for r in runs if r[0] == "full"), None)
+    ref = None if full is None else {"infimum": infimum(full[1]), "time": least_time(full[1])}
+    rows = []
+    for mode, t, r, wall, cpu, how in runs:
+        row = {
+            "N_I": n_regions,
+            "mode": mode,
+            "N_max": n_max,
+            "pairs": total,
+            "pairs_computed": r.pairs_computed,
+            "skipped_by_bound": sum("skipped" in q.stats for q in r.pairs),
+            "found": len(r.found),
+            "ratio": f"{total / max(1, r.pairs_computed):.1f}",
+            "wall_s": f"{wall:.1f}",
+            "cpu_s": f"{cpu:.1f}",
+            "timing": how,
+            "rate": rate(t),
+            "infimum": infimum(t),
+            "least_time": least_time(t),
+            "same_optimum": "-",
+            "preflight_warnings": len(warnings),
+        }
+        if ref is not None and mode == "optimal":
+            row["same_optimum"] = "yes" if row["infimum"] == ref["infimum"] else "NO"
+        if ref is not None and mode == "time":
+            row["same_optimum"] = "yes" if row["least_time"] == ref["time"] else "NO"
+        if ref is not None and mode == "feasible":
+            feasible_full = ref["time"] != "no plan"
+            feasible_here = not row["rate"].startswith("no plan")
+            row["same_optimum"] = "feasible" if feasible_full == feasible_here else "NO"
+        rows.append(row)
     return rows
 
 
@@ -178,33 +213,10 @@ def table(rows: list[dict[str, Any]], columns: list[str]) -> str:
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--regions", type=int, nargs="+", default=[6, 10, 20])
-    ap.add_argument("--jobs", type=int, default=2)
-    ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument(
-        "--modes",
-        nargs="+",
-        default=["full", "feasible", "optimal"],
-        choices=["full", "feasible", "optimal"],
-        help="optimal needs full (it runs on the full build's checkpoints)",
-    )
-    ap.add_argument("--tag", default="", help="suffix of the result files' names")
-    args = ap.parse_args(argv)
-    print(
-        f"on-demand vs full build, N_I = {args.regions}, {args.jobs} workers, seed "
-        f"{args.seed}; N_max = 200 with stop_when_found (kept short on purpose)",
-        flush=True,
-    )
-    rows: list[dict[str, Any]] = []
-    for n in args.regions:
-        new = one(n, args.jobs, args.seed, args.modes)
-        rows.extend(new)
-        print(table(new, list(new[-1])), flush=True)
+def save(rows: list[dict[str, Any]], args: argparse.Namespace, argv: list[str] | None) -> str:
+    """Write the table so far (after each N_I, so a run cut short keeps what it did)."""
     columns = list(rows[0])
     text = table(rows, columns)
-    print(text)
     RESULTS.mkdir(parents=True, exist_ok=True)
     record = {
         "benchmark": "ondemand",
@@ -212,6 +224,7 @@ def main(argv: list[str] | None = None) -> int:
         "machine": machine(),
         "seed": args.seed,
         "jobs": args.jobs,
+        "N_max": args.n_max,
         "formula": FORMULA,
         "rho_bar": RHO_BAR,
         "rows": rows,
@@ -223,6 +236,36 @@ def main(argv: list[str] | None = None) -> int:
         w = csv.DictWriter(fh, fieldnames=columns)
         w.writeheader()
         w.writerows(rows)
+    return text
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--regions", type=int, nargs="+", default=[6, 10, 20])
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--n-max", type=int, default=100, help="N_max of Algorithm 1 (every mode)")
+    ap.add_argument(
+        "--modes",
+        nargs="+",
+        default=["full", "feasible", "optimal", "time"],
+        choices=["full", "feasible", "optimal", "time"],
+        help="optimal needs full (it runs on the full build's checkpoints)",
+    )
+    ap.add_argument("--tag", default="", help="suffix of the result files' names")
+    args = ap.parse_args(argv)
+    print(
+        f"on-demand vs full build, N_I = {args.regions}, {args.jobs} workers, seed "
+        f"{args.seed}; N_max = {args.n_max} with stop_when_found in every mode",
+        flush=True,
+    )
+    rows: list[dict[str, Any]] = []
+    for n in args.regions:
+        new = one(n, args.jobs, args.seed, args.modes, args.n_max)
+        rows.extend(new)
+        print(table(new, list(new[-1])), flush=True)
+        text = save(rows, args, argv)
+    print(text)
     return 0
 
 

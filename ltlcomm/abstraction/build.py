@@ -432,7 +432,7 @@ def solve_pair(job: PairJob) -> PairResult:
     and the target's initial set; unless the step lower bound
     (:func:`~ltlcomm.abstraction.ondemand.job_step_bound`) proves that no trajectory of
     at most ``N_max L_max`` steps can reach the target, then the pair is recorded as not
-    found, with ``stats["unreachable"]`` saying why, and no tree is grown.
+    found, with ``stats["skipped"]`` saying why, and no tree is grown.
     """
     from ltlcomm.abstraction.ondemand import job_step_bound
     from ltlcomm.reach import RRTParams, find_transition
@@ -449,7 +449,7 @@ def solve_pair(job: PairJob) -> PairResult:
             None,
             None,
             None,
-            {"unreachable": why, "rejections": {"unreachable by the input bound": 1}},
+            {"skipped": why, "rejections": {"unreachable by the input bound": 1}},
             time.perf_counter() - start,
         )
     system, workspace = job.plant_and_map()

@@ -170,7 +170,7 @@ def test_ruled_out_pairs_are_recorded_with_the_reason():
     ts, rep = build_transition_system(p, executor=SerialExecutor(), solver=solve_pair)
     assert rep.pairs_computed == 6 and not rep.found and ts.graph.number_of_edges() == 0
     for r in rep.to_dict()["pairs"]:
-        assert r["stats"]["unreachable"].startswith("unreachable by the input bound")
+        assert r["stats"]["skipped"].startswith("unreachable by the input bound")
     assert all("unreachable by the input bound (1)" in line for line in rep.rejections())
 
 

@@ -214,6 +214,6 @@ def test_a_pair_the_bound_rules_out_is_never_found():
             quick = solve_pair(job)
             assert quick.found == bool(res.found)
             if b.unreachable:
-                assert quick.stats["unreachable"].startswith("unreachable by the input bound")
+                assert quick.stats["skipped"].startswith("unreachable by the input bound")
                 assert "nodes" not in quick.stats
     assert seen[(True, False)] >= 5
