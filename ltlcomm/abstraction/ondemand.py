@@ -45,18 +45,17 @@ objective, not a weakness of the bound. What is sound, and done here:
 **Objective "time", exact** (``objective="time"``, ``stop="optimal"``). The least total
 time subject to ``rate < rho_bar`` is planned on a *relaxed* system: the computed pairs
 with their true weights, every pair not computed yet with ``w2`` = its step lower bound
-(:func:`job_step_bound`, at first 1) and no rate constraint on the cycles through it
+(:func:`job_step_bound`) and no rate constraint on the cycles through it
 (:func:`~ltlcomm.synthesis.time.least_time_lasso` with ``relaxed``). Every lasso of the
 full T is a lasso of the relaxed system, no longer and admitted there (a cycle of computed
 pairs keeps its rate; one through a pair not computed is admitted whatever its rate), so
-the relaxed optimum is at most the full build's least time. Each round takes the relaxed
-optimum; its uncomputed pairs first get their LP bound (a pair the bound proves
-unreachable is computed at once, which costs the LP only), and once every one of them has
-its bound, they are computed. **Stopping rule**: when the relaxed optimum uses computed
-pairs only, it is a lasso of the full T with the rate constraint met, of time at most the
-full build's least time: it *is* the least time (and when the relaxed system has no
-admitted lasso, neither has the full T). Each round computes or bounds at least one pair,
-so the loop ends.
+the relaxed optimum is at most the full build's least time. First every pair gets its
+LP bound (a pair the bound proves unreachable is computed at once, which costs the LP
+only); then each round takes the relaxed optimum and computes its pairs not computed yet.
+**Stopping rule**: when the relaxed optimum uses computed pairs only, it is a lasso of the
+full T with the rate constraint met, of time at most the full build's least time: it *is*
+the least time (and when the relaxed system has no admitted lasso, neither has the full
+T). Each round computes at least one pair, so the loop ends.
 
 Each pair has the same seed as in the full build (:func:`~ltlcomm.abstraction.pair_seed`),
 so each computed pair gives exactly the full build's answer, and checkpoints are shared
@@ -326,6 +325,16 @@ def _run_time(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
     step_bound = getattr(runner.solver, "step_bound", job_step_bound)
     bounds: dict[Pair, int] = {}
     rounds: list[tuple[Pair, ...]] = []
+    ruled_out = []
+    for pair in spec.pairs:  # an LP search per pair: far cheaper than a tree, or a round
+        if pair not in runner.results:
+            b = step_bound(runner.jobs[pair])
+            bounds[pair] = b.lower
+            if b.unreachable:
+                ruled_out.append(pair)
+    if ruled_out:  # the solver records them (solve_pair: without growing a tree)
+        runner.compute(ruled_out)
+        rounds.append(tuple(ruled_out))
     aut = translate(goal.formula, "auto", exclusive=True)  # each region labelled by its name
     while True:
         ts, relaxed = relaxed_time_system(spec, runner.results, bounds)
@@ -342,20 +351,8 @@ def _run_time(runner: PairRunner, goal: OnDemandGoal) -> OnDemandLog:
             assert found is None or isinstance(plan, Plan), "the relaxed optimum is admitted"
             assert found is not None or isinstance(plan, NoPlan), "a plan is admitted relaxed"
             return OnDemandLog(tuple(rounds), plan, dict(bounds))
-        fresh = [p for p in needed if p not in bounds]
-        if not fresh:
-            runner.compute(needed)
-            rounds.append(tuple(needed))
-            continue
-        ruled_out = []
-        for pair in fresh:
-            b = step_bound(runner.jobs[pair])
-            bounds[pair] = b.lower
-            if b.unreachable:
-                ruled_out.append(pair)
-        if ruled_out:  # the solver records them (solve_pair: without growing a tree)
-            runner.compute(ruled_out)
-            rounds.append(tuple(ruled_out))
+        runner.compute(needed)
+        rounds.append(tuple(needed))
 
 
 def _plan_pairs(plan: Plan) -> list[tuple[str, str]]:

@@ -52,6 +52,9 @@ def bounded_solver(job: PairJob) -> PairResult:
     return PairResult(job.source, job.target, job.seed, True, m, k, {}, {"nodes": 1}, 0.0)
 
 
+bounded_solver.step_bound = _bound  # type: ignore[attr-defined]  # the LP, memoised
+
+
 def grid_problem(n: int, formula: str, rho_bar: float, seed: int, u: float = 0.5) -> Problem:
     """n disjoint 1x1 boxes on a 4x4 grid (cells 2 apart) of a 2-D single integrator with
     |u_i| <= u, initial r0, objective "time"."""
