@@ -47,7 +47,13 @@ def test_build_writes_ts_and_prints_table(tmp_path, capsys):
             assert ts.edge(pair["source"], pair["target"])[:2] == (int(cells[3]), int(cells[4]))
     assert sum(p["found"] for p in report["pairs"]) == len(ts.edges) > 0
     assert f"wrote {out / 'ts.json'}" in captured.out
-    assert captured.err == ""  # not a terminal: no progress bar
+    # not a terminal: no bar; one plain log line per finished pair, and (on a slow machine)
+    # periodic status lines, nothing else
+    err_lines = captured.err.splitlines()
+    assert all(ln.startswith("ltlcomm [") for ln in err_lines)
+    pair_lines = [ln for ln in err_lines if "] pair " in ln]
+    assert len(pair_lines) == 6
+    assert all("] build: " in ln for ln in err_lines if ln not in pair_lines)
 
 
 def test_progress_bar_on_a_terminal(tmp_path, capsys, monkeypatch):

@@ -74,13 +74,15 @@ def _start_build(tmp_path: Path) -> tuple[subprocess.Popen[bytes], list[int]]:
         start_new_session=True,  # its own process group, like a shell job
     )
     main = psutil.Process(proc.pid)
-    cmd = main.cmdline()
 
     def workers() -> list[int]:
         out = []
-        try:
+        try:  # read here, not once after Popen: right after the start it can still be []
+            cmd = main.cmdline()
             children = main.children()
         except psutil.Error:
+            return []
+        if not cmd:
             return []
         for c in children:
             try:  # a child that exited (a zombie) has no command line: skip it
