@@ -79,7 +79,7 @@ class StageProgress:
     ----------
     stage : str
         One of :data:`STAGES`.
-    state : {"start", "step", "done"}
+    phase : {"start", "step", "done"}
         The stage begins, made one step (a run checked, a figure written), or ended.
     seconds : float or None
         ``"done"``: the stage's wall time; else the time since it began.
@@ -96,7 +96,7 @@ class StageProgress:
     """
 
     stage: Stage
-    state: Literal["start", "step", "done"]
+    phase: Literal["start", "step", "done"]
     seconds: float | None = None
     done: int | None = None
     total: int | None = None
@@ -128,10 +128,10 @@ class _Stages:
         self._send("done", seconds=seconds, detail=detail)
         return seconds
 
-    def _send(self, state: Literal["start", "step", "done"], **kw: Any) -> None:
+    def _send(self, phase: Literal["start", "step", "done"], **kw: Any) -> None:
         if self._callback is not None and self._stage is not None:
             kw.setdefault("seconds", time.perf_counter() - self._t0)
-            self._callback(StageProgress(self._stage, state, **kw))
+            self._callback(StageProgress(self._stage, phase, **kw))
 
 
 @dataclass(frozen=True, eq=False)

@@ -21,14 +21,14 @@ def test_stages_in_order_and_progress_changes_nothing():
     seen = run(problem, jobs=1, stages=events.append, progress=build_events.append)
     plain = run(Problem.from_toml(SMALL), jobs=1)
     # without an output directory: no figures, no report
-    stages = [e.stage for e in events if e.state != "step"]
+    stages = [e.stage for e in events if e.phase != "step"]
     assert stages == [s for s in STAGES[:4] for _ in (0, 1)]
-    assert [e.state for e in events if e.state != "step"] == ["start", "done"] * 4
-    steps = [(e.done, e.total) for e in events if e.state == "step"]
+    assert [e.phase for e in events if e.phase != "step"] == ["start", "done"] * 4
+    steps = [(e.done, e.total) for e in events if e.phase == "step"]
     runs = problem.simulation.runs
     assert steps == [(k, runs) for k in range(1, runs + 1)]
-    assert all(e.stage == "simulate" for e in events if e.state == "step")
-    done = {e.stage: e.seconds for e in events if e.state == "done"}
+    assert all(e.stage == "simulate" for e in events if e.phase == "step")
+    done = {e.stage: e.seconds for e in events if e.phase == "done"}
     assert done["build"] == seen.seconds["build"]
     assert done["plan"] == seen.seconds["synthesis"]
     assert done["simulate"] == seen.seconds["simulation"]

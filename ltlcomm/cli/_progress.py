@@ -174,11 +174,11 @@ class Reporter:
         """The stage callback of :func:`ltlcomm.pipeline.run`."""
         if self.mode == "quiet":
             return
-        if event.state == "start":
+        if event.phase == "start":
             self.close()
             self._next_status = self._clock() + self._interval
             return
-        if event.state == "step":
+        if event.phase == "step":
             if event.stage == "simulate":
                 self.runs(event.done or 0, event.total or 0)
             elif event.stage == "figures":
