@@ -7,26 +7,35 @@ gain of examples/paper.toml) with N_I = 6, 10, 20 regions: 1x1 boxes on a grid o
 specification is the paper's formula over the first four regions p1..p4 (the others are
 places a run may pass through), from p4, with rho_bar = 1/8.
 
-For each N_I, in the same process and with the same per-pair seeds:
+For each N_I, in the same process and with the same per-pair seeds and the same N_max
+(``--n-max``, default 100; Algorithm 1 with stop_when_found, so every pair stops at its
+first certified trajectory):
 
 - ``full``: T over all N_I (N_I - 1) ordered pairs (2 workers), timed;
 - ``feasible``: on demand, stopping at the first plan with rate < rho_bar, timed, cold
   (its own empty checkpoint directory);
+- ``time``: on demand, objective "time" (least total time subject to rate < rho_bar),
+  exact, timed, cold;
 - ``optimal``: on demand, stopping at the least rate. It is run on the full build's
-  checkpoints (so its wall time is not measured: it is about the full build's time
+  checkpoints (so its wall time is not a build's: it is about the full build's time
   times pairs_computed / pairs), which gives the same answer for every pair it asks for.
 
-Reported: pairs computed, wall time, the plan's rate (synthesis on each T), and the ratio of
-pairs full / on-demand. Algorithm 1 runs with N_max = 200 and stop_when_found (every pair
-stops at its first certified trajectory), so the whole benchmark stays within ~15 minutes
-on 2 cores; the per-pair answers are the same in all modes, whatever N_max.
+Reported: pairs computed, pairs skipped by the step lower bound (no transition possible
+within N_max L_max steps; none on these maps, which have no input bound), wall time and
+CPU time (this process plus its finished worker processes), the plan's rate, infimum and
+least time (synthesis on each T), and whether the exact modes reach the full build's
+optimum (``same_optimum``).
 
 Why "optimal" saves little: a pair not yet computed must be given the best rate it could
 possibly have for the stopping rule to be exact, and that is 1/L_max at the longest
 trajectory a tree can grow (N_max L_max steps), see ltlcomm.abstraction.ondemand. Every
 accepting cycle through an uncomputed pair then looks better than any computed cycle whose
-rate is above 1/L_max, so it is computed: the optimal mode computes every pair that lies on
-some accepting cycle or prefix that could beat the incumbent.
+rate is above 1/L_max, so it is computed. Why "time" saves little here: the step lower
+bounds (the least steps the dynamics allow, 3-17 on these maps) are far below the
+trajectories' k_M that the trees find, so most lassos through uncomputed pairs still look
+shorter than the optimum; and each of its rounds runs the exact least-time program, whose
+cost grows with the optimum and the number of regions (at N_I = 20, seconds per round and
+growing).
 
 Run:  .venv/bin/python bench/ondemand.py [--regions 6 10 20] [--jobs 2] [--seed 0]
       [--modes full feasible optimal] [--tag NAME]
