@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import argparse
 from collections.abc import Callable
+from typing import Any
 
 from ltlcomm._signals import EXIT_TERMINATED as EXIT_TERMINATED  # 143 = 128 + SIGTERM
 
@@ -145,3 +146,17 @@ def positive_float(text: str) -> float:
     if not value > 0 or value == float("inf"):
         raise argparse.ArgumentTypeError(f"expected a positive number, got {text}")
     return value
+
+
+def build_keywords(args: argparse.Namespace) -> dict[str, Any]:
+    """The keywords of a build that :func:`add_build_arguments` declared, by their names in
+    :func:`~ltlcomm.abstraction.build_transition_system` and :func:`~ltlcomm.pipeline.run`."""
+    return {
+        "jobs": args.jobs,
+        "seed": args.seed,
+        "checkpoint_dir": args.checkpoint,
+        "transitions": args.transitions,
+        "stop": args.stop,
+        "scheduler": args.scheduler,
+        "trust_problem_scheduler": args.trust_problem_scheduler,
+    }

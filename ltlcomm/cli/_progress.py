@@ -28,6 +28,7 @@ ltlcomm [    1.5 s] pair a -> b: found, M = 3, k_M = 25, 0.41 s (1 of 6 pairs)
 
 from __future__ import annotations
 
+import argparse
 import sys
 import time
 from collections.abc import Callable
@@ -57,7 +58,8 @@ def choose_mode(quiet: bool, stream: IO[str] | None = None) -> Mode:
 class Reporter:
     """The progress callbacks of one command: :meth:`build` for a build's
     :class:`~ltlcomm.abstraction.BuildProgress`, :meth:`runs` for the simulated runs,
-    :meth:`stage` for the stages of ``ltlcomm run``. Call :meth:`close` at the end.
+    :meth:`stage` for the stages of ``ltlcomm run``. Call :meth:`close` at the end (or use
+    it as a context manager).
 
     Parameters
     ----------
@@ -136,6 +138,17 @@ class Reporter:
         if self._bar is not None:
             self._bar.close()
         self._bar, self._bar_kind = None, ""
+
+    def __enter__(self) -> Reporter:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    @classmethod
+    def for_command(cls, args: argparse.Namespace) -> Reporter:
+        """The reporter of a command with ``--quiet`` and ``--progress-interval``."""
+        return cls(mode=choose_mode(args.quiet), interval=args.progress_interval)
 
     # --- a build -----------------------------------------------------------------------
 

@@ -12,6 +12,7 @@ from ltlcomm.cli._common import (
     Subparsers,
     add_build_arguments,
     add_progress_arguments,
+    build_keywords,
     check_stop,
 )
 
@@ -37,7 +38,7 @@ def _cmd_build(args: argparse.Namespace) -> int:
 
     from ltlcomm._write import atomic_write_text, check_writable_dir
     from ltlcomm.abstraction import build_transition_system
-    from ltlcomm.cli._progress import Reporter, choose_mode
+    from ltlcomm.cli._progress import Reporter
     from ltlcomm.problem import Problem, preflight
 
     problem = Problem.from_toml(args.problem)
@@ -48,22 +49,11 @@ def _cmd_build(args: argparse.Namespace) -> int:
     out = check_writable_dir(Path(args.out), "output directory")  # before any tree grows
     if args.checkpoint is not None:
         check_writable_dir(Path(args.checkpoint), "checkpoint directory")
-    reporter = Reporter(mode=choose_mode(args.quiet), interval=args.progress_interval)
-    preflight(problem, progress=reporter.build)  # fail fast, before any tree grows
-    try:
+    with Reporter.for_command(args) as reporter:
+        preflight(problem, progress=reporter.build)  # fail fast, before any tree grows
         ts, report = build_transition_system(
-            problem.abstraction_spec(),
-            progress=reporter.build,
-            checkpoint_dir=args.checkpoint,
-            seed=args.seed,
-            jobs=args.jobs,
-            transitions=args.transitions,
-            stop=args.stop,
-            scheduler=args.scheduler,
-            trust_problem_scheduler=args.trust_problem_scheduler,
+            problem.abstraction_spec(), progress=reporter.build, **build_keywords(args)
         )
-    finally:
-        reporter.close()
     ts.write(out / "ts.json")
     atomic_write_text(out / "build.json", json.dumps(report.to_dict(), indent=1) + "\n")
     print(report.table())

@@ -15,6 +15,7 @@ from ltlcomm.cli._common import (
     Subparsers,
     add_build_arguments,
     add_progress_arguments,
+    build_keywords,
     check_stop,
     nonneg_int,
     positive_int,
@@ -65,7 +66,7 @@ def _add_run(sub: Subparsers) -> None:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from ltlcomm.cli._progress import Reporter, choose_mode
+    from ltlcomm.cli._progress import Reporter
     from ltlcomm.pipeline import run
     from ltlcomm.problem import Problem
 
@@ -74,27 +75,18 @@ def _cmd_run(args: argparse.Namespace) -> int:
     if refused is not None:
         print(f"ltlcomm: error: {refused}", file=sys.stderr)
         return EXIT_INPUT
-    reporter = Reporter(mode=choose_mode(args.quiet), interval=args.progress_interval)
-    try:
+    with Reporter.for_command(args) as reporter:
         result = run(
             problem,
             Path(args.out),
-            jobs=args.jobs,
-            seed=args.seed,
-            checkpoint_dir=args.checkpoint,
+            **build_keywords(args),
             progress=reporter.build,
             stages=reporter.stage,
             figures=not args.no_figures,
-            transitions=args.transitions,
-            stop=args.stop,
-            scheduler=args.scheduler,
-            trust_problem_scheduler=args.trust_problem_scheduler,
             figure_format=args.figure_format,
             save_states=args.save_states,
             force=args.force,
         )
-    finally:
-        reporter.close()
     print(_run_summary(result, args.figure_format))
     return EXIT_OK if result.ok else EXIT_NO
 
@@ -255,10 +247,9 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
     if isinstance(plan, NoPlan):
         print(f"no plan: {plan.reason}")
         return EXIT_NO
-    from ltlcomm.cli._progress import Reporter, choose_mode
+    from ltlcomm.cli._progress import Reporter
 
-    reporter = Reporter(mode=choose_mode(args.quiet), interval=args.progress_interval)
-    try:
+    with Reporter.for_command(args) as reporter:
         sims, timing = simulate_stage(
             problem,
             plan,
@@ -268,8 +259,6 @@ def _cmd_simulate(args: argparse.Namespace) -> int:
             seed=args.seed,
             progress=reporter.runs,
         )
-    finally:
-        reporter.close()
     out = directory / "simulation.json"
     data = simulation_dict(sims, timing, problem, save_states=args.save_states)
     atomic_write_text(out, json.dumps(data, indent=1) + "\n")
