@@ -474,6 +474,8 @@ def temporal_simplify(formula: Formula | str) -> Formula:
       ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over ``&``);
     * first occurrences: ``G x | F(!x & e) -> x W (!x & e)`` and ``F x & G(!x | u) -> !x U
       (x & u)`` (in n-ary chains);
+    * in an n-ary ``|``, ``F G x & q -> F(G x & q)`` when it then merges with another ``F``
+      operand (one waiting state for all);
     * in an n-ary ``&``: the ``F G`` operands merge (``F G x & F G y -> F G(x & y)``); in an
       n-ary ``|``: the ``G F`` and the ``F`` operands merge (``G F(x | y)``, ``F(x | y)``);
     * absorption over n-ary chains (``x & (y | x) -> x``, ``x | (y & x) -> x``) and
@@ -610,6 +612,23 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return parts
         return [p for k, p in enumerate(parts) if k not in used] + out
 
+    def wait(parts: list[Formula]) -> list[Formula]:
+        """In an n-ary ``|``: ``F G x & q -> F(G x & q)`` (``q`` suffix independent) for
+        the operands that will then merge with another ``F`` operand, so that the
+        disjuncts share one waiting state: ``(F G a & G F b) | (F G c & G F d) -> F((G a
+        & G F b) | (G c & G F d))``."""
+        pushed: dict[int, Formula] = {}
+        for k, p in enumerate(parts):
+            ops = _flatten(p, And) if isinstance(p, And) else [p]
+            fg = [x for x in ops if _is_fg(x)]
+            if len(fg) == 1 and all(x is fg[0] or classes.independent(x) for x in ops):
+                rest = [x for x in ops if x is not fg[0]]
+                pushed[k] = Finally(_chain(And, [fg[0].children[0], *rest]))
+        others = sum(1 for k, p in enumerate(parts) if k not in pushed and isinstance(p, Finally))
+        if not pushed or len(pushed) + others < 2:
+            return parts
+        return [pushed.get(k, p) for k, p in enumerate(parts)]
+
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
         parts = first(list(dict.fromkeys(_flatten(node, outer))), outer)
@@ -634,6 +653,7 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             if len(gf) > 1:
                 merged = Globally(Finally(_chain(Or, gf)))
                 parts = [p for p in parts if not _is_gf(p)] + [merged]
+            parts = wait(parts)
             fs = [p.operand for p in parts if isinstance(p, Finally)]
             if len(fs) > 1:
                 merged = Finally(_chain(Or, fs))

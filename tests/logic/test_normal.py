@@ -252,6 +252,11 @@ TEMPORAL_CASES = [
     ("F a & G !a", "!a U (a & false)"),
     ("F a & G(!a | b)", "F a & G(!a | b)"),  # b is not universal: kept
     ("(a | F b) & G(!a & G !b | c)", "(a | F b) & G(!a & G !b | c)"),
+    # one waiting state: F G x & q -> F(G x & q) when it merges with another F
+    ("(F G a & G F b) | (F G c & G F d)", "F(G a & G F b | G c & G F d)"),
+    ("F G a | F b", "F(G a | b)"),
+    ("F G a | b", "F G a | b"),  # nothing to merge with: kept
+    ("(F G a & b) | F c", "F G a & b | F c"),  # b is not suffix independent
 ]
 
 
@@ -287,6 +292,8 @@ INSTANCE_TEMPLATES = (
     "({c}) | G({a}) | F(!({a}) & G F({b}) & F({c}))",
     "F({a}) & G(!({a}) | G({b}))",
     "F({a}) & ({c}) & G(!({a}) | F G({b}) | G({c}))",
+    "(F G({a}) & G F({b})) | (F G({c}) & G F({a})) | ({b})",
+    "F G({a}) | F({b}) | ({c})",
 )
 
 
