@@ -6,9 +6,10 @@ tableau's generalized Büchi automaton is built once, then both pipelines run on
 * old: ``reduce`` (forward direct simulation and trimming) on the GBA, the degeneralization
   of a baseline revision (default ``main``, read with ``git show``; it enters every
   accepting SCC at the accepting level), ``reduce`` on the Büchi automaton;
-* new: ``reduce_iterated`` (forward simulation, trimming and the backward-simulation
-  quotient, alternated) on the GBA, ``degeneralize`` with the per-SCC choice of entry
-  levels and set order, ``reduce_iterated`` on the Büchi automaton;
+* new: ``reduce`` on the GBA (as before: the backward quotient there changes no final
+  count on these families and costs a third more time), ``degeneralize`` with the
+  per-SCC choice of entry levels and set order, ``reduce_iterated`` (forward simulation,
+  trimming and the backward-simulation quotient, alternated) on the Büchi automaton;
 * and, measured beside them: the delayed-simulation quotient (``reduce_delayed``, then
   ``reduce_iterated``) on the new automaton (column ``+dly``).
 
@@ -184,7 +185,7 @@ def one_formula(f: str, timeout: float, old_degen, spot: SpotWorker) -> dict[str
             gba,
             Budget(timeout),
             [
-                ("reduce_gba", lambda a, b: reduce_iterated(a, budget=b)),
+                ("reduce_gba", lambda a, b: reduce(a, budget=b)),
                 ("degeneralize", lambda a, b: degeneralize(a, budget=b)),
                 ("reduce_ba", lambda a, b: reduce_iterated(a, budget=b)),
             ],
@@ -322,7 +323,7 @@ def main() -> None:
         families = {k: v for k, v in families.items() if k in keep}
     lines = [
         f"reductions after the tableau: old (reduce, degeneralize of {args.baseline} "
-        f"{commit[:7]}, reduce) vs new (reduce_iterated, degeneralize, reduce_iterated); "
+        f"{commit[:7]}, reduce) vs new (reduce, degeneralize, reduce_iterated); "
         f"{args.timeout:g} s per formula;",
         "t/o: the tableau or a pipeline ran past the limit; s/o: Spot did (limit + 10 s, with "
         "the equivalence check);\n"

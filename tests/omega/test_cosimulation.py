@@ -239,13 +239,15 @@ def test_pipeline_with_iterated_reduction_against_spot(formula):
 
 
 def test_fg_gf_disjunction_reaches_spots_size():
-    # Spot's state-based automaton has 1 + 2k states for k disjuncts
+    # Spot's state-based automaton has 1 + 2k states for k disjuncts; the pipeline
+    # (forward reduction of the GBA, the iterated one of the Büchi automaton) gets there
     from ltlcomm.omega.degeneralize import degeneralize
 
     for k in (2, 3):
         f = " | ".join(f"(F G a{i} & G F b{i})" for i in range(1, k + 1))
-        ba = reduce_iterated(degeneralize(reduce_iterated(tableau(f))))
-        assert ba.num_states == 1 + 2 * k, (f, ba.num_states)
+        before = reduce(degeneralize(reduce(tableau(f))))
+        ba = reduce_iterated(degeneralize(reduce(tableau(f))))
+        assert before.num_states == 3 * k + 1 and ba.num_states == 1 + 2 * k, (f, ba.num_states)
 
 
 def test_a_spent_budget_stops_every_stage():
