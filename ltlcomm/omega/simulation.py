@@ -57,20 +57,37 @@ def letter_classes(
     [0, 1, 3]
     """
     distinct = list(dict.fromkeys(guards))
+    # the classes depend on the set of guards only (any letter of a class represents it):
+    # the forward and backward simulations of one automaton share them
+    key = (frozenset(distinct), tuple(atoms), exclusive)
+    got = _LETTER_CLASSES.get(key)
+    if got is None:
+        if len(_LETTER_CLASSES) > 1_000:
+            _LETTER_CLASSES.clear()
+        got = _LETTER_CLASSES[key] = _letter_classes(distinct, atoms, exclusive)
+    return list(got)
+
+
+_LETTER_CLASSES: dict[tuple[frozenset[Guard], tuple[str, ...], bool], tuple[int, ...]] = {}
+
+
+def _letter_classes(
+    distinct: list[Guard], atoms: Sequence[str], exclusive: bool
+) -> tuple[int, ...]:
     if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
         letters = np.array(
             exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
         )
         if not distinct:
-            return [int(letters[0])]
+            return (int(letters[0]),)
         if len(letters) * len(distinct) <= _SMALL:
             seen: dict[tuple[bool, ...], int] = {}
             for m in letters.tolist():
                 seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
-            return sorted(seen.values())
+            return tuple(sorted(seen.values()))
         table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
         _, first = np.unique(table, axis=0, return_index=True)
-        return sorted(int(letters[i]) for i in first)
+        return tuple(sorted(int(letters[i]) for i in first))
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
@@ -81,7 +98,7 @@ def letter_classes(
                     nxt.append(part)
         regions = nxt
     picks = [r.pick() for r in regions]
-    return sorted(m for m in picks if m is not None)
+    return tuple(sorted(m for m in picks if m is not None))
 
 
 def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
@@ -159,10 +176,12 @@ def direct_simulation(
     *,
     exclusive: bool = False,
     budget: Budget | None = None,
+    within: Sequence[int] | None = None,
 ) -> list[int]:
     """The direct simulation relation: ``sim[q]`` is the bitset of the states that
     simulate ``q`` (``q`` itself included). With ``exclusive`` only the exclusive letters
-    are read.
+    are read. With ``within`` (one bitset per state, each holding its own state) the
+    result is the largest simulation contained in it: ``sim[q] & ~within[q] == 0``.
 
     The greatest fixpoint is computed with sparse matrices:
     for each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
@@ -177,12 +196,14 @@ def direct_simulation(
     n = aut.num_states
     if n == 0:
         return []
+    if budget is not None:
+        budget.check("direct simulation")
     marks = _marked(aut)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
     nl = len(letters)
     if n * n * nl <= _SMALL:
-        return _small_simulation(aut, marks, letters)
+        return _small_simulation(aut, marks, letters, within)
     letters_arr = np.array(letters, dtype=np.int64)
     on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
     mark_values = sorted(set(marks))
@@ -231,6 +252,8 @@ def direct_simulation(
         acc = np.zeros(n, dtype=bool)
         acc[sorted(aut.accepting)] = True
         rel[acc] &= acc[None, :]
+    if within is not None:
+        rel &= _unpack(within, n)
     # Only the relation rows that changed in the last round (the columns q2 of ``can``)
     # can create new violations: each round recomputes just those.
     changed: np.ndarray = np.arange(n)
@@ -253,8 +276,18 @@ def direct_simulation(
     return [int.from_bytes(row.tobytes(), "little") for row in packed]
 
 
+def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
+    """The boolean matrix ``m[q, r] = bitsets[q] >> r & 1``."""
+    raw = b"".join(int(b).to_bytes((n + 7) // 8, "little") for b in bitsets)
+    rows = np.frombuffer(raw, dtype=np.uint8).reshape(n, (n + 7) // 8)
+    return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
+
+
 def _small_simulation(
-    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], letters: list[int]
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    within: Sequence[int] | None = None,
 ) -> list[int]:
     """The same greatest fixpoint by plain iteration over pairs (small automata)."""
     n = aut.num_states
@@ -268,6 +301,8 @@ def _small_simulation(
         acc_bits = sum(1 << q for q in aut.accepting)
         for q in aut.accepting:
             sim[q] = acc_bits
+    if within is not None:
+        sim = [s & w for s, w in zip(sim, within, strict=True)]
     changed = True
     while changed:
         changed = False
