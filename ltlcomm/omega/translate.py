@@ -14,6 +14,7 @@ from typing import TypeVar
 from ltlcomm.errors import ParameterError
 from ltlcomm.logic import Formula, as_formula
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
+from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.simulation import reduce_simulation
@@ -86,7 +87,8 @@ def translate_tableau(
         gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)
     if reduced:
-        ba = reduce(ba, exclusive=exclusive, budget=budget)
+        # forward simulation and the backward-simulation quotient, alternated
+        ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
     budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
     return _nonempty_shape(ba.replace(metadata=meta, names=None))

@@ -12,7 +12,7 @@ from ltlcomm.omega.backends import spot_available
 from ltlcomm.omega.cosimulation import backward_simulation, reduce_cosimulation, reduce_iterated
 from ltlcomm.omega.guard import exclusive_letters, mask_letter
 from ltlcomm.omega.tableau import tableau
-from ltlcomm.omega.translate import reduce
+from ltlcomm.omega.translate import reduce, translate
 
 needs_spot = pytest.mark.skipif(not spot_available(), reason="Spot's Python bindings absent")
 
@@ -238,13 +238,23 @@ def test_pipeline_with_iterated_reduction_against_spot(formula):
     assert spot.are_equivalent(spot.automaton(ba.to_hoa()), theirs)
 
 
-def test_fg_gf_disjunction_reaches_spots_size():
+def test_fg_gf_disjunction_reaches_spots_size(monkeypatch):
     # Spot's state-based automaton has 1 + 2k states for k disjuncts; the pipeline
-    # (forward reduction of the GBA, the iterated one of the Büchi automaton) gets there
+    # (forward reduction of the GBA, the iterated one of the Büchi automaton) gets there.
+    # The tableau's rewriting (F G x & q -> F(G x & q)) now merges the waiting states
+    # itself, so the backward merge is checked on the tableau of the formula as written.
+    import importlib
+
+    from ltlcomm.logic import nnf, simplify
     from ltlcomm.omega.degeneralize import degeneralize
 
-    for k in (2, 3):
-        f = " | ".join(f"(F G a{i} & G F b{i})" for i in range(1, k + 1))
+    tableau_module = importlib.import_module("ltlcomm.omega.tableau")
+
+    fs = [" | ".join(f"(F G a{i} & G F b{i})" for i in range(1, k + 1)) for k in (2, 3)]
+    for k, f in zip((2, 3), fs, strict=True):
+        assert translate(f, "tableau").num_states == 1 + 2 * k, f
+    monkeypatch.setattr(tableau_module, "rewritten", lambda g: nnf(simplify(g)))
+    for k, f in zip((2, 3), fs, strict=True):
         before = reduce(degeneralize(reduce(tableau(f))))
         ba = reduce_iterated(degeneralize(reduce(tableau(f))))
         assert before.num_states == 3 * k + 1 and ba.num_states == 1 + 2 * k, (f, ba.num_states)
