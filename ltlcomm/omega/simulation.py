@@ -191,8 +191,6 @@ def direct_simulation(
     no answer (``D_m`` times the complement); after the first round only the rows of
     the relation that changed are propagated, until nothing changes.
     """
-    from scipy import sparse
-
     n = aut.num_states
     if n == 0:
         return []
@@ -204,49 +202,7 @@ def direct_simulation(
     nl = len(letters)
     if n * n * nl <= _SMALL:
         return _small_simulation(aut, marks, letters, within)
-    letters_arr = np.array(letters, dtype=np.int64)
-    on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
-    mark_values = sorted(set(marks))
-    p_rows: dict[int, list[int]] = {m: [] for m in mark_values}
-    p_cols: dict[int, list[int]] = {m: [] for m in mark_values}
-    d_rows: dict[int, list[int]] = {m: [] for m in mark_values}
-    d_cols: dict[int, list[int]] = {m: [] for m in mark_values}
-    for k, e in enumerate(aut.edges):
-        m2 = marks[k]
-        cols = [i * n + e.dst for i in on[e.guard]]
-        d_rows[m2] += [e.src] * len(cols)
-        d_cols[m2] += cols
-        rows = [i * n + e.src for i in on[e.guard]]
-        for m in mark_values:
-            if m & ~m2 == 0:
-                p_rows[m] += rows
-                p_cols[m] += [e.dst] * len(rows)
-    # The mark values are stacked into the letter dimension ("letter" j = (value, class)),
-    # in chunks that keep the intermediate matrices moderate. scipy.sparse products do
-    # not go through BLAS, whose threads stall on a busy machine.
-    used = [m for m in mark_values if d_rows[m]]
-    per_chunk = max(1, _CHUNK // max(1, nl * n * n))
-    parts = []
-    for start in range(0, len(used), per_chunk):
-        chunk = used[start : start + per_chunk]
-        prows: list[int] = []
-        pcols: list[int] = []
-        drows: list[int] = []
-        dcols: list[int] = []
-        for j, m in enumerate(chunk):
-            shift = j * nl * n
-            prows += [shift + x for x in p_rows[m]]
-            pcols += p_cols[m]
-            drows += d_rows[m]
-            dcols += [shift + x for x in d_cols[m]]
-        width = len(chunk) * nl
-        pm = sparse.csr_matrix(
-            (np.ones(len(prows), dtype=np.int32), (prows, pcols)), shape=(width * n, n)
-        )
-        dm = sparse.csc_matrix(
-            (np.ones(len(drows), dtype=np.int32), (drows, dcols)), shape=(n, width * n)
-        )
-        parts.append((width, pm, dm))
+    parts = _stacked_parts(aut, marks, letters, budget)
     rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
     if isinstance(aut, BuchiAutomaton):
         acc = np.zeros(n, dtype=bool)
@@ -255,25 +211,111 @@ def direct_simulation(
     if within is not None:
         rel &= _unpack(within, n)
     # Only the relation rows that changed in the last round (the columns q2 of ``can``)
-    # can create new violations: each round recomputes just those.
+    # can create new violations: each round recomputes just those, in steps of at most
+    # about _CHUNK dense entries, with the budget checked before every step.
     changed: np.ndarray = np.arange(n)
     while changed.size:
-        if budget is not None:
-            budget.check("direct simulation")
         old = rel.copy()
-        k = changed.size
         rel_t = rel[changed].T.astype(np.int32)  # rel_t[r2, c] = rel[changed[c], r2]
         for width, pm, dm in parts:
-            cols = (np.arange(width)[:, None] * n + changed[None, :]).ravel()
-            # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[changed[c]]
-            can = np.asarray(pm @ rel_t) > 0
-            # reorder to [(j, c), r]
-            cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
-            bad = np.asarray(dm[:, cols] @ cant.astype(np.int32))
-            rel &= bad == 0
+            step = max(1, _CHUNK // (width * n))  # columns of rel_t per step
+            for start in range(0, changed.size, step):
+                if budget is not None:
+                    budget.check("direct simulation")
+                piece = changed[start : start + step]
+                rel &= _violations(pm, dm, rel_t[:, start : start + step], piece, width, n) == 0
         changed = np.flatnonzero((old != rel).any(axis=1))
     packed = np.packbits(rel, axis=1, bitorder="little")
     return [int.from_bytes(row.tobytes(), "little") for row in packed]
+
+
+def _stacked_parts(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    budget: Budget | None,
+) -> list[tuple[int, Any, Any]]:
+    """The matrices of :func:`direct_simulation`, for blocks of stacked letters.
+
+    For each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
+    carrying at least ``m``, and ``D_m`` the edges ``q -> (i, q2)`` carrying exactly
+    ``m``. The pairs (mark value, letter class) are stacked into one letter dimension
+    and cut into blocks of ``width`` stacked letters with ``width * n * n`` at most about
+    ``_CHUNK`` (at least one letter), so that no product is larger. scipy.sparse
+    products do not go through BLAS, whose threads stall on a busy machine.
+    """
+    from scipy import sparse
+
+    n = aut.num_states
+    nl = len(letters)
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters_arr = np.array(letters, dtype=np.int64)
+    on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
+    used = sorted({marks[k] for k in range(len(aut.edges))})
+    index = {m: j for j, m in enumerate(used)}
+    # stacked letter of (mark value m, class i): index[m] * nl + i
+    p_let: list[int] = []
+    p_src: list[int] = []
+    p_dst: list[int] = []
+    d_let: list[int] = []
+    d_src: list[int] = []
+    d_dst: list[int] = []
+    for k, e in enumerate(aut.edges):
+        if budget is not None and k % 256 == 0:
+            budget.check("direct simulation")
+        m2 = marks[k]
+        ls = on[e.guard]
+        base = index[m2] * nl
+        d_let += [base + i for i in ls]
+        d_src += [e.src] * len(ls)
+        d_dst += [e.dst] * len(ls)
+        for m in used:
+            if m & ~m2 == 0:
+                base = index[m] * nl
+                p_let += [base + i for i in ls]
+                p_src += [e.src] * len(ls)
+                p_dst += [e.dst] * len(ls)
+    total = len(used) * nl
+    width = max(1, min(total, _CHUNK // max(1, n * n)))
+    pl, ps, pd = (np.array(x, dtype=np.int64) for x in (p_let, p_src, p_dst))
+    dl, ds, dd = (np.array(x, dtype=np.int64) for x in (d_let, d_src, d_dst))
+    parts = []
+    for start in range(0, total, width):
+        if budget is not None:
+            budget.check("direct simulation")
+        w = min(width, total - start)
+        sel = (pl >= start) & (pl < start + w)
+        pm = sparse.csr_matrix(
+            (np.ones(int(sel.sum()), dtype=np.int32), ((pl[sel] - start) * n + ps[sel], pd[sel])),
+            shape=(w * n, n),
+        )
+        sel = (dl >= start) & (dl < start + w)
+        if not sel.any():
+            continue  # no edge of q reads these letters: nothing to violate
+        dm = sparse.csc_matrix(
+            (np.ones(int(sel.sum()), dtype=np.int32), (ds[sel], (dl[sel] - start) * n + dd[sel])),
+            shape=(n, w * n),
+        )
+        parts.append((w, pm, dm))
+    return parts
+
+
+def _violations(
+    pm: Any, dm: Any, rel_t: np.ndarray, piece: np.ndarray, width: int, n: int
+) -> np.ndarray:
+    """One step of a refinement round, on one block of stacked letters and the relation
+    rows ``piece``: ``rel_t[r2, c]`` is the relation's row ``piece[c]`` (the states
+    simulating it); the result ``bad[q, r]`` counts the edges ``q -> piece[c]`` on a
+    letter of the block (with its marks) that ``r`` cannot answer, on that letter with
+    at least those marks, into a state simulating ``piece[c]``.
+    """
+    k = piece.size
+    cols = (np.arange(width)[:, None] * n + piece[None, :]).ravel()
+    # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[piece[c]]
+    can = np.asarray(pm @ rel_t) > 0
+    # reorder to [(j, c), r]
+    cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
+    return np.asarray(dm[:, cols] @ cant.astype(np.int32))
 
 
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:

@@ -32,6 +32,7 @@ from __future__ import annotations
 import math
 import time
 from collections import deque
+from collections.abc import Callable
 
 from ltlcomm.errors import BackendTimeout, NotSupportedError, ParameterError
 from ltlcomm.logic import (
@@ -63,18 +64,23 @@ class Budget:
     :class:`~ltlcomm.errors.BackendTimeout` once ``timeout`` seconds have passed since
     the budget was made (``None``: no limit). Every stage of the built-in pipeline checks
     it in its loops, so a translation stops within one step of its limit and never
-    returns a partial automaton.
+    returns a partial automaton. ``clock`` (default :func:`time.monotonic`) reads the
+    time in seconds; tests pass a clock they control.
 
     Examples
     --------
     >>> Budget(None).check("tableau")
     >>> Budget(0.5).remaining() <= 0.5
     True
+    >>> now = [0.0]
+    >>> b = Budget(2.0, clock=lambda: now[0])
+    >>> now[0] = 1.5; b.remaining()
+    0.5
     """
 
-    __slots__ = ("deadline", "timeout")
+    __slots__ = ("clock", "deadline", "timeout")
 
-    def __init__(self, timeout: float | None):
+    def __init__(self, timeout: float | None, *, clock: Callable[[], float] = time.monotonic):
         if timeout is not None:
             if isinstance(timeout, bool) or not isinstance(timeout, int | float):
                 raise ParameterError(f"timeout must be a number of seconds, got {timeout!r}")
@@ -83,15 +89,16 @@ class Budget:
                     f"timeout must be a positive number of seconds, got {timeout!r}"
                 )
         self.timeout = timeout
-        self.deadline = math.inf if timeout is None else time.monotonic() + float(timeout)
+        self.clock = clock
+        self.deadline = math.inf if timeout is None else clock() + float(timeout)
 
     def remaining(self) -> float:
         """Seconds left (``inf`` without a limit)."""
-        return self.deadline - time.monotonic()
+        return self.deadline - self.clock()
 
     def check(self, stage: str) -> None:
         """Raise BackendTimeout when the budget is spent; ``stage`` names the step."""
-        if self.deadline != math.inf and time.monotonic() > self.deadline:
+        if self.deadline != math.inf and self.clock() > self.deadline:
             raise BackendTimeout(
                 f"backend 'tableau': the translation ran longer than {self.timeout} s "
                 f"(during {stage}); raise timeout= or use another backend"

@@ -1,5 +1,8 @@
 from __future__ import annotations
 
+import itertools
+
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
@@ -72,3 +75,74 @@ def test_many_atoms_use_symbolic_letter_classes():
         ([full], [{atoms[12]}]),
     ]:
         assert aut.accepts(u, v) == holds(f, u, v)
+
+
+@settings(max_examples=60, deadline=None)
+@given(data=st.data())
+def test_blocked_refinement_equals_plain_iteration(data, automaton_strategy):
+    # the sparse refinement, cut into tiny blocks of letters and pieces of rows, against
+    # the plain iteration over pairs (an independent fixpoint computation)
+    from ltlcomm.omega import simulation
+
+    generalized = data.draw(st.booleans())
+    atoms = ("a", "b", "c")
+    aut = data.draw(automaton_strategy(max_states=6, atoms=atoms, generalized=generalized))
+    chunk = data.draw(st.sampled_from([1, 7, 40, 1 << 21]))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(simulation, "_CHUNK", chunk)
+        mp.setattr(simulation, "_SMALL", 0)  # always the sparse refinement
+        got = direct_simulation(aut)
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters = letter_classes(guards, atoms)
+    assert got == simulation._small_simulation(aut, simulation._marked(aut), letters)
+
+
+def _work_clock(monkeypatch):
+    """A clock counting the dense entries of the refinement steps done so far (work, not
+    seconds: the test does not depend on the machine), and the log of the steps."""
+    from ltlcomm.omega import simulation
+
+    now = [0.0]
+    steps: list[tuple[int, int]] = []  # (the round: id of its relation matrix, work)
+    original = simulation._violations
+
+    def counted(pm, dm, rel_t, piece, width, n):
+        work = width * n * piece.size
+        steps.append((id(rel_t.base), work))
+        now[0] += work
+        return original(pm, dm, rel_t, piece, width, n)
+
+    monkeypatch.setattr(simulation, "_violations", counted)
+    return now, steps, lambda: now[0]
+
+
+def _first_round(steps: list[tuple[int, int]]) -> int:
+    """The work of the first refinement round (the leading steps of one round)."""
+    return sum(w for _, w in itertools.takewhile(lambda s: s[0] == steps[0][0], steps))
+
+
+def test_a_budget_spent_inside_one_round_stops_it(monkeypatch):
+    # The budget is checked between the steps of a round, not only between rounds: spent
+    # in the middle of the first (big) round, the refinement stops within a small fraction
+    # of the budget. The clock counts work, so the bound does not depend on the machine.
+    from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega.cosimulation import backward_simulation
+    from ltlcomm.omega.tableau import Budget, tableau
+    from ltlcomm.omega.trim import trim
+
+    gba = trim(tableau(" & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 5))))
+    for relation in (direct_simulation, backward_simulation):
+        now, steps, clock = _work_clock(monkeypatch)
+        free = relation(gba, budget=Budget(None, clock=clock))
+        first = _first_round(steps)
+        assert len(steps) >= 4 and first >= 4 * max(w for _, w in steps)
+        timeout = first / 2  # runs out in the middle of the first round
+        now[0] = 0.0
+        steps.clear()
+        budget = Budget(timeout, clock=clock)
+        with pytest.raises(BackendTimeout, match="direct simulation"):
+            relation(gba, budget=budget)
+        overrun = now[0] - budget.deadline
+        assert 0 < overrun <= timeout / 4, (relation.__name__, overrun, timeout)
+        assert len({r for r, _ in steps}) == 1  # stopped inside the first round
+        assert free  # the unbounded run finished
