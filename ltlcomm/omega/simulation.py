@@ -35,7 +35,14 @@ from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutoma
 from ltlcomm.omega.guard import Guard, exclusive_letters
 from ltlcomm.omega.tableau import Budget
 
-__all__ = ["difference", "direct_simulation", "letter_classes", "minimized", "reduce_simulation"]
+__all__ = [
+    "difference",
+    "direct_simulation",
+    "letter_classes",
+    "minimized",
+    "reduce_simulation",
+    "simulation_cost",
+]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
@@ -316,6 +323,26 @@ def _violations(
     # reorder to [(j, c), r]
     cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
     return np.asarray(dm[:, cols] @ cant.astype(np.int32))
+
+
+def simulation_cost(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
+) -> int:
+    """The size of one full refinement round of :func:`direct_simulation`: states
+    squared, times letter classes, times distinct mark values (the dense entries its
+    products compute). Cheap: the letter classes are remembered for the simulation.
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    >>> p = Guard.parse("p", ("p",))
+    >>> simulation_cost(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+    ...     atoms=("p",), edges=[Edge(0, p, 1), Edge(1, ~p, 1)]))
+    16
+    """
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+    return aut.num_states**2 * len(letters) * max(1, len(set(_marked(aut))))
 
 
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:

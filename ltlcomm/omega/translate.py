@@ -17,7 +17,7 @@ from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.exclusive import restrict_exclusive
-from ltlcomm.omega.simulation import reduce_simulation
+from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, tableau
 from ltlcomm.omega.trim import trim
 
@@ -26,6 +26,13 @@ __all__ = ["BACKENDS", "reduce", "translate"]
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 BACKENDS = ("auto", "tableau", "spot", "ltl2tgba", "ltl2ba", "spin", "lbt")
+
+# Above this simulation_cost the generalized automaton goes to degeneralization without
+# its simulation round (about 0.5-1 s of CPU at the limit). On the benchmark families the
+# skipped round changed no final state count (R(5): 5.6 s -> 0.3 s, Q(6): 3.6 s -> 0.3 s);
+# of 150 random formulas one was above the limit (383 GBA states: 204 final states
+# instead of 91).
+GBA_SIMULATION_LIMIT = 10**8
 
 
 def reduce(
@@ -81,8 +88,10 @@ def translate_tableau(
     if reduced:
         # one simulation round on the generalized automaton: further rounds changed the
         # final state count of none of 280 benchmark formulas (150 random, the pattern
-        # lists, the families up to k = 4); the Büchi stage keeps four rounds
-        gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
+        # lists, the families up to k = 4); skipped when too costly
+        gba = restrict_exclusive(gba) if exclusive else trim(gba)
+        if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
+            gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
     elif exclusive:
         gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)

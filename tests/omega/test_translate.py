@@ -222,3 +222,35 @@ def test_paper_formula_hand_checked():
     prefix, cycle = aut.accepting_lasso()
     assert all(len(x) <= 1 for x in prefix + cycle)
     assert holds(aut.metadata["formula"], prefix, cycle)
+
+
+def test_costly_gba_simulation_is_skipped(monkeypatch, small_corpus):
+    # Above GBA_SIMULATION_LIMIT the generalized automaton goes to degeneralization
+    # without its simulation round; the language is the same (holds on words), with and
+    # without exclusive letters.
+    import importlib
+
+    from ltlcomm.omega.simulation import simulation_cost
+    from ltlcomm.omega.tableau import tableau
+    from ltlcomm.omega.trim import trim
+
+    translate_module = importlib.import_module("ltlcomm.omega.translate")
+    calls = []
+    original = translate_module.reduce
+
+    def recorded(aut, **kwargs):
+        calls.append(type(aut).__name__)
+        return original(aut, **kwargs)
+
+    monkeypatch.setattr(translate_module, "reduce", recorded)
+    r5 = " & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 6))
+    assert simulation_cost(trim(tableau(r5))) > translate_module.GBA_SIMULATION_LIMIT
+    translate_module.translate_tableau("G F p1 | F G p2")
+    assert calls == ["GeneralizedBuchiAutomaton"]  # small: simulated
+    monkeypatch.setattr(translate_module, "GBA_SIMULATION_LIMIT", -1)  # even empty ones
+    calls.clear()
+    rng = np.random.default_rng(5)
+    for f, atoms in small_corpus:
+        check_words(translate(f, "tableau"), f, atoms, rng)
+        check_words(translate(f, "tableau", exclusive=True), f, atoms, rng, exclusive=True)
+    assert calls == []  # every one skipped
