@@ -137,8 +137,10 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         import spot
 
         args, xargs = spot_options()
-    # warm up (imports, parser tables, caches) so that the first formula is not charged
+    # warm up (imports, parser tables, caches) so that the first formula is not charged;
+    # the second formula is large enough for the sparse simulation (imports scipy.sparse)
     translate("G F a & F b", "tableau")
+    translate("F a & F b & F c & (G F d | F G e)", "tableau")
     if backend == "spot":
         spot.translate("G F a & F b", *args, xargs=xargs)
     while True:
