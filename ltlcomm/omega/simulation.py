@@ -284,27 +284,40 @@ def _stacked_parts(
                 p_dst += [e.dst] * len(ls)
     total = len(used) * nl
     width = max(1, min(total, _CHUNK // max(1, n * n)))
-    pl, ps, pd = (np.array(x, dtype=np.int64) for x in (p_let, p_src, p_dst))
-    dl, ds, dd = (np.array(x, dtype=np.int64) for x in (d_let, d_src, d_dst))
+    pl, ps, pd = _by_letter(p_let, p_src, p_dst)
+    dl, ds, dd = _by_letter(d_let, d_src, d_dst)
+    starts = np.arange(0, total, width)
+    p_at = [*np.searchsorted(pl, starts).tolist(), len(pl)]
+    d_at = [*np.searchsorted(dl, starts).tolist(), len(dl)]
     parts = []
-    for start in range(0, total, width):
+    for b, start in enumerate(starts.tolist()):
         if budget is not None:
             budget.check("direct simulation")
         w = min(width, total - start)
-        sel = (pl >= start) & (pl < start + w)
+        d0, d1 = d_at[b], d_at[b + 1]
+        if d0 == d1:
+            continue  # no edge of q reads these letters: nothing to violate
+        p0, p1 = p_at[b], p_at[b + 1]
         pm = sparse.csr_matrix(
-            (np.ones(int(sel.sum()), dtype=np.int32), ((pl[sel] - start) * n + ps[sel], pd[sel])),
+            (np.ones(p1 - p0, dtype=np.int32), ((pl[p0:p1] - start) * n + ps[p0:p1], pd[p0:p1])),
             shape=(w * n, n),
         )
-        sel = (dl >= start) & (dl < start + w)
-        if not sel.any():
-            continue  # no edge of q reads these letters: nothing to violate
         dm = sparse.csc_matrix(
-            (np.ones(int(sel.sum()), dtype=np.int32), (ds[sel], (dl[sel] - start) * n + dd[sel])),
+            (np.ones(d1 - d0, dtype=np.int32), (ds[d0:d1], (dl[d0:d1] - start) * n + dd[d0:d1])),
             shape=(n, w * n),
         )
         parts.append((w, pm, dm))
     return parts
+
+
+def _by_letter(
+    let: list[int], src: list[int], dst: list[int]
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The entries as arrays, sorted by stacked letter (stable), so that every block of
+    letters is one slice."""
+    la = np.array(let, dtype=np.int64)
+    order = np.argsort(la, kind="stable")
+    return la[order], np.array(src, dtype=np.int64)[order], np.array(dst, dtype=np.int64)[order]
 
 
 def _violations(
