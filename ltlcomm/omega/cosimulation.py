@@ -36,12 +36,18 @@ True
 
 from __future__ import annotations
 
-from typing import Any, TypeVar, cast
+from typing import Any, TypeVar
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard
-from ltlcomm.omega.simulation import direct_simulation, minimized, reduce_simulation
+from ltlcomm.omega.simulation import (
+    direct_simulation,
+    minimized,
+    mutual_classes,
+    quotient_automaton,
+    reduce_simulation,
+)
 from ltlcomm.omega.tableau import Budget
 from ltlcomm.omega.trim import trim
 
@@ -128,16 +134,7 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     if n == 0:
         return aut
     bw = backward_simulation(aut, exclusive=exclusive, budget=budget)
-    cls = [-1] * n
-    reps: list[int] = []
-    for q in range(n):
-        if cls[q] >= 0:
-            continue
-        cls[q] = len(reps)
-        for r in range(q + 1, n):
-            if cls[r] < 0 and bw[q] >> r & 1 and bw[r] >> q & 1:
-                cls[r] = len(reps)
-        reps.append(q)
+    cls, reps = mutual_classes(bw)
     if len(reps) == n and (
         not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
     ):
@@ -154,7 +151,7 @@ def _quotient(
     merged: dict[tuple[int, int, int], list[Guard]] = {}
     for k, e in enumerate(aut.edges):
         merged.setdefault((cls[e.src], cls[e.dst], marks[k]), []).append(e.guard)
-    edges: list[Edge] = []
+    edges: list[tuple[int, Guard, int]] = []
     edge_marks: list[int] = []
     for k, ((c, d, mk), gs) in enumerate(merged.items()):
         if budget is not None and k % 64 == 0:
@@ -167,36 +164,10 @@ def _quotient(
             g = g.restrict_exclusive()
         if g.is_false:
             continue
-        edges.append(Edge(c, g, d))
+        edges.append((c, g, d))
         edge_marks.append(mk)
-    names = None if aut.names is None else [aut.names[q] for q in reps]
     initial = {cls[q] for q in aut.initial}
-    if isinstance(aut, GeneralizedBuchiAutomaton):
-        return cast(
-            Any,
-            GeneralizedBuchiAutomaton(
-                num_states=len(reps),
-                initial=initial,
-                edges=edges,
-                marks=[frozenset(i for i in range(aut.num_sets) if m >> i & 1) for m in edge_marks],
-                num_sets=aut.num_sets,
-                atoms=aut.atoms,
-                names=names,
-                metadata=aut.metadata,
-            ),
-        )
-    return cast(
-        Any,
-        BuchiAutomaton(
-            num_states=len(reps),
-            initial=initial,
-            edges=edges,
-            accepting={cls[q] for q in aut.accepting},
-            atoms=aut.atoms,
-            names=names,
-            metadata=aut.metadata,
-        ),
-    )
+    return quotient_automaton(aut, cls, reps, initial, edges, edge_marks)
 
 
 def reduce_iterated(

@@ -26,7 +26,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any, TypeVar, cast
 
 import numpy as np
@@ -40,6 +40,8 @@ __all__ = [
     "direct_simulation",
     "letter_classes",
     "minimized",
+    "mutual_classes",
+    "quotient_automaton",
     "reduce_simulation",
     "simulation_cost",
 ]
@@ -414,16 +416,7 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     if n == 0:
         return aut
     sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
-    cls = [-1] * n
-    reps: list[int] = []
-    for q in range(n):
-        if cls[q] >= 0:
-            continue
-        c = len(reps)
-        reps.append(q)
-        for r in range(q, n):
-            if cls[r] < 0 and sim[q] >> r & 1 and sim[r] >> q & 1:
-                cls[r] = c
+    cls, reps = mutual_classes(sim)
     m = len(reps)
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
@@ -470,17 +463,54 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         and all(g == e.guard for (_, g, _, _), e in zip(edges, aut.edges, strict=True))
     ):
         return aut  # nothing merged, pruned or restricted: the very same automaton
+    return quotient_automaton(
+        aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
+    )
+
+
+def mutual_classes(rel: Sequence[int]) -> tuple[list[int], list[int]]:
+    """The classes of the equivalence ``q ~ r`` iff ``rel[q]`` has bit ``r`` and ``rel[r]``
+    bit ``q`` (``rel`` a reflexive preorder as row bitsets): ``(cls, reps)`` with ``cls[q]``
+    the class of ``q`` and ``reps[c]`` its least member.
+
+    >>> mutual_classes([0b011, 0b011, 0b100])
+    ([0, 0, 1], [0, 2])
+    """
+    n = len(rel)
+    cls = [-1] * n
+    reps: list[int] = []
+    for q in range(n):
+        if cls[q] >= 0:
+            continue
+        cls[q] = len(reps)
+        for r in range(q + 1, n):
+            if cls[r] < 0 and rel[q] >> r & 1 and rel[r] >> q & 1:
+                cls[r] = len(reps)
+        reps.append(q)
+    return cls, reps
+
+
+def quotient_automaton(
+    aut: A,
+    cls: Sequence[int],
+    reps: Sequence[int],
+    initial: Iterable[int],
+    edges: Iterable[tuple[int, Guard, int]],
+    marks: Iterable[int],
+) -> A:
+    """An automaton of ``aut``'s kind on the classes ``cls`` (represented by ``reps``):
+    the given ``(class, guard, class)`` edges, each with its acceptance marks as a bitset
+    (ignored for a Büchi automaton, whose accepting states are the classes of ``aut``'s)."""
     names = None if aut.names is None else [aut.names[q] for q in reps]
+    edge_list = [Edge(c, g, d) for c, g, d in edges]
     if isinstance(aut, GeneralizedBuchiAutomaton):
         return cast(
             Any,
             GeneralizedBuchiAutomaton(
-                num_states=m,
-                initial=initial,
-                edges=[Edge(c, g, d) for c, g, d, _ in edges],
-                marks=[
-                    frozenset(i for i in range(aut.num_sets) if mk >> i & 1) for *_, mk in edges
-                ],
+                num_states=len(reps),
+                initial=set(initial),
+                edges=edge_list,
+                marks=[frozenset(i for i in range(aut.num_sets) if m >> i & 1) for m in marks],
                 num_sets=aut.num_sets,
                 atoms=aut.atoms,
                 names=names,
@@ -490,9 +520,9 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return cast(
         Any,
         BuchiAutomaton(
-            num_states=m,
-            initial=initial,
-            edges=[Edge(c, g, d) for c, g, d, _ in edges],
+            num_states=len(reps),
+            initial=set(initial),
+            edges=edge_list,
             accepting={cls[q] for q in aut.accepting},
             atoms=aut.atoms,
             names=names,
