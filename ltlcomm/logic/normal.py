@@ -462,6 +462,19 @@ def _is_gf(f: Formula) -> bool:
     return isinstance(f, Globally) and isinstance(f.operand, Finally)
 
 
+def _merge_nested(
+    parts: list[Formula],
+    nested: Callable[[Formula], bool],
+    rebuild: Callable[[list[Formula]], Formula],
+) -> list[Formula]:
+    """Replace the ``nested`` parts (``F G x`` or ``G F x``) by one ``rebuild`` of their
+    innermost operands, placed last; unchanged when fewer than two are nested."""
+    inner = [p.operand.operand for p in parts if nested(p)]  # type: ignore[attr-defined]
+    if len(inner) < 2:
+        return parts
+    return [p for p in parts if not nested(p)] + [rebuild(inner)]
+
+
 def temporal_simplify(formula: Formula | str) -> Formula:
     """Rewrite a formula in negation normal form with Spot-style rules that depend on
     the class of a subformula. With ``e`` a pure eventuality (``e == F e``: ``F x``, ``G F
@@ -635,24 +648,10 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         if len(parts) == 1:
             return parts[0]
         merged: Formula
-        if outer is And:
-            fg = [
-                p.operand.operand
-                for p in parts
-                if isinstance(p, Finally) and isinstance(p.operand, Globally)
-            ]
-            if len(fg) > 1:
-                merged = Finally(Globally(_chain(And, fg)))
-                parts = [p for p in parts if not _is_fg(p)] + [merged]
-        else:
-            gf = [
-                p.operand.operand
-                for p in parts
-                if isinstance(p, Globally) and isinstance(p.operand, Finally)
-            ]
-            if len(gf) > 1:
-                merged = Globally(Finally(_chain(Or, gf)))
-                parts = [p for p in parts if not _is_gf(p)] + [merged]
+        if outer is And:  # F G a & F G b = F G (a & b)
+            parts = _merge_nested(parts, _is_fg, lambda f: Finally(Globally(_chain(And, f))))
+        else:  # G F a | G F b = G F (a | b)
+            parts = _merge_nested(parts, _is_gf, lambda f: Globally(Finally(_chain(Or, f))))
             parts = wait(parts)
             fs = [p.operand for p in parts if isinstance(p, Finally)]
             if len(fs) > 1:
