@@ -50,6 +50,7 @@ if TYPE_CHECKING:  # pragma: no cover
     from ltlcomm.geometry import HPolytope, Workspace
     from ltlcomm.graphs import TransitionSystem
     from ltlcomm.reach import RRTProgress
+    from ltlcomm.reach.rrt import ProgressCallback, TransitionResult
 
 __all__ = [
     "BuildReport",
@@ -425,6 +426,26 @@ def _jsonable(value: Any) -> Any:
     return str(value)
 
 
+def grow_tree(job: PairJob, *, progress: ProgressCallback | None = None) -> TransitionResult:
+    """Algorithm 1 on the job's pair, with its seed, the source's initial set and the
+    target's initial set (no step bound first: that is :func:`solve_pair`'s)."""
+    from ltlcomm.reach import RRTParams, find_transition
+
+    system, workspace = job.plant_and_map()
+    return find_transition(
+        system,
+        workspace,
+        source=job.source,
+        target=job.target,
+        K=job.K,
+        params=RRTParams(**job.rrt),
+        seed=job.seed,
+        initial_set=_poly(job.initial_set),
+        target_set=_poly(job.target_set),
+        progress=progress,
+    )
+
+
 def solve_pair(job: PairJob) -> PairResult:
     """Run Algorithm 1 on one pair (the default solver; runs in a worker process).
 
@@ -437,7 +458,6 @@ def solve_pair(job: PairJob) -> PairResult:
     goes to :func:`tree_reporter` (the build's progress, when someone listens).
     """
     from ltlcomm.abstraction.ondemand import job_step_bound
-    from ltlcomm.reach import RRTParams, find_transition
 
     start = time.perf_counter()
     bound = job_step_bound(job)
@@ -454,19 +474,7 @@ def solve_pair(job: PairJob) -> PairResult:
             {"skipped": why, "rejections": {"unreachable by the input bound": 1}},
             time.perf_counter() - start,
         )
-    system, workspace = job.plant_and_map()
-    res = find_transition(
-        system,
-        workspace,
-        source=job.source,
-        target=job.target,
-        K=job.K,
-        params=RRTParams(**job.rrt),
-        seed=job.seed,
-        initial_set=_poly(job.initial_set),
-        target_set=_poly(job.target_set),
-        progress=tree_reporter(),
-    )
+    res = grow_tree(job, progress=tree_reporter())
     seconds = time.perf_counter() - start
     traj = res.trajectory if res.found else None
     return PairResult(

@@ -164,21 +164,9 @@ def _map(seed: int, N_max: int, radius: float):
 
 
 def _rrt(job):
-    from ltlcomm.abstraction.build import _poly
-    from ltlcomm.reach import RRTParams, find_transition
+    from ltlcomm.abstraction.build import grow_tree
 
-    system, workspace = job.plant_and_map()
-    return find_transition(
-        system,
-        workspace,
-        source=job.source,
-        target=job.target,
-        K=job.K,
-        params=RRTParams(**job.rrt),
-        seed=job.seed,
-        initial_set=_poly(job.initial_set),
-        target_set=_poly(job.target_set),
-    )
+    return grow_tree(job)  # the tree alone, without solve_pair's step bound
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
