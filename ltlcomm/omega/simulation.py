@@ -49,8 +49,14 @@ __all__ = [
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 _ENUMERATE_LIMIT = 12
+_FORCE: str | None = None  # tests set "plain", "cover" or "sparse" to force a refinement
+# the cost model of _method, in steps of the cover refinement: the sparse refinement's
+# fixed cost, and how many of its dense entries cost one cover step (about 1 µs)
+_SPARSE_OVERHEAD = 2500
+_SPARSE_SPEED = 33
+_COVER_CHECK = 256  # pairs of states checked between two looks at the budget
 _CHUNK = 1 << 21  # entries of the stacked intermediate matrices of one product
-_SMALL = 512  # up to this size (letters x guards, states^2 x letters) plain loops win
+_SMALL = 512  # up to this many letters x guards, letter classes by plain loops
 
 
 def letter_classes(
@@ -192,13 +198,20 @@ def direct_simulation(
     are read. With ``within`` (one bitset per state, each holding its own state) the
     result is the largest simulation contained in it: ``sim[q] & ~within[q] == 0``.
 
-    The greatest fixpoint is computed with sparse matrices:
-    for each mark value ``m``, ``P_m`` holds the edges ``(letter class i, r) -> r2``
-    carrying at least ``m``, and ``D_m`` the edges ``q -> (i, q2)`` carrying exactly
-    ``m``. One round computes which ``r`` can answer on ``i`` into ``sim[q2]`` (``P_m``
-    times the relation) and removes ``r`` from ``sim[q]`` wherever some edge of ``q`` has
-    no answer (``D_m`` times the complement); after the first round only the rows of
-    the relation that changed are propagated, until nothing changes.
+    The greatest fixpoint is computed by one of two refinements, whichever a cost model
+    expects to be faster (both give the same relation, and check ``budget`` between
+    bounded steps): the *cover* refinement over letter sets as bitsets
+    (:func:`_cover_simulation`), or sparse products over stacked letter classes
+    (:func:`_sparse_simulation`).
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    >>> t, p = Guard.true(("p",)), Guard.parse("p", ("p",))
+    >>> aut = BuchiAutomaton(num_states=2, initial={0}, accepting={1}, atoms=("p",),
+    ...     edges=[Edge(0, t, 0), Edge(0, p, 1), Edge(1, t, 1)])    # F p
+    >>> [bin(x) for x in direct_simulation(aut)]     # 1 simulates 0, not the converse
+    ['0b11', '0b10']
     """
     n = aut.num_states
     if n == 0:
@@ -208,9 +221,47 @@ def direct_simulation(
     marks = _marked(aut)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
-    nl = len(letters)
-    if n * n * nl <= _SMALL:
+    method = _method(aut, marks, len(letters))
+    if method == "plain":
         return _small_simulation(aut, marks, letters, within)
+    if method == "cover":
+        return _cover_simulation(aut, marks, letters, within, budget)
+    return _sparse_simulation(aut, marks, letters, within, budget)
+
+
+def _method(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], nl: int) -> str:
+    """Which refinement computes the relation faster: ``"cover"`` (letter sets as
+    bitsets, rows of states in Python) or ``"sparse"`` (sparse products over stacked
+    letters), from a cost model fitted on the benchmark families and random formulas
+    (bench/simulation.py): the cover refinement costs about ``edge groups x states``
+    steps, the sparse one a fixed overhead plus ``stacked letters x states^2`` dense
+    entries. (The plain iteration over pairs and letters, slower than both, is the
+    tests' oracle.)"""
+    if _FORCE is not None:
+        return _FORCE
+    n = aut.num_states
+    groups = len({(e.src, e.dst, m) for e, m in zip(aut.edges, marks, strict=True)})
+    stacked = nl * len(set(marks))
+    sparse_work = _SPARSE_OVERHEAD + stacked * n * n / _SPARSE_SPEED
+    return "cover" if groups * n <= sparse_work else "sparse"
+
+
+def _sparse_simulation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    within: Sequence[int] | None,
+    budget: Budget | None,
+) -> list[int]:
+    """The refinement of :func:`direct_simulation` by sparse products (large automata
+    with many edges): for each mark value ``m``, ``P_m`` holds the edges ``(letter class
+    i, r) -> r2`` carrying at least ``m``, and ``D_m`` the edges ``q -> (i, q2)``
+    carrying exactly ``m``. One round computes which ``r`` can answer on ``i`` into
+    ``sim[q2]`` (``P_m`` times the relation) and removes ``r`` from ``sim[q]`` wherever
+    some edge of ``q`` has no answer (``D_m`` times the complement); after the first
+    round only the rows of the relation that changed are propagated, until nothing
+    changes."""
+    n = aut.num_states
     parts = _stacked_parts(aut, marks, letters, budget)
     rel = np.ones((n, n), dtype=bool)  # rel[q, r]: r simulates q
     if isinstance(aut, BuchiAutomaton):
@@ -256,6 +307,45 @@ def _stacked_parts(
     from scipy import sparse
 
     n = aut.num_states
+    total, (pl, ps, pd), (dl, ds, dd) = _stacked_entries(aut, marks, letters, budget)
+    width = max(1, min(total, _CHUNK // max(1, n * n)))
+    starts = np.arange(0, total, width)
+    p_at = [*np.searchsorted(pl, starts).tolist(), len(pl)]
+    d_at = [*np.searchsorted(dl, starts).tolist(), len(dl)]
+    parts = []
+    for b, start in enumerate(starts.tolist()):
+        if budget is not None:
+            budget.check("direct simulation")
+        w = min(width, total - start)
+        d0, d1 = d_at[b], d_at[b + 1]
+        if d0 == d1:
+            continue  # no edge of q reads these letters: nothing to violate
+        p0, p1 = p_at[b], p_at[b + 1]
+        pm = sparse.csr_matrix(
+            (np.ones(p1 - p0, dtype=np.int32), ((pl[p0:p1] - start) * n + ps[p0:p1], pd[p0:p1])),
+            shape=(w * n, n),
+        )
+        dm = sparse.csc_matrix(
+            (np.ones(d1 - d0, dtype=np.int32), (ds[d0:d1], (dl[d0:d1] - start) * n + dd[d0:d1])),
+            shape=(n, w * n),
+        )
+        parts.append((w, pm, dm))
+    return parts
+
+
+Entries = tuple[np.ndarray, np.ndarray, np.ndarray]
+
+
+def _stacked_entries(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    budget: Budget | None,
+) -> tuple[int, Entries, Entries]:
+    """The entries of the matrices ``P`` (stacked letter, ``r``, ``r2``) and ``D``
+    (stacked letter, ``q``, ``q2``) of :func:`direct_simulation`, as arrays sorted by
+    stacked letter, and the number of stacked letters: the stacked letter of (mark value
+    ``m``, letter class ``i``) is ``index[m] * len(letters) + i``."""
     nl = len(letters)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters_arr = np.array(letters, dtype=np.int64)
@@ -285,31 +375,7 @@ def _stacked_parts(
                 p_src += [e.src] * len(ls)
                 p_dst += [e.dst] * len(ls)
     total = len(used) * nl
-    width = max(1, min(total, _CHUNK // max(1, n * n)))
-    pl, ps, pd = _by_letter(p_let, p_src, p_dst)
-    dl, ds, dd = _by_letter(d_let, d_src, d_dst)
-    starts = np.arange(0, total, width)
-    p_at = [*np.searchsorted(pl, starts).tolist(), len(pl)]
-    d_at = [*np.searchsorted(dl, starts).tolist(), len(dl)]
-    parts = []
-    for b, start in enumerate(starts.tolist()):
-        if budget is not None:
-            budget.check("direct simulation")
-        w = min(width, total - start)
-        d0, d1 = d_at[b], d_at[b + 1]
-        if d0 == d1:
-            continue  # no edge of q reads these letters: nothing to violate
-        p0, p1 = p_at[b], p_at[b + 1]
-        pm = sparse.csr_matrix(
-            (np.ones(p1 - p0, dtype=np.int32), ((pl[p0:p1] - start) * n + ps[p0:p1], pd[p0:p1])),
-            shape=(w * n, n),
-        )
-        dm = sparse.csc_matrix(
-            (np.ones(d1 - d0, dtype=np.int32), (ds[d0:d1], (dl[d0:d1] - start) * n + dd[d0:d1])),
-            shape=(n, w * n),
-        )
-        parts.append((w, pm, dm))
-    return parts
+    return total, _by_letter(p_let, p_src, p_dst), _by_letter(d_let, d_src, d_dst)
 
 
 def _by_letter(
@@ -367,6 +433,131 @@ def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
     return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
 
 
+def _letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
+    """For each guard, the set of letter classes it reads, as a bitset over the indices
+    of ``letters``: a cube's set is the intersection of its literals' sets."""
+    everything = (1 << len(letters)) - 1
+    per_atom: dict[int, int] = {}  # atom bit -> the letters holding it
+
+    def holding(bit: int) -> int:
+        got = per_atom.get(bit)
+        if got is None:
+            got = per_atom[bit] = sum(1 << i for i, m in enumerate(letters) if m & bit)
+        return got
+
+    out: dict[Guard, int] = {}
+    for g in guards:
+        if g in out:
+            continue
+        total = 0
+        for p, n in g.cubes:
+            cube = everything
+            while p and cube:
+                b = p & -p
+                p ^= b
+                cube &= holding(b)
+            while n and cube:
+                b = n & -n
+                n ^= b
+                cube &= ~holding(b)
+            total |= cube
+        out[g] = total
+    return out
+
+
+def _cover_simulation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    letters: list[int],
+    within: Sequence[int] | None,
+    budget: Budget | None,
+) -> list[int]:
+    """The greatest fixpoint with letter sets as bitsets. For a target ``q2`` and marks
+    ``m``, the *cover* of a state ``r`` is the set of letters on which ``r`` has an edge
+    carrying at least ``m`` into ``sim[q2]``; ``r`` keeps simulating ``q`` while, for
+    every edge group of ``q`` (one per target and marks, its letters united), the cover
+    of ``r`` contains the group's letters. The covers of a target are computed from the
+    incoming edges of ``sim[q2]`` and kept until ``sim[q2]`` shrinks. The refinement
+    goes in rounds that read the relation as it was at their start; a round checks the
+    rows that may have to shrink (the predecessors of the rows the last round shrank)."""
+    n = aut.num_states
+    bits = _letter_bits([e.guard for e in aut.edges], letters)
+    grouped: dict[tuple[int, int, int], int] = {}
+    for e, m in zip(aut.edges, marks, strict=True):
+        key = (e.src, e.dst, m)
+        grouped[key] = grouped.get(key, 0) | bits[e.guard]
+    out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
+    ins: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
+    preds = [0] * n
+    for (q, d, m), letters_of in grouped.items():
+        if letters_of:
+            out[q].append((letters_of, d, m))
+            ins[d].append((q, letters_of, m))
+            preds[d] |= 1 << q
+    sim = _initial_relation(aut, within)
+    covers: dict[tuple[int, int], dict[int, int]] = {}  # (q2, m) -> {r: letters}
+
+    def cover(q2: int, m: int) -> dict[int, int]:
+        got = covers.get((q2, m))
+        if got is None:
+            got = covers[(q2, m)] = {}
+            rest = sim[q2]
+            while rest:
+                low = rest & -rest
+                rest ^= low
+                for r, l2, m2 in ins[low.bit_length() - 1]:
+                    if not m & ~m2:
+                        got[r] = got.get(r, 0) | l2
+        return got
+
+    pending = (1 << n) - 1  # states whose row is to be checked in this round
+    checked = 0
+    while pending:
+        # one round reads the relation as it was at its start (its covers stay valid)
+        changed: dict[int, int] = {}
+        while pending:
+            low = pending & -pending
+            pending ^= low
+            q = low.bit_length() - 1
+            row = sim[q]
+            for letters_of, q2, m in out[q]:
+                checked += 1
+                if budget is not None and checked % _COVER_CHECK == 0:
+                    budget.check("direct simulation")
+                got = cover(q2, m)
+                rest = row & ~low
+                while rest:
+                    rb = rest & -rest
+                    rest ^= rb
+                    if letters_of & ~got.get(rb.bit_length() - 1, 0):
+                        row &= ~rb
+            if row != sim[q]:
+                changed[q] = row
+        for q, row in changed.items():
+            sim[q] = row
+            pending |= preds[q]
+        if changed:
+            for key in [k for k in covers if k[0] in changed]:
+                del covers[key]
+    return sim
+
+
+def _initial_relation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, within: Sequence[int] | None
+) -> list[int]:
+    """Every pair, but a Büchi automaton's accepting states are simulated by accepting
+    states only, and within ``within``."""
+    n = aut.num_states
+    sim = [(1 << n) - 1] * n
+    if isinstance(aut, BuchiAutomaton):
+        acc_bits = sum(1 << q for q in aut.accepting)
+        for q in aut.accepting:
+            sim[q] = acc_bits
+    if within is not None:
+        sim = [s & w for s, w in zip(sim, within, strict=True)]
+    return sim
+
+
 def _small_simulation(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
     marks: list[int],
@@ -380,13 +571,7 @@ def _small_simulation(
         for i, m in enumerate(letters):
             if e.guard.evaluate_mask(m):
                 succ[e.src][i].append((e.dst, marks[k]))
-    sim = [(1 << n) - 1] * n
-    if isinstance(aut, BuchiAutomaton):
-        acc_bits = sum(1 << q for q in aut.accepting)
-        for q in aut.accepting:
-            sim[q] = acc_bits
-    if within is not None:
-        sim = [s & w for s, w in zip(sim, within, strict=True)]
+    sim = _initial_relation(aut, within)
     changed = True
     while changed:
         changed = False
@@ -418,9 +603,10 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
     cls, reps = mutual_classes(sim)
     m = len(reps)
+    up = [_class_bits(sim[q], cls) for q in reps]  # up[c]: the classes simulating c
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
-        return bool(sim[reps[c]] >> reps[d] & 1)
+        return bool(up[c] >> d & 1)
 
     marks = _marked(aut)
     merged: dict[tuple[int, int, int], Guard] = {}
@@ -441,14 +627,13 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
             budget.check("simulation pruning")
         for d1, m1, g1 in outs:
             g = minimized(g1) if (c, d1, m1) in touched else g1
+            u1 = up[d1]
             for d2, m2, g2 in outs:
-                if (
-                    (d2, m2) != (d1, m1)
-                    and m1 & ~m2 == 0
-                    and above(d1, d2)
-                    and (not above(d2, d1) or m1 != m2)
-                    and _overlap(g, g2)
-                ):
+                # d2 simulates d1 with at least m1's marks, strictly (as a state or by
+                # the marks): its letters leave the edge into d1
+                if not u1 >> d2 & 1 or m1 & ~m2 or (m1 == m2 and up[d2] >> d1 & 1):
+                    continue
+                if _overlap(g, g2):
                     g = minimized(difference(g, g2))
             if exclusive:
                 g = g.restrict_exclusive()
@@ -466,6 +651,16 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _class_bits(states: int, cls: Sequence[int]) -> int:
+    """The bitset of the classes of the states in the bitset ``states``."""
+    out = 0
+    while states:
+        low = states & -states
+        states ^= low
+        out |= 1 << cls[low.bit_length() - 1]
+    return out
 
 
 def mutual_classes(rel: Sequence[int]) -> tuple[list[int], list[int]]:

@@ -168,13 +168,12 @@ def test_backward_simulation_is_a_simulation_and_both_paths_agree(
     bw = backward_simulation(aut)
     assert all(bw[q] >> q & 1 for q in range(aut.num_states))
     assert _holds_backward(aut, bw)
-    # the sparse-matrix path (used for larger automata) computes the same relation
-    small = simulation_module._SMALL
-    try:
-        simulation_module._SMALL = 0
-        assert backward_simulation(aut) == bw
-    finally:
-        simulation_module._SMALL = small
+    # the sparse-matrix and the cover refinements (used for larger automata) compute the
+    # same relation
+    for method in ("sparse", "cover"):
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation_module, "_FORCE", method)
+            assert backward_simulation(aut) == bw
 
 
 def _corpus(random_hoa, seed: int, count: int):

@@ -90,11 +90,60 @@ def test_blocked_refinement_equals_plain_iteration(data, automaton_strategy):
     chunk = data.draw(st.sampled_from([1, 7, 40, 1 << 21]))
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(simulation, "_CHUNK", chunk)
-        mp.setattr(simulation, "_SMALL", 0)  # always the sparse refinement
+        mp.setattr(simulation, "_FORCE", "sparse")
         got = direct_simulation(aut)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, atoms)
     assert got == simulation._small_simulation(aut, simulation._marked(aut), letters)
+
+
+@settings(max_examples=100, deadline=None)
+@given(data=st.data())
+def test_cover_refinement_equals_plain_iteration(data, automaton_strategy):
+    # the worklist refinement over letter bitsets against the plain iteration over pairs
+    # and letters, with and without a relation to stay within
+    from ltlcomm.omega import simulation
+
+    generalized = data.draw(st.booleans())
+    atoms = ("a", "b", "c")
+    aut = data.draw(automaton_strategy(max_states=7, atoms=atoms, generalized=generalized))
+    n = aut.num_states
+    within = None
+    if data.draw(st.booleans()):
+        within = [data.draw(st.integers(0, (1 << n) - 1)) | 1 << q for q in range(n)]
+    exclusive = data.draw(st.booleans())
+    letters = letter_classes(
+        list(dict.fromkeys(e.guard for e in aut.edges)), atoms, exclusive=exclusive
+    )
+    marks = simulation._marked(aut)
+    got = simulation._cover_simulation(aut, marks, letters, within, None)
+    assert got == simulation._small_simulation(aut, marks, letters, within)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(simulation, "_FORCE", "cover")
+        assert direct_simulation(aut, exclusive=exclusive, within=within) == got
+
+
+def test_the_cost_model_picks_each_refinement():
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.tableau import tableau
+    from ltlcomm.omega.trim import trim
+
+    def method(f: str) -> str:
+        aut = trim(tableau(f))
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        letters = letter_classes(guards, aut.atoms)
+        return simulation._method(aut, simulation._marked(aut), len(letters))
+
+    from ltlcomm.omega.degeneralize import degeneralize
+
+    assert method("F a") == "cover"
+    # many letters, few edges: the sparse products would stack 10 atoms' letters
+    assert method(" & ".join(f"(G F a{i} | F G b{i})" for i in range(4))) == "cover"
+    # many edges between few letters: a deterministic automaton of 33 states
+    e5 = degeneralize(trim(tableau(" & ".join(f"F p{i}" for i in range(5)))))
+    guards = list(dict.fromkeys(e.guard for e in e5.edges))
+    nl = len(letter_classes(guards, e5.atoms))
+    assert simulation._method(e5, simulation._marked(e5), nl) == "sparse"
 
 
 def _work_clock(monkeypatch):
@@ -126,10 +175,12 @@ def test_a_budget_spent_inside_one_round_stops_it(monkeypatch):
     # in the middle of the first (big) round, the refinement stops within a small fraction
     # of the budget. The clock counts work, so the bound does not depend on the machine.
     from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega import simulation
     from ltlcomm.omega.cosimulation import backward_simulation
     from ltlcomm.omega.tableau import Budget, tableau
     from ltlcomm.omega.trim import trim
 
+    monkeypatch.setattr(simulation, "_FORCE", "sparse")
     gba = trim(tableau(" & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 5))))
     for relation in (direct_simulation, backward_simulation):
         now, steps, clock = _work_clock(monkeypatch)
@@ -146,3 +197,34 @@ def test_a_budget_spent_inside_one_round_stops_it(monkeypatch):
         assert 0 < overrun <= timeout / 4, (relation.__name__, overrun, timeout)
         assert len({r for r, _ in steps}) == 1  # stopped inside the first round
         assert free  # the unbounded run finished
+
+
+def test_the_cover_refinement_looks_at_the_budget_throughout(monkeypatch):
+    # A clock that ticks at every look: an unbounded run looks many times; a budget of
+    # half as many looks stops the refinement, one look after it is spent.
+    from ltlcomm.errors import BackendTimeout
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.cosimulation import backward_simulation
+    from ltlcomm.omega.tableau import Budget, tableau
+    from ltlcomm.omega.trim import trim
+
+    monkeypatch.setattr(simulation, "_FORCE", "cover")
+    monkeypatch.setattr(simulation, "_COVER_CHECK", 16)
+    gba = trim(tableau(" & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 5))))
+    ticks = [0]
+
+    def clock() -> float:
+        ticks[0] += 1
+        return float(ticks[0])
+
+    for relation in (direct_simulation, backward_simulation):
+        free = relation(gba)
+        ticks[0] = 0
+        assert relation(gba, budget=Budget(1e9, clock=clock)) == free
+        looks = ticks[0] - 1  # the budget's own reading at creation
+        assert looks >= 20
+        ticks[0] = 0
+        budget = Budget(looks // 2, clock=clock)
+        with pytest.raises(BackendTimeout, match="direct simulation"):
+            relation(gba, budget=budget)
+        assert ticks[0] == looks // 2 + 2  # created, looked until the first late look
