@@ -32,6 +32,7 @@ import numpy as np
 
 import ltlcomm
 from ltlcomm.logic import as_formula
+from ltlcomm.omega import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega import simulation as S
 from ltlcomm.omega.cosimulation import _reversed
 from ltlcomm.omega.degeneralize import degeneralize
@@ -53,29 +54,29 @@ def corpus(n_random: int, seed: int) -> list[tuple[str, str]]:
     return out
 
 
-def measure(aut: object) -> dict[str, object]:
-    marks = S._marked(aut)  # type: ignore[arg-type]
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))  # type: ignore[attr-defined]
-    letters = S.letter_classes(guards, aut.atoms)  # type: ignore[attr-defined]
+def measure(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> dict[str, object]:
+    marks = S._marked(aut)
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    letters = S.letter_classes(guards, aut.atoms)
     got: dict[str, list[int]] = {}
     ms: dict[str, float] = {}
-    n = aut.num_states  # type: ignore[attr-defined]
+    n = aut.num_states
     for name, run in (("cover", S._cover_simulation), ("sparse", S._sparse_simulation)):
         t = time.process_time()
-        got[name] = run(aut, marks, letters, None, None)  # type: ignore[arg-type]
+        got[name] = run(aut, marks, letters, None, None)
         ms[name] = 1000 * (time.process_time() - t)
     if n * n * len(letters) <= PLAIN_LIMIT:
         t = time.process_time()
-        got["plain"] = S._small_simulation(aut, marks, letters)  # type: ignore[arg-type]
+        got["plain"] = S._small_simulation(aut, marks, letters)
         ms["plain"] = 1000 * (time.process_time() - t)
     if any(rel != got["cover"] for rel in got.values()):
         raise SystemExit("the refinements disagree")
     return {
         "n": n,
         "J": len(letters) * len(set(marks)),
-        "E": len({(e.src, e.dst, m) for e, m in zip(aut.edges, marks, strict=True)}),  # type: ignore[attr-defined]
+        "E": len({(e.src, e.dst, m) for e, m in zip(aut.edges, marks, strict=True)}),
         **{f"{name}_ms": v for name, v in ms.items()},
-        "picked": S._method(aut, marks, len(letters)),  # type: ignore[arg-type]
+        "picked": S._method(aut, marks, len(letters)),
     }
 
 

@@ -537,8 +537,8 @@ def _cover_simulation(
             sim[q] = row
             pending |= preds[q]
         if changed:
-            for key in [k for k in covers if k[0] in changed]:
-                del covers[key]
+            for stale in [k for k in covers if k[0] in changed]:
+                del covers[stale]
     return sim
 
 
