@@ -95,6 +95,18 @@ def _check_common(
 def _check_edges(edges: Iterable[Edge], n: int, atoms: tuple[str, ...]) -> tuple[Edge, ...]:
     out = []
     for k, e in enumerate(edges):
+        # fast path: an Edge of two in-range ints and a Guard over these atoms
+        if (
+            type(e) is Edge
+            and type(e.src) is int
+            and type(e.dst) is int
+            and 0 <= e.src < n
+            and 0 <= e.dst < n
+            and type(e.guard) is Guard
+            and e.guard.atoms == atoms
+        ):
+            out.append(e)
+            continue
         if not isinstance(e, Edge):
             if isinstance(e, tuple) and len(e) == 3:
                 e = Edge(*e)
@@ -124,16 +136,18 @@ class _Common:
     atoms: tuple[str, ...]
     names: tuple[str, ...] | None
     metadata: Mapping[str, object]
-    _out: tuple[tuple[tuple[tuple[tuple[int, int], ...], int], ...], ...]
+    _out: tuple[tuple[tuple[tuple[tuple[int, int], ...], int], ...], ...] | None
 
-    def _build_out(self) -> None:
+    def _build_out(self) -> tuple[tuple[tuple[tuple[tuple[int, int], ...], int], ...], ...]:
         out: list[list[tuple[tuple[tuple[int, int], ...], int]]] = [
             [] for _ in range(self.num_states)
         ]
         for e in self.edges:
             if e.guard.cubes:
                 out[e.src].append((e.guard.cubes, e.dst))
-        object.__setattr__(self, "_out", tuple(tuple(x) for x in out))
+        built = tuple(tuple(x) for x in out)
+        object.__setattr__(self, "_out", built)
+        return built
 
     @property
     def num_edges(self) -> int:
@@ -151,9 +165,10 @@ class _Common:
 
     def successors_mask(self, q: int, mask: int) -> frozenset[int]:
         """The successors of ``q`` on the letter with bitmask ``mask``."""
+        out = self._out if self._out is not None else self._build_out()  # on first use
         return frozenset(
             dst
-            for cubes, dst in self._out[q]
+            for cubes, dst in out[q]
             if any(mask & p == p and not mask & n for p, n in cubes)
         )
 
@@ -247,7 +262,7 @@ class BuchiAutomaton(_Common):
         # edges grouped by source (stable), the order every writer and reader uses
         object.__setattr__(self, "edges", tuple(sorted(edges, key=lambda e: e.src)))
         object.__setattr__(self, "metadata", _freeze_metadata(self.metadata))
-        self._build_out()
+        object.__setattr__(self, "_out", None)
 
     def __repr__(self) -> str:
         backend = self.metadata.get("backend")
@@ -399,20 +414,22 @@ class GeneralizedBuchiAutomaton(_Common):
             raise AutomatonError(f"num_sets must be an int, got {self.num_sets!r}")
         if self.num_sets < 0:
             raise AutomatonError(f"num_sets must be >= 0, got {self.num_sets}")
-        marks = tuple(frozenset(m) for m in self.marks)
+        marks = tuple(m if type(m) is frozenset else frozenset(m) for m in self.marks)
         if len(marks) != len(edges):
             raise AutomatonError(f"marks has {len(marks)} entries for {len(edges)} edges")
-        for k, m in enumerate(marks):
-            for x in m:
-                if isinstance(x, bool) or not isinstance(x, int) or not 0 <= x < self.num_sets:
-                    raise AutomatonError(
-                        f"edge {k} carries mark {x!r}, outside 0..{self.num_sets - 1}"
-                    )
+        used = frozenset().union(*marks)
+        if not all(type(x) is int and 0 <= x < self.num_sets for x in used):
+            for k, m in enumerate(marks):
+                for x in m:
+                    if isinstance(x, bool) or not isinstance(x, int) or not 0 <= x < self.num_sets:
+                        raise AutomatonError(
+                            f"edge {k} carries mark {x!r}, outside 0..{self.num_sets - 1}"
+                        )
         order = sorted(range(len(edges)), key=lambda k: edges[k].src)
         object.__setattr__(self, "edges", tuple(edges[k] for k in order))
         object.__setattr__(self, "marks", tuple(marks[k] for k in order))
         object.__setattr__(self, "metadata", _freeze_metadata(self.metadata))
-        self._build_out()
+        object.__setattr__(self, "_out", None)
 
     def __repr__(self) -> str:
         return (

@@ -65,6 +65,10 @@ def mask_letter(mask: int, atoms: Sequence[str]) -> frozenset[str]:
     return frozenset(a for i, a in enumerate(atoms) if mask >> i & 1)
 
 
+# restrict_exclusive, remembered (the reductions restrict the same guards in every round)
+_RESTRICTED: dict[Guard, Guard] = {}
+
+
 def exclusive_letters(atoms: Sequence[str]) -> tuple[int, ...]:
     """Return the masks of the exclusive letters: the empty letter, then each singleton.
 
@@ -446,6 +450,14 @@ class Guard:
         >>> str(Guard.parse("!b", atoms).restrict_exclusive())
         '!b'
         """
+        got = _RESTRICTED.get(self)
+        if got is None:
+            if len(_RESTRICTED) > 100_000:
+                _RESTRICTED.clear()
+            got = _RESTRICTED[self] = self._restrict_exclusive()
+        return got
+
+    def _restrict_exclusive(self) -> Guard:
         accepted = [m for m in exclusive_letters(self.atoms) if self.evaluate_mask(m)]
         if not accepted:
             return Guard.false(self.atoms)

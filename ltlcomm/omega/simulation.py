@@ -137,6 +137,20 @@ def minimized(g: Guard) -> Guard:
     return got
 
 
+_PRUNED: dict[tuple[Guard, Guard], Guard] = {}
+
+
+def _pruned(g: Guard, h: Guard) -> Guard:
+    """``minimized(difference(g, h))``, remembered: the reduction rounds of one
+    translation prune the same edges by the same brothers again and again."""
+    got = _PRUNED.get((g, h))
+    if got is None:
+        if len(_PRUNED) > 100_000:
+            _PRUNED.clear()
+        got = _PRUNED[(g, h)] = minimized(difference(g, h))
+    return got
+
+
 def difference(g: Guard, h: Guard) -> Guard:
     """``g & ~h`` without complementing ``h``: each cube of ``g`` minus each cube of ``h``
     by the sharp operation (a cube minus a cube is at most one disjoint cube per literal
@@ -609,32 +623,37 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         return bool(up[c] >> d & 1)
 
     marks = _marked(aut)
-    merged: dict[tuple[int, int, int], Guard] = {}
+    # letter sets (bitsets over the letter classes of every guard) decide overlaps
+    bits = _pruning_bits(aut, exclusive)
+    merged: dict[tuple[int, int, int], tuple[Guard, int]] = {}
     touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
         key = (cls[e.src], cls[e.dst], marks[k])
+        eb = bits.get(e.guard, -1)
         if key in merged:
-            merged[key] = merged[key] | e.guard
+            g0, b0 = merged[key]
+            merged[key] = (g0 | e.guard, b0 | eb)
             touched.add(key)
         else:
-            merged[key] = e.guard
-    by_src: dict[int, list[tuple[int, int, Guard]]] = {}
-    for (c, d, mk), g in merged.items():
-        by_src.setdefault(c, []).append((d, mk, g))
+            merged[key] = (e.guard, eb)
+    by_src: dict[int, list[tuple[int, int, Guard, int]]] = {}
+    for (c, d, mk), (g, gb) in merged.items():
+        by_src.setdefault(c, []).append((d, mk, g, gb))
     edges: list[tuple[int, Guard, int, int]] = []
     for c, outs in by_src.items():
         if budget is not None:
             budget.check("simulation pruning")
-        for d1, m1, g1 in outs:
+        for d1, m1, g1, b1 in outs:
             g = minimized(g1) if (c, d1, m1) in touched else g1
             u1 = up[d1]
-            for d2, m2, g2 in outs:
+            for d2, m2, g2, b2 in outs:
                 # d2 simulates d1 with at least m1's marks, strictly (as a state or by
                 # the marks): its letters leave the edge into d1
                 if not u1 >> d2 & 1 or m1 & ~m2 or (m1 == m2 and up[d2] >> d1 & 1):
                     continue
-                if _overlap(g, g2):
-                    g = minimized(difference(g, g2))
+                if b1 & b2 if bits else _overlap(g, g2):
+                    g = _pruned(g, g2)
+                    b1 &= ~b2
             if exclusive:
                 g = g.restrict_exclusive()
             if not g.is_false:
@@ -651,6 +670,19 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _pruning_bits(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool
+) -> dict[Guard, int]:
+    """Each guard's letter set over the letter classes of all the guards of ``aut`` (on
+    the whole alphabet): two unions of classes overlap exactly when their bitsets do.
+    Empty (overlaps are then decided on the cubes) with ``exclusive`` and more atoms
+    than are enumerated, where the classes of the whole alphabet could be many."""
+    if exclusive and len(aut.atoms) > _ENUMERATE_LIMIT:
+        return {}
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    return _letter_bits(guards, letter_classes(guards, aut.atoms))
 
 
 def _class_bits(states: int, cls: Sequence[int]) -> int:
