@@ -34,6 +34,7 @@ also has wall times); ratios are from the same run.
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import multiprocessing as mp
 import platform
@@ -138,11 +139,17 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
 
         args, xargs = spot_options()
     # warm up (imports, parser tables, caches) so that the first formula is not charged;
-    # the second formula is large enough for the sparse simulation (imports scipy.sparse)
+    # scipy.sparse is imported by the first simulation that uses sparse products
+    import scipy.sparse  # noqa: F401
+
     translate("G F a & F b", "tableau")
     translate("F a & F b & F c & (G F d | F G e)", "tableau")
     if backend == "spot":
         spot.translate("G F a & F b", *args, xargs=xargs)
+    # the objects of the imports and the warm-up are not scanned again by every full
+    # garbage collection (one such collection, ~35 ms with numpy/scipy/Spot loaded,
+    # otherwise lands on whichever formula triggers it); both workers do the same
+    gc.freeze()
     while True:
         msg = conn.recv()
         if msg is None:

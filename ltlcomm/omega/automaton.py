@@ -167,9 +167,7 @@ class _Common:
         """The successors of ``q`` on the letter with bitmask ``mask``."""
         out = self._out if self._out is not None else self._build_out()  # on first use
         return frozenset(
-            dst
-            for cubes, dst in out[q]
-            if any(mask & p == p and not mask & n for p, n in cubes)
+            dst for cubes, dst in out[q] if any(mask & p == p and not mask & n for p, n in cubes)
         )
 
     def successors(self, q: int, letter: Iterable[str]) -> frozenset[int]:

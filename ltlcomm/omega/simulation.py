@@ -491,7 +491,8 @@ def _cover_simulation(
     carrying at least ``m`` into ``sim[q2]``; ``r`` keeps simulating ``q`` while, for
     every edge group of ``q`` (one per target and marks, its letters united), the cover
     of ``r`` contains the group's letters. The covers of a target are computed from the
-    incoming edges of ``sim[q2]`` and kept until ``sim[q2]`` shrinks. The refinement
+    incoming edges of ``sim[q2]``; when ``sim[q2]`` shrinks, only the covers of the
+    predecessors of the states that left are computed again. The refinement
     goes in rounds that read the relation as it was at their start; a round checks the
     rows that may have to shrink (the predecessors of the rows the last round shrank)."""
     n = aut.num_states
@@ -508,20 +509,51 @@ def _cover_simulation(
             out[q].append((letters_of, d, m))
             ins[d].append((q, letters_of, m))
             preds[d] |= 1 << q
-    sim = _initial_relation(aut, within)
-    covers: dict[tuple[int, int], dict[int, int]] = {}  # (q2, m) -> {r: letters}
+    sim = _readable_first(out, _initial_relation(aut, within))
+    # (q2, m) -> [{r: its cover}, the bitset of the r with a nonempty cover, the
+    # row of q2 the covers were computed for]
+    covers: dict[tuple[int, int], list[Any]] = {}
 
-    def cover(q2: int, m: int) -> dict[int, int]:
+    def cover(q2: int, m: int) -> list[Any]:
         got = covers.get((q2, m))
+        target = sim[q2]
         if got is None:
-            got = covers[(q2, m)] = {}
-            rest = sim[q2]
+            letters_by: dict[int, int] = {}
+            present = 0
+            rest = target
             while rest:
                 low = rest & -rest
                 rest ^= low
                 for r, l2, m2 in ins[low.bit_length() - 1]:
                     if not m & ~m2:
-                        got[r] = got.get(r, 0) | l2
+                        letters_by[r] = letters_by.get(r, 0) | l2
+                        present |= 1 << r
+            got = covers[(q2, m)] = [letters_by, present, target]
+        elif got[2] != target:
+            # states left the row of q2: only their predecessors' covers change
+            letters_by = got[0]
+            gone = got[2] & ~target
+            touched = 0
+            while gone:
+                low = gone & -gone
+                gone ^= low
+                touched |= preds[low.bit_length() - 1]
+            present = got[1]
+            while touched:
+                low = touched & -touched
+                touched ^= low
+                r = low.bit_length() - 1
+                mine = 0
+                for l2, r2, m2 in out[r]:
+                    if target >> r2 & 1 and not m & ~m2:
+                        mine |= l2
+                if mine:
+                    letters_by[r] = mine
+                else:
+                    letters_by.pop(r, None)
+                    present &= ~low
+            got[1] = present
+            got[2] = target
         return got
 
     pending = (1 << n) - 1  # states whose row is to be checked in this round
@@ -538,22 +570,55 @@ def _cover_simulation(
                 checked += 1
                 if budget is not None and checked % _COVER_CHECK == 0:
                     budget.check("direct simulation")
-                got = cover(q2, m)
+                letters_by, present, _ = cover(q2, m)
+                row &= present | low  # no answer at all
                 rest = row & ~low
                 while rest:
                     rb = rest & -rest
                     rest ^= rb
-                    if letters_of & ~got.get(rb.bit_length() - 1, 0):
+                    if letters_of & ~letters_by[rb.bit_length() - 1]:
                         row &= ~rb
             if row != sim[q]:
                 changed[q] = row
         for q, row in changed.items():
             sim[q] = row
             pending |= preds[q]
-        if changed:
-            for stale in [k for k in covers if k[0] in changed]:
-                del covers[stale]
     return sim
+
+
+def _readable_first(out: list[list[tuple[int, int, int]]], sim: list[int]) -> list[int]:
+    """The first refinement step, cheaply: ``r`` can only simulate ``q`` if it reads
+    every letter ``q`` reads with at least the same marks (into any state)."""
+    used = sorted({m for groups in out for _, _, m in groups})
+    have = []  # have[r][j]: the letters r reads with marks containing used[j]
+    for groups in out:
+        have.append([_or_all(l2 for l2, _, m2 in groups if not m & ~m2) for m in used])
+    index = {m: j for j, m in enumerate(used)}
+    for q, groups in enumerate(out):
+        need: dict[int, int] = {}
+        for letters_of, _, m in groups:
+            j = index[m]
+            need[j] = need.get(j, 0) | letters_of
+        row = sim[q]
+        rest = row & ~(1 << q)
+        while rest:
+            rb = rest & -rest
+            rest ^= rb
+            h = have[rb.bit_length() - 1]
+            for j, letters_of in need.items():
+                if letters_of & ~h[j]:
+                    row &= ~rb
+                    break
+        sim[q] = row
+    return sim
+
+
+def _or_all(values: Iterable[int]) -> int:
+    """The bitwise or of ``values`` (0 for none)."""
+    out = 0
+    for v in values:
+        out |= v
+    return out
 
 
 def _initial_relation(
