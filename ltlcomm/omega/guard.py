@@ -25,7 +25,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from ltlcomm.errors import AutomatonError
 
@@ -211,6 +211,15 @@ class Guard:
 
     cubes: tuple[Cube, ...]
     atoms: tuple[str, ...]
+    # the hash, computed once (guards are dictionary keys everywhere in the reductions);
+    # never pickled: string hashes differ between processes
+    _hash: int = field(init=False, repr=False, compare=False, default=0)
+
+    def __hash__(self) -> int:
+        return self._hash
+
+    def __reduce__(self) -> tuple[type[Guard], tuple[tuple[Cube, ...], tuple[str, ...]]]:
+        return (Guard, (self.cubes, self.atoms))
 
     def __post_init__(self) -> None:
         atoms = tuple(self.atoms)
@@ -222,7 +231,9 @@ class Guard:
                     f"guard cube ({p}, {n}) uses a bit outside the {len(atoms)} atoms {atoms}"
                 )
         object.__setattr__(self, "atoms", atoms)
-        object.__setattr__(self, "cubes", _absorb(cubes))
+        cubes = _absorb(cubes)
+        object.__setattr__(self, "cubes", cubes)
+        object.__setattr__(self, "_hash", hash((cubes, atoms)))
 
     # --- construction ------------------------------------------------------------------
 

@@ -134,3 +134,27 @@ def test_invert_with_a_limit_is_exact_or_refuses(cubes):
     assert h == ~g
     for m in range(256):
         assert h.evaluate_mask(m) != g.evaluate_mask(m)
+
+
+def test_a_guard_read_in_another_process_hashes_as_there(tmp_path):
+    # the hash is computed once per guard, from its atoms' names: a pickled guard must
+    # not carry it into a process whose string hashes differ
+    import os
+    import pickle
+    import subprocess
+    import sys
+
+    g = Guard.parse("a & !b | c", ("a", "b", "c"))
+    (tmp_path / "g.pickle").write_bytes(pickle.dumps([g, {g: 1}]))
+    code = (
+        "import pickle, sys; from ltlcomm.omega.guard import Guard; "
+        f"g, d = pickle.loads(open({str(tmp_path / 'g.pickle')!r}, 'rb').read()); "
+        "h = Guard.parse('a & !b | c', ('a', 'b', 'c')); "
+        "print(g == h, hash(g) == hash(h), d[h], h in {g})"
+    )
+    env = {**os.environ, "PYTHONHASHSEED": "12345"}
+    out = subprocess.run(
+        [sys.executable, "-c", code], env=env, capture_output=True, text=True, check=True
+    )
+    assert out.stdout.split() == ["True", "True", "1", "True"]
+    assert hash(pickle.loads(pickle.dumps(g))) == hash(g)
