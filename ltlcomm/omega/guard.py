@@ -504,47 +504,12 @@ class Guard:
         minterms = [m for m in range(1 << k) if any(m & p == p and not m & n for p, n in lc)]
         if len(minterms) == 1 << k:
             return Guard.true(self.atoms)
-        # prime implicants: (value, dashmask) pairs
-        current = {(m, 0) for m in minterms}
-        primes: set[tuple[int, int]] = set()
-        while current:
-            merged: set[tuple[int, int]] = set()
-            used_terms: set[tuple[int, int]] = set()
-            groups: dict[int, list[tuple[int, int]]] = {}
-            for t in current:
-                groups.setdefault(t[1], []).append(t)
-            for _dash, terms in groups.items():
-                tset = set(terms)
-                for v, d in terms:
-                    for j in range(k):
-                        b = 1 << j
-                        if d & b or v & b:
-                            continue
-                        other = (v | b, d)
-                        if other in tset:
-                            merged.add((v, d | b))
-                            used_terms.add((v, d))
-                            used_terms.add(other)
-            primes |= current - used_terms
-            current = merged
-        # greedy cover, essential primes first
-        uncovered = set(minterms)
-        cover: list[tuple[int, int]] = []
-
-        def covers(pr: tuple[int, int], m: int) -> bool:
-            return m & ~pr[1] == pr[0]
-
-        plist = sorted(primes, key=lambda pr: (-pr[1].bit_count(), pr))
-        for m in minterms:
-            cands = [pr for pr in plist if covers(pr, m)]
-            if len(cands) == 1 and cands[0] not in cover:
-                cover.append(cands[0])
-        for pr in cover:
-            uncovered -= {m for m in uncovered if covers(pr, m)}
-        while uncovered:
-            best = max(plist, key=lambda pr: sum(1 for m in uncovered if covers(pr, m)))
-            cover.append(best)
-            uncovered -= {m for m in uncovered if covers(best, m)}
+        key = (k, tuple(minterms))
+        cover = _PRIME_COVERS.get(key)
+        if cover is None:
+            if len(_PRIME_COVERS) > 100_000:
+                _PRIME_COVERS.clear()
+            cover = _PRIME_COVERS[key] = _prime_cover(k, minterms)
         out: list[Cube] = []
         for v, d in cover:
             care = full & ~d
@@ -614,3 +579,55 @@ class Guard:
 
 
 _RESERVED = frozenset({"true", "false", "F", "G", "U", "R", "W", "M", "X", "V", "xor"})
+
+
+# Quine-McCluskey covers by (support size, minterms over the support): guards of the same
+# shape over other atoms share one computation
+_PRIME_COVERS: dict[tuple[int, tuple[int, ...]], list[tuple[int, int]]] = {}
+
+
+def _prime_cover(k: int, minterms: list[int]) -> list[tuple[int, int]]:
+    """A cover of ``minterms`` (over ``k`` variables) by prime implicants ``(value,
+    dashmask)``: the essential ones first, then greedily."""
+    # prime implicants: (value, dashmask) pairs
+    current = {(m, 0) for m in minterms}
+    primes: set[tuple[int, int]] = set()
+    while current:
+        merged: set[tuple[int, int]] = set()
+        used_terms: set[tuple[int, int]] = set()
+        groups: dict[int, list[tuple[int, int]]] = {}
+        for t in current:
+            groups.setdefault(t[1], []).append(t)
+        for _dash, terms in groups.items():
+            tset = set(terms)
+            for v, d in terms:
+                for j in range(k):
+                    b = 1 << j
+                    if d & b or v & b:
+                        continue
+                    other = (v | b, d)
+                    if other in tset:
+                        merged.add((v, d | b))
+                        used_terms.add((v, d))
+                        used_terms.add(other)
+        primes |= current - used_terms
+        current = merged
+    # greedy cover, essential primes first
+    uncovered = set(minterms)
+    cover: list[tuple[int, int]] = []
+
+    def covers(pr: tuple[int, int], m: int) -> bool:
+        return m & ~pr[1] == pr[0]
+
+    plist = sorted(primes, key=lambda pr: (-pr[1].bit_count(), pr))
+    for m in minterms:
+        cands = [pr for pr in plist if covers(pr, m)]
+        if len(cands) == 1 and cands[0] not in cover:
+            cover.append(cands[0])
+    for pr in cover:
+        uncovered -= {m for m in uncovered if covers(pr, m)}
+    while uncovered:
+        best = max(plist, key=lambda pr: sum(1 for m in uncovered if covers(pr, m)))
+        cover.append(best)
+        uncovered -= {m for m in uncovered if covers(best, m)}
+    return cover
