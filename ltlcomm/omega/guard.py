@@ -23,6 +23,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import re
 from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
@@ -63,10 +64,6 @@ def mask_letter(mask: int, atoms: Sequence[str]) -> frozenset[str]:
     ['a', 'c']
     """
     return frozenset(a for i, a in enumerate(atoms) if mask >> i & 1)
-
-
-# restrict_exclusive, remembered (the reductions restrict the same guards in every round)
-_RESTRICTED: dict[Guard, Guard] = {}
 
 
 def exclusive_letters(atoms: Sequence[str]) -> tuple[int, ...]:
@@ -461,12 +458,7 @@ class Guard:
         >>> str(Guard.parse("!b", atoms).restrict_exclusive())
         '!b'
         """
-        got = _RESTRICTED.get(self)
-        if got is None:
-            if len(_RESTRICTED) > 100_000:
-                _RESTRICTED.clear()
-            got = _RESTRICTED[self] = self._restrict_exclusive()
-        return got
+        return _restricted(self)
 
     def _restrict_exclusive(self) -> Guard:
         accepted = [m for m in exclusive_letters(self.atoms) if self.evaluate_mask(m)]
@@ -504,12 +496,7 @@ class Guard:
         minterms = [m for m in range(1 << k) if any(m & p == p and not m & n for p, n in lc)]
         if len(minterms) == 1 << k:
             return Guard.true(self.atoms)
-        key = (k, tuple(minterms))
-        cover = _PRIME_COVERS.get(key)
-        if cover is None:
-            if len(_PRIME_COVERS) > 100_000:
-                _PRIME_COVERS.clear()
-            cover = _PRIME_COVERS[key] = _prime_cover(k, minterms)
+        cover = _prime_cover(k, tuple(minterms))
         out: list[Cube] = []
         for v, d in cover:
             care = full & ~d
@@ -581,14 +568,18 @@ class Guard:
 _RESERVED = frozenset({"true", "false", "F", "G", "U", "R", "W", "M", "X", "V", "xor"})
 
 
-# Quine-McCluskey covers by (support size, minterms over the support): guards of the same
-# shape over other atoms share one computation
-_PRIME_COVERS: dict[tuple[int, tuple[int, ...]], list[tuple[int, int]]] = {}
+@functools.lru_cache(maxsize=100_000)
+def _restricted(g: Guard) -> Guard:
+    """:meth:`Guard.restrict_exclusive`, remembered (the reductions restrict the same
+    guards in every round)."""
+    return g._restrict_exclusive()
 
 
-def _prime_cover(k: int, minterms: list[int]) -> list[tuple[int, int]]:
+@functools.lru_cache(maxsize=100_000)
+def _prime_cover(k: int, minterms: tuple[int, ...]) -> tuple[tuple[int, int], ...]:
     """A cover of ``minterms`` (over ``k`` variables) by prime implicants ``(value,
-    dashmask)``: the essential ones first, then greedily."""
+    dashmask)``: the essential ones first, then greedily. Remembered: guards of the same
+    shape over other atoms share one computation."""
     # prime implicants: (value, dashmask) pairs
     current = {(m, 0) for m in minterms}
     primes: set[tuple[int, int]] = set()
@@ -630,4 +621,4 @@ def _prime_cover(k: int, minterms: list[int]) -> list[tuple[int, int]]:
         best = max(plist, key=lambda pr: sum(1 for m in uncovered if covers(pr, m)))
         cover.append(best)
         uncovered -= {m for m in uncovered if covers(best, m)}
-    return cover
+    return tuple(cover)

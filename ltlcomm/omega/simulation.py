@@ -26,6 +26,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Iterable, Sequence
 from typing import Any, TypeVar, cast
 
@@ -124,31 +125,17 @@ def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
     return out
 
 
-_MINIMIZED: dict[Guard, Guard] = {}
-
-
+@functools.lru_cache(maxsize=100_000)
 def minimized(g: Guard) -> Guard:
     """``g.minimize()``, remembered (translations meet the same guards again and again)."""
-    got = _MINIMIZED.get(g)
-    if got is None:
-        if len(_MINIMIZED) > 100_000:
-            _MINIMIZED.clear()
-        got = _MINIMIZED[g] = g.minimize()
-    return got
+    return g.minimize()
 
 
-_PRUNED: dict[tuple[Guard, Guard], Guard] = {}
-
-
+@functools.lru_cache(maxsize=100_000)
 def _pruned(g: Guard, h: Guard) -> Guard:
     """``minimized(difference(g, h))``, remembered: the reduction rounds of one
     translation prune the same edges by the same brothers again and again."""
-    got = _PRUNED.get((g, h))
-    if got is None:
-        if len(_PRUNED) > 100_000:
-            _PRUNED.clear()
-        got = _PRUNED[(g, h)] = minimized(difference(g, h))
-    return got
+    return minimized(difference(g, h))
 
 
 def difference(g: Guard, h: Guard) -> Guard:

@@ -77,31 +77,12 @@ def test_many_atoms_use_symbolic_letter_classes():
         assert aut.accepts(u, v) == holds(f, u, v)
 
 
-@settings(max_examples=60, deadline=None)
-@given(data=st.data())
-def test_blocked_refinement_equals_plain_iteration(data, automaton_strategy):
-    # the sparse refinement, cut into tiny blocks of letters and pieces of rows, against
-    # the plain iteration over pairs (an independent fixpoint computation)
-    from ltlcomm.omega import simulation
-
-    generalized = data.draw(st.booleans())
-    atoms = ("a", "b", "c")
-    aut = data.draw(automaton_strategy(max_states=6, atoms=atoms, generalized=generalized))
-    chunk = data.draw(st.sampled_from([1, 7, 40, 1 << 21]))
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(simulation, "_CHUNK", chunk)
-        mp.setattr(simulation, "_FORCE", "sparse")
-        got = direct_simulation(aut)
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    letters = letter_classes(guards, atoms)
-    assert got == simulation._small_simulation(aut, simulation._marked(aut), letters)
-
-
 @settings(max_examples=100, deadline=None)
 @given(data=st.data())
-def test_cover_refinement_equals_plain_iteration(data, automaton_strategy):
-    # the worklist refinement over letter bitsets against the plain iteration over pairs
-    # and letters, with and without a relation to stay within
+def test_both_refinements_equal_the_plain_iteration(data, automaton_strategy):
+    # the cover refinement (letter bitsets) and the sparse one (cut into tiny blocks of
+    # letters and pieces of rows) against the plain iteration over pairs and letters (an
+    # independent fixpoint computation), with and without a relation to stay within
     from ltlcomm.omega import simulation
 
     generalized = data.draw(st.booleans())
@@ -115,12 +96,37 @@ def test_cover_refinement_equals_plain_iteration(data, automaton_strategy):
     letters = letter_classes(
         list(dict.fromkeys(e.guard for e in aut.edges)), atoms, exclusive=exclusive
     )
-    marks = simulation._marked(aut)
-    got = simulation._cover_simulation(aut, marks, letters, within, None)
-    assert got == simulation._small_simulation(aut, marks, letters, within)
-    with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(simulation, "_FORCE", "cover")
-        assert direct_simulation(aut, exclusive=exclusive, within=within) == got
+    plain = simulation._small_simulation(aut, simulation._marked(aut), letters, within)
+    chunk = data.draw(st.sampled_from([1, 7, 40, 1 << 21]))
+    for method in ("cover", "sparse"):
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_CHUNK", chunk)
+            mp.setattr(simulation, "_FORCE", method)
+            assert direct_simulation(aut, exclusive=exclusive, within=within) == plain, method
+
+
+@pytest.mark.parametrize("acceptance", ["states", "edges"])
+def test_both_refinements_equal_the_plain_iteration_on_random_automata(acceptance):
+    # denser and larger automata than the strategy draws (6-9 states, 2-3 atoms, up to
+    # three acceptance sets), where rows shrink over several rounds
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.generate import random_automaton
+
+    for seed in range(120):
+        aut = random_automaton(
+            6 + seed % 4,
+            2 + seed % 2,
+            density=(0.25, 0.4, 0.6)[seed % 3],
+            acceptance=acceptance,
+            sets=1 + seed % 3 if acceptance == "edges" else 1,
+            seed=seed,
+        )
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        letters = letter_classes(guards, aut.atoms)
+        marks = simulation._marked(aut)
+        plain = simulation._small_simulation(aut, marks, letters)
+        assert simulation._cover_simulation(aut, marks, letters, None, None) == plain, seed
+        assert simulation._sparse_simulation(aut, marks, letters, None, None) == plain, seed
 
 
 def test_the_cost_model_picks_each_refinement():
