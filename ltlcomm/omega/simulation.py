@@ -575,37 +575,30 @@ def _cover_simulation(
 
 def _readable_first(out: list[list[tuple[int, int, int]]], sim: list[int]) -> list[int]:
     """The first refinement step, cheaply: ``r`` can only simulate ``q`` if it reads
-    every letter ``q`` reads with at least the same marks (into any state)."""
+    every letter ``q`` reads with at least the same marks (into any state). States that
+    read the same letters with the same marks are decided together."""
     used = sorted({m for groups in out for _, _, m in groups})
-    have = []  # have[r][j]: the letters r reads with marks containing used[j]
-    for groups in out:
-        have.append([_or_all(l2 for l2, _, m2 in groups if not m & ~m2) for m in used])
     index = {m: j for j, m in enumerate(used)}
+    readers: dict[tuple[int, ...], int] = {}  # letters read per marks -> those states
+    for r, groups in enumerate(out):
+        mine = [0] * len(used)
+        for l2, _, m2 in groups:
+            for j, m in enumerate(used):
+                if not m & ~m2:
+                    mine[j] |= l2
+        key = tuple(mine)
+        readers[key] = readers.get(key, 0) | 1 << r
     for q, groups in enumerate(out):
         need: dict[int, int] = {}
         for letters_of, _, m in groups:
             j = index[m]
             need[j] = need.get(j, 0) | letters_of
         row = sim[q]
-        rest = row & ~(1 << q)
-        while rest:
-            rb = rest & -rest
-            rest ^= rb
-            h = have[rb.bit_length() - 1]
-            for j, letters_of in need.items():
-                if letters_of & ~h[j]:
-                    row &= ~rb
-                    break
+        for have, states in readers.items():
+            if states & row and any(letters_of & ~have[j] for j, letters_of in need.items()):
+                row &= ~states | 1 << q
         sim[q] = row
     return sim
-
-
-def _or_all(values: Iterable[int]) -> int:
-    """The bitwise or of ``values`` (0 for none)."""
-    out = 0
-    for v in values:
-        out |= v
-    return out
 
 
 def _initial_relation(
