@@ -53,7 +53,9 @@ def useful_states(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> frozenset[
 
 def renumber(aut: A, keep: frozenset[int] | set[int]) -> A:
     """The sub-automaton on the states ``keep`` (renumbered in order), satisfiable edges
-    between them only."""
+    between them only (``aut`` itself when that is all of it)."""
+    if len(keep) == aut.num_states and all(e.guard.cubes for e in aut.edges):
+        return aut
     new = {q: i for i, q in enumerate(sorted(keep))}
     names = None if aut.names is None else [aut.names[q] for q in sorted(keep)]
     idx = [k for k, e in enumerate(aut.edges) if e.src in new and e.dst in new and e.guard.cubes]
