@@ -79,6 +79,7 @@ class _Sccs:
             for c in range(len(comps))
         ]
         self.members = comps
+        self._inside: dict[int, dict[int, list[tuple[int, int]]]] = {}
 
     def step(self, q: int, level: int, m: int) -> int:
         """The level after an internal edge with marks ``m`` from ``(q, level)``: from the
@@ -102,17 +103,33 @@ class _Sccs:
         seen = set() if seen is None else seen
         stack = [s for s in seeds.items() if s not in seen]
         seen.update(stack)
+        rel = self.relevant[c]  # self.step, inlined: every state here lies in c
+        top = len(rel)
+        inside = self._internal(c)
         while stack:
             if budget is not None and len(seen) % 64 == 0:
                 budget.check("degeneralization")
             q, lv = stack.pop()
-            for d, m, _ in self.out[q]:
-                if self.comp_of[d] == c:
-                    nxt = (d, self.step(q, lv, m))
-                    if nxt not in seen:
-                        seen.add(nxt)
-                        stack.append(nxt)
+            for d, m in inside[q]:
+                r = 0 if lv == top else lv
+                while r < top and m >> rel[r] & 1:
+                    r += 1
+                nxt = (d, r)
+                if nxt not in seen:
+                    seen.add(nxt)
+                    stack.append(nxt)
         return seen
+
+    def _internal(self, c: int) -> dict[int, list[tuple[int, int]]]:
+        """The edges ``(dst, marks)`` inside SCC ``c``, per source state (remembered)."""
+        got = self._inside.get(c)
+        if got is None:
+            comp_of = self.comp_of
+            got = self._inside[c] = {
+                q: [(d, m) for d, m, _ in self.out[q] if comp_of[d] == c]
+                for q in self.members[c]
+            }
+        return got
 
 
 def _entries(gba: GeneralizedBuchiAutomaton, sccs: _Sccs) -> dict[int, list[int]]:
