@@ -126,8 +126,7 @@ class _Sccs:
         if got is None:
             comp_of = self.comp_of
             got = self._inside[c] = {
-                q: [(d, m) for d, m, _ in self.out[q] if comp_of[d] == c]
-                for q in self.members[c]
+                q: [(d, m) for d, m, _ in self.out[q] if comp_of[d] == c] for q in self.members[c]
             }
         return got
 
