@@ -466,6 +466,85 @@ def _letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard,
     return out
 
 
+Groups = list[list[tuple[int, int, int]]]
+
+
+def _edge_groups(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], letters: list[int]
+) -> tuple[Groups, Groups, list[int]]:
+    """The edges merged per (source, target, marks), their letters as bitsets over
+    ``letters``: ``out[q]`` holds ``(letters, target, marks)``, ``ins[d]`` holds
+    ``(source, letters, marks)``, ``preds[d]`` is the bitset of the sources."""
+    n = aut.num_states
+    bits = _letter_bits([e.guard for e in aut.edges], letters)
+    grouped: dict[tuple[int, int, int], int] = {}
+    for e, m in zip(aut.edges, marks, strict=True):
+        key = (e.src, e.dst, m)
+        grouped[key] = grouped.get(key, 0) | bits[e.guard]
+    out: Groups = [[] for _ in range(n)]
+    ins: Groups = [[] for _ in range(n)]
+    preds = [0] * n
+    for (q, d, m), letters_of in grouped.items():
+        if letters_of:
+            out[q].append((letters_of, d, m))
+            ins[d].append((q, letters_of, m))
+            preds[d] |= 1 << q
+    return out, ins, preds
+
+
+class _Covers:
+    """The covers of :func:`_cover_simulation`, per target ``q2`` and marks ``m``:
+    ``[{r: its cover}, the bitset of the r with a nonempty cover, the row of q2 they
+    were computed for]``, brought up to date when the row (``sim``, shared with the
+    refinement) has shrunk: only the predecessors of the states that left change."""
+
+    def __init__(self, out: Groups, ins: Groups, preds: list[int], sim: list[int]):
+        self.out, self.ins, self.preds, self.sim = out, ins, preds, sim
+        self.known: dict[tuple[int, int], list[Any]] = {}
+
+    def get(self, q2: int, m: int) -> list[Any]:
+        got = self.known.get((q2, m))
+        target = self.sim[q2]
+        if got is None:
+            letters_by: dict[int, int] = {}
+            present = 0
+            rest = target
+            while rest:
+                low = rest & -rest
+                rest ^= low
+                for r, l2, m2 in self.ins[low.bit_length() - 1]:
+                    if not m & ~m2:
+                        letters_by[r] = letters_by.get(r, 0) | l2
+                        present |= 1 << r
+            got = self.known[(q2, m)] = [letters_by, present, target]
+        elif got[2] != target:
+            self._update(got, target, m)
+        return got
+
+    def _update(self, got: list[Any], target: int, m: int) -> None:
+        letters_by, present, gone = got[0], got[1], got[2] & ~target
+        touched = 0
+        while gone:
+            low = gone & -gone
+            gone ^= low
+            touched |= self.preds[low.bit_length() - 1]
+        while touched:
+            low = touched & -touched
+            touched ^= low
+            r = low.bit_length() - 1
+            mine = 0
+            for l2, r2, m2 in self.out[r]:
+                if target >> r2 & 1 and not m & ~m2:
+                    mine |= l2
+            if mine:
+                letters_by[r] = mine
+            else:
+                letters_by.pop(r, None)
+                present &= ~low
+        got[1] = present
+        got[2] = target
+
+
 def _cover_simulation(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
     marks: list[int],
@@ -479,71 +558,14 @@ def _cover_simulation(
     every edge group of ``q`` (one per target and marks, its letters united), the cover
     of ``r`` contains the group's letters. The covers of a target are computed from the
     incoming edges of ``sim[q2]``; when ``sim[q2]`` shrinks, only the covers of the
-    predecessors of the states that left are computed again. The refinement
-    goes in rounds that read the relation as it was at their start; a round checks the
-    rows that may have to shrink (the predecessors of the rows the last round shrank)."""
-    n = aut.num_states
-    bits = _letter_bits([e.guard for e in aut.edges], letters)
-    grouped: dict[tuple[int, int, int], int] = {}
-    for e, m in zip(aut.edges, marks, strict=True):
-        key = (e.src, e.dst, m)
-        grouped[key] = grouped.get(key, 0) | bits[e.guard]
-    out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
-    ins: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
-    preds = [0] * n
-    for (q, d, m), letters_of in grouped.items():
-        if letters_of:
-            out[q].append((letters_of, d, m))
-            ins[d].append((q, letters_of, m))
-            preds[d] |= 1 << q
+    predecessors of the states that left are computed again (:class:`_Covers`). The
+    refinement goes in rounds that read the relation as it was at their start; a round
+    checks the rows that may have to shrink (the predecessors of the rows the last
+    round shrank)."""
+    out, ins, preds = _edge_groups(aut, marks, letters)
     sim = _readable_first(out, _initial_relation(aut, within))
-    # (q2, m) -> [{r: its cover}, the bitset of the r with a nonempty cover, the
-    # row of q2 the covers were computed for]
-    covers: dict[tuple[int, int], list[Any]] = {}
-
-    def cover(q2: int, m: int) -> list[Any]:
-        got = covers.get((q2, m))
-        target = sim[q2]
-        if got is None:
-            letters_by: dict[int, int] = {}
-            present = 0
-            rest = target
-            while rest:
-                low = rest & -rest
-                rest ^= low
-                for r, l2, m2 in ins[low.bit_length() - 1]:
-                    if not m & ~m2:
-                        letters_by[r] = letters_by.get(r, 0) | l2
-                        present |= 1 << r
-            got = covers[(q2, m)] = [letters_by, present, target]
-        elif got[2] != target:
-            # states left the row of q2: only their predecessors' covers change
-            letters_by = got[0]
-            gone = got[2] & ~target
-            touched = 0
-            while gone:
-                low = gone & -gone
-                gone ^= low
-                touched |= preds[low.bit_length() - 1]
-            present = got[1]
-            while touched:
-                low = touched & -touched
-                touched ^= low
-                r = low.bit_length() - 1
-                mine = 0
-                for l2, r2, m2 in out[r]:
-                    if target >> r2 & 1 and not m & ~m2:
-                        mine |= l2
-                if mine:
-                    letters_by[r] = mine
-                else:
-                    letters_by.pop(r, None)
-                    present &= ~low
-            got[1] = present
-            got[2] = target
-        return got
-
-    pending = (1 << n) - 1  # states whose row is to be checked in this round
+    covers = _Covers(out, ins, preds, sim)
+    pending = (1 << aut.num_states) - 1  # states whose row is to be checked in this round
     checked = 0
     while pending:
         # one round reads the relation as it was at its start (its covers stay valid)
@@ -557,7 +579,7 @@ def _cover_simulation(
                 checked += 1
                 if budget is not None and checked % _COVER_CHECK == 0:
                     budget.check("direct simulation")
-                letters_by, present, _ = cover(q2, m)
+                letters_by, present, _ = covers.get(q2, m)
                 row &= present | low  # no answer at all
                 rest = row & ~low
                 while rest:
@@ -573,7 +595,7 @@ def _cover_simulation(
     return sim
 
 
-def _readable_first(out: list[list[tuple[int, int, int]]], sim: list[int]) -> list[int]:
+def _readable_first(out: Groups, sim: list[int]) -> list[int]:
     """The first refinement step, cheaply: ``r`` can only simulate ``q`` if it reads
     every letter ``q`` reads with at least the same marks (into any state). States that
     read the same letters with the same marks are decided together."""
