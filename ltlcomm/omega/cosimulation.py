@@ -43,6 +43,8 @@ from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.simulation import (
     direct_simulation,
+    letter_bits,
+    letter_classes,
     minimized,
     mutual_classes,
     quotient_automaton,
@@ -133,6 +135,10 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     n = aut.num_states
     if n == 0:
         return aut
+    if _deterministic_and_reachable(aut, exclusive) and (
+        not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
+    ):
+        return aut  # every state has its own past: nothing to merge
     bw = backward_simulation(aut, exclusive=exclusive, budget=budget)
     cls, reps = mutual_classes(bw)
     if len(reps) == n and (
@@ -140,6 +146,37 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     ):
         return aut
     return _quotient(aut, cls, reps, exclusive=exclusive, budget=budget)
+
+
+def _deterministic_and_reachable(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool
+) -> bool:
+    """Whether ``aut`` has one initial state, no two edges of a state share a letter (an
+    exclusive letter, with ``exclusive``), and every state is reachable. Then no two
+    states backward-simulate each other: a word leading to ``q`` leads nowhere else, and
+    a backward simulation of ``q`` by ``r`` would match the run on it by a run from an
+    initial state ending in ``r``."""
+    if len(aut.initial) != 1:
+        return False
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
+    seen: dict[int, int] = {}
+    succ: list[list[int]] = [[] for _ in range(aut.num_states)]
+    for e in aut.edges:
+        b = bits[e.guard]
+        if seen.get(e.src, 0) & b:
+            return False
+        seen[e.src] = seen.get(e.src, 0) | b
+        if b:
+            succ[e.src].append(e.dst)
+    reached = set(aut.initial)
+    stack = list(reached)
+    while stack:
+        for d in succ[stack.pop()]:
+            if d not in reached:
+                reached.add(d)
+                stack.append(d)
+    return len(reached) == aut.num_states
 
 
 def _quotient(

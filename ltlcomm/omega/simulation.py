@@ -39,6 +39,7 @@ from ltlcomm.omega.tableau import Budget
 __all__ = [
     "difference",
     "direct_simulation",
+    "letter_bits",
     "letter_classes",
     "minimized",
     "mutual_classes",
@@ -434,9 +435,18 @@ def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
     return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
 
 
-def _letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
+def letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
     """For each guard, the set of letter classes it reads, as a bitset over the indices
-    of ``letters``: a cube's set is the intersection of its literals' sets."""
+    of ``letters``: a cube's set is the intersection of its literals' sets.
+
+    Examples
+    --------
+    >>> atoms = ("a", "b")
+    >>> a, b = Guard.parse("a", atoms), Guard.parse("b", atoms)
+    >>> letters = letter_classes([a, b], atoms)        # the four letters 0, a, b, ab
+    >>> {str(g): bin(x) for g, x in letter_bits([a, b], letters).items()}
+    {'a': '0b1010', 'b': '0b1100'}
+    """
     everything = (1 << len(letters)) - 1
     per_atom: dict[int, int] = {}  # atom bit -> the letters holding it
 
@@ -476,7 +486,7 @@ def _edge_groups(
     ``letters``: ``out[q]`` holds ``(letters, target, marks)``, ``ins[d]`` holds
     ``(source, letters, marks)``, ``preds[d]`` is the bitset of the sources."""
     n = aut.num_states
-    bits = _letter_bits([e.guard for e in aut.edges], letters)
+    bits = letter_bits([e.guard for e in aut.edges], letters)
     grouped: dict[tuple[int, int, int], int] = {}
     for e, m in zip(aut.edges, marks, strict=True):
         key = (e.src, e.dst, m)
@@ -749,7 +759,7 @@ def _pruning_bits(
     if exclusive and len(aut.atoms) > _ENUMERATE_LIMIT:
         return {}
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    return _letter_bits(guards, letter_classes(guards, aut.atoms))
+    return letter_bits(guards, letter_classes(guards, aut.atoms))
 
 
 def _class_bits(states: int, cls: Sequence[int]) -> int:

@@ -277,3 +277,45 @@ def test_a_spent_budget_stops_every_stage():
     ):
         with pytest.raises(BackendTimeout, match=r"longer than 0\.001 s"):
             stage()
+
+
+def test_deterministic_automata_have_no_two_states_with_the_same_past():
+    # reduce_cosimulation returns a deterministic automaton (one initial state, every
+    # state reachable) as it is without computing the relation; the relation, computed
+    # anyway on random deterministic automata, has only trivial classes
+    from ltlcomm.omega.cosimulation import _deterministic_and_reachable
+    from ltlcomm.omega.simulation import mutual_classes
+
+    rng = random.Random(7)
+    letters = [Guard(((p, 3 & ~p),), AB) for p in range(4)]  # the four letters of a, b
+    checked = 0
+    for _ in range(300):
+        n = rng.randint(2, 7)
+        edges = [
+            Edge(q, g, rng.randrange(n)) for q in range(n) for g in letters if rng.random() < 0.7
+        ]
+        aut = BuchiAutomaton(
+            num_states=n,
+            initial={0},
+            edges=edges,
+            accepting={q for q in range(n) if rng.random() < 0.4},
+            atoms=AB,
+        )
+        if not _deterministic_and_reachable(aut, False):
+            continue
+        checked += 1
+        _, reps = mutual_classes(backward_simulation(aut))
+        assert len(reps) == n
+        assert reduce_cosimulation(aut) is aut
+    assert checked >= 50
+    # two initial states, or an unreachable state: the shortcut does not apply
+    t = Guard.true(AB)
+    two = BuchiAutomaton(
+        num_states=2,
+        initial={0, 1},
+        edges=[Edge(0, t, 0), Edge(1, t, 1)],
+        accepting={0, 1},
+        atoms=AB,
+    )
+    assert not _deterministic_and_reachable(two, False)
+    assert reduce_cosimulation(two).num_states == 1
