@@ -59,9 +59,10 @@ from typing import Any, cast
 
 from ltlcomm.errors import BackendUnavailable, NotSupportedError, ParameterError
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.guard import Guard
 
-__all__ = ["COMPLEMENT_BACKENDS", "complement", "is_deterministic", "letter_partition"]
+__all__ = ["COMPLEMENT_BACKENDS", "complement", "letter_partition"]
 
 Automaton = BuchiAutomaton | GeneralizedBuchiAutomaton
 
@@ -129,29 +130,6 @@ def letter_partition(
                 "backend='spot'"
             )
     return regions
-
-
-def is_deterministic(aut: Automaton) -> bool:
-    """Whether ``aut`` has at most one initial state and, from every state, pairwise
-    disjoint guards (at most one successor per letter).
-
-    Examples
-    --------
-    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
-    >>> t = Guard.true(("p",))
-    >>> is_deterministic(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
-    ...     atoms=("p",), edges=[Edge(0, t, 0), Edge(0, t, 1)]))
-    False
-    """
-    if len(aut.initial) > 1:
-        return False
-    for q in aut.states:
-        out = [e.guard for e in aut.out_edges(q) if not e.guard.is_false]
-        for i, g in enumerate(out):
-            for h in out[i + 1 :]:
-                if g.intersects(h):
-                    return False
-    return True
 
 
 def _meta(aut: Automaton, construction: str) -> dict[str, object]:

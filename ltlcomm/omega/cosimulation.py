@@ -39,12 +39,11 @@ from __future__ import annotations
 from typing import Any, TypeVar
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.simulation import (
     direct_simulation,
-    letter_bits,
-    letter_classes,
     minimized,
     mutual_classes,
     quotient_automaton,
@@ -151,23 +150,16 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
 def _deterministic_and_reachable(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool
 ) -> bool:
-    """Whether ``aut`` has one initial state, no two edges of a state share a letter (an
-    exclusive letter, with ``exclusive``), and every state is reachable. Then no two
-    states backward-simulate each other: a word leading to ``q`` leads nowhere else, and
-    a backward simulation of ``q`` by ``r`` would match the run on it by a run from an
-    initial state ending in ``r``."""
-    if len(aut.initial) != 1:
+    """Whether ``aut`` is deterministic (one initial state; on exclusive letters, with
+    ``exclusive``) and every state is reachable. Then no two states backward-simulate
+    each other: a word leading to ``q`` leads nowhere else, and a backward simulation of
+    ``q`` by ``r`` would match the run on it by a run from an initial state ending in
+    ``r``."""
+    if len(aut.initial) != 1 or not is_deterministic(aut, exclusive=exclusive):
         return False
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
-    seen: dict[int, int] = {}
     succ: list[list[int]] = [[] for _ in range(aut.num_states)]
     for e in aut.edges:
-        b = bits[e.guard]
-        if seen.get(e.src, 0) & b:
-            return False
-        seen[e.src] = seen.get(e.src, 0) | b
-        if b:
+        if e.guard.cubes:
             succ[e.src].append(e.dst)
     reached = set(aut.initial)
     stack = list(reached)

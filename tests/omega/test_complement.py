@@ -18,7 +18,8 @@ from ltlcomm.omega import (
     spot_available,
     translate,
 )
-from ltlcomm.omega.complement import is_deterministic, letter_partition
+from ltlcomm.omega.complement import letter_partition
+from ltlcomm.omega.determinism import is_deterministic
 
 needs_spot = pytest.mark.skipif(not spot_available(), reason="Spot's Python bindings absent")
 

@@ -1,0 +1,45 @@
+"""Determinism: at most one initial state and at most one successor per letter.
+
+Decided on letter bitsets: the guards' letter classes (:func:`~ltlcomm.omega.simulation.
+letter_classes`) are such that two guards share a letter exactly when their sets of
+classes meet, so a state is deterministic when the sets of its edges are pairwise disjoint.
+
+Examples
+--------
+>>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+>>> t, p = Guard.true(("p",)), Guard.parse("p", ("p",))
+>>> is_deterministic(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+...     atoms=("p",), edges=[Edge(0, t, 0), Edge(0, p, 1)]))
+False
+>>> is_deterministic(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+...     atoms=("p",), edges=[Edge(0, ~p, 0), Edge(0, p, 1)]))
+True
+"""
+
+from __future__ import annotations
+
+from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
+
+__all__ = ["is_deterministic"]
+
+
+def is_deterministic(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
+) -> bool:
+    """Whether ``aut`` has at most one initial state and, from every state, pairwise
+    disjoint guards (at most one successor per letter; per exclusive letter, with
+    ``exclusive``)."""
+    from ltlcomm.omega.simulation import letter_bits, letter_classes
+
+    if len(aut.initial) > 1:
+        return False
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
+    read: dict[int, int] = {}
+    for e in aut.edges:
+        b = bits[e.guard]
+        seen = read.get(e.src, 0)
+        if seen & b:
+            return False
+        read[e.src] = seen | b
+    return True

@@ -1,0 +1,56 @@
+from __future__ import annotations
+
+import itertools
+
+from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+from ltlcomm.omega.determinism import is_deterministic
+from ltlcomm.omega.generate import random_automaton
+from ltlcomm.omega.guard import exclusive_letters
+
+
+def _by_letters(aut, exclusive: bool = False) -> bool:
+    # the oracle: enumerate the letters, count the successors of every state
+    letters = exclusive_letters(aut.atoms) if exclusive else range(1 << len(aut.atoms))
+    if len(aut.initial) > 1:
+        return False
+    return all(
+        len([e for e in aut.edges if e.src == q and e.guard.evaluate_mask(m)]) <= 1
+        for q, m in itertools.product(range(aut.num_states), letters)
+    )
+
+
+def test_hand_checked():
+    atoms = ("a", "b")
+    a, b = Guard.parse("a", atoms), Guard.parse("b", atoms)
+    aut = BuchiAutomaton(
+        num_states=2,
+        initial={0},
+        accepting={1},
+        atoms=atoms,
+        edges=[Edge(0, a & ~b, 0), Edge(0, b & ~a, 1), Edge(1, Guard.true(atoms), 1)],
+    )
+    assert is_deterministic(aut)
+    # a & b is read by no edge, but the empty letter by neither: still deterministic;
+    # a | b against b overlaps on b
+    overlapping = aut.replace(edges=[Edge(0, a | b, 0), Edge(0, b, 1)])
+    assert not is_deterministic(overlapping)
+    # on exclusive letters, a and b never hold together
+    both = aut.replace(edges=[Edge(0, a, 0), Edge(0, b, 1)])
+    assert not is_deterministic(both) and is_deterministic(both, exclusive=True)
+
+
+def test_against_letter_enumeration_on_random_automata():
+    seen = {True: 0, False: 0}
+    for seed in range(300):
+        aut = random_automaton(
+            2 + seed % 5,
+            2 + seed % 2,
+            density=(0.15, 0.3, 0.5)[seed % 3],
+            seed=seed,
+            initial=1 + (seed % 7 == 0),
+        )
+        for exclusive in (False, True):
+            got = is_deterministic(aut, exclusive=exclusive)
+            assert got == _by_letters(aut, exclusive), (seed, exclusive)
+            seen[got] += 1
+    assert min(seen.values()) >= 50
