@@ -46,7 +46,16 @@ from ltlcomm.logic.ast import (
 )
 from ltlcomm.logic.parser import as_formula, parse
 
-__all__ = ["RULES", "Rule", "is_nnf", "nnf", "simplify", "temporal_simplify"]
+__all__ = [
+    "RULES",
+    "Rule",
+    "is_eventual",
+    "is_nnf",
+    "is_universal",
+    "nnf",
+    "simplify",
+    "temporal_simplify",
+]
 
 # the negation of each operator in negation normal form
 _DUAL: dict[type[BinaryOperator], type[BinaryOperator]] = {
@@ -437,6 +446,35 @@ class _Classes:
     def independent(self, f: Formula) -> bool:
         ev, un = self.of(f)
         return ev and un
+
+
+def is_eventual(formula: Formula | str) -> bool:
+    """True when the formula is recognised as a pure eventuality (``f == F f``).
+
+    The test is syntactic, on the formula as written (best in negation normal form):
+    constants, ``F x``, ``G e``, ``x U e`` with ``e`` a pure eventuality, and ``&``/``|``
+    of pure eventualities. False means "not recognised", not "not an eventuality".
+
+    Examples
+    --------
+    >>> is_eventual("G F a & (F G b | F c)"), is_eventual("a U F b"), is_eventual("F a | b")
+    (True, True, False)
+    """
+    return _Classes().eventual(as_formula(formula))
+
+
+def is_universal(formula: Formula | str) -> bool:
+    """True when the formula is recognised as purely universal (``f == G f``).
+
+    Syntactic, like :func:`is_eventual`: constants, ``G x``, ``F u``, ``x R u`` with
+    ``u`` purely universal, and ``&``/``|`` of purely universal formulas.
+
+    Examples
+    --------
+    >>> is_universal("G a | F G b"), is_universal("G a & b")
+    (True, False)
+    """
+    return _Classes().universal(as_formula(formula))
 
 
 def _absorb(parts: list[Formula], inner: type[BinaryOperator]) -> list[Formula]:

@@ -13,13 +13,15 @@ from typing import TypeVar
 
 from ltlcomm.errors import ParameterError
 from ltlcomm.logic import Formula, as_formula
+from ltlcomm.logic.normal import is_eventual
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
-from ltlcomm.omega.tableau import Budget, tableau
+from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
+from ltlcomm.omega.waiting import loops_everywhere, waits_already, with_waiting_state
 
 __all__ = ["BACKENDS", "reduce", "translate"]
 
@@ -70,6 +72,28 @@ def _nonempty_shape(aut: BuchiAutomaton) -> BuchiAutomaton:
     )
 
 
+def _smaller(a: BuchiAutomaton, b: BuchiAutomaton) -> BuchiAutomaton:
+    # fewer states, then fewer edges; a tie keeps the first
+    return b if (b.num_states, len(b.edges)) < (a.num_states, len(a.edges)) else a
+
+
+def _with_waiting(
+    ba: BuchiAutomaton, f: Formula, *, exclusive: bool, budget: Budget
+) -> BuchiAutomaton:
+    """For a pure eventuality ``f``, the reduced automaton again with a waiting initial
+    state (:func:`~ltlcomm.omega.waiting.with_waiting_state`: same language) when that
+    reduces to fewer states or edges; else ``ba`` unchanged."""
+    if not ba.num_states or waits_already(ba, exclusive=exclusive) or not is_eventual(f):
+        return ba
+    waiting = loops_everywhere(ba, exclusive=exclusive) - ba.initial - ba.accepting
+    if not waiting:
+        # a cheap filter: on the benchmark formulas every gain came from a non-accepting
+        # state that loops on every letter (it skips E(k), twice the reduction time)
+        return ba
+    variant = reduce_iterated(with_waiting_state(ba), exclusive=exclusive, budget=budget)
+    return _smaller(ba, variant)
+
+
 def translate_tableau(
     formula: Formula | str,
     *,
@@ -98,6 +122,9 @@ def translate_tableau(
     if reduced:
         # forward simulation and the backward-simulation quotient, alternated
         ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
+        # on the reduced automaton (cheaper than before the reduction, same counts on
+        # R(k) and fair(k), k <= 5): R(k), fair(k) one state fewer, as Spot
+        ba = _with_waiting(ba, rewritten(f), exclusive=exclusive, budget=budget)
     budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
     return _nonempty_shape(ba.replace(metadata=meta, names=None))

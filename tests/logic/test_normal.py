@@ -9,7 +9,9 @@ from hypothesis import strategies as st
 
 from ltlcomm.logic import (
     Atom,
+    Finally,
     Formula,
+    Globally,
     fold,
     holds,
     nnf,
@@ -18,7 +20,7 @@ from ltlcomm.logic import (
     random_word,
     simplify,
 )
-from ltlcomm.logic.normal import RULES, is_nnf, temporal_simplify
+from ltlcomm.logic.normal import RULES, is_eventual, is_nnf, is_universal, temporal_simplify
 
 ATOMS = ("a", "b", "c")
 
@@ -355,3 +357,39 @@ def test_temporal_simplify_returns_its_input_when_nothing_applies():
     for text in ("G(a -> F b)", "a U (b R c)", "G F a & F b", "a W b"):
         f = nnf(parse(text))
         assert temporal_simplify(f) is f
+
+
+# --- the syntactic classes: pure eventualities and purely universal formulas -------------
+
+
+@pytest.mark.parametrize(
+    ("text", "eventual", "universal"),
+    [
+        ("F a", True, False),
+        ("G a", False, True),
+        ("G F a", True, True),
+        ("F G a | G F b", True, True),
+        ("a U F b", True, False),
+        ("a R G b", False, True),
+        ("F a & b", False, False),
+        ("a", False, False),
+        ("true", True, True),
+    ],
+)
+def test_classes_by_hand(text, eventual, universal):
+    assert (is_eventual(text), is_universal(text)) == (eventual, universal)
+
+
+def test_classes_are_sound_on_random_words():
+    # f == F f for every recognised eventuality, f == G f for every universal one
+    rng = np.random.default_rng(153)
+    found = [0, 0]
+    for _ in range(3000):
+        f = nnf(random_formula(rng, int(rng.integers(1, 12)), ATOMS))
+        if is_eventual(f):
+            found[0] += 1
+            equivalent_on_random_words(f, Finally(f), rng, 10)
+        if is_universal(f):
+            found[1] += 1
+            equivalent_on_random_words(f, Globally(f), rng, 10)
+    assert min(found) >= 50, found
