@@ -51,6 +51,7 @@ __all__ = [
     "Rule",
     "is_eventual",
     "is_nnf",
+    "is_syntactic_obligation",
     "is_universal",
     "nnf",
     "simplify",
@@ -519,7 +520,9 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     x``, ...), ``u`` purely universal (``u == G u``: ``G x``, ``F G x``, ...) and ``q``
     both (suffix independent: ``G F x``, ``F G x``):
 
-    * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``;
+    * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``, ``u W x -> u | x``
+      (when ``u`` holds it holds forever), ``e M x -> e & x`` (when ``e`` holds later it
+      holds now);
     * ``F(x | e) -> F x | e``, ``G(x & u) -> G x & u``, ``F(x & q) -> F x & q``,
       ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out), and
       ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over ``&``);
@@ -710,8 +713,50 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return node.right
         if isinstance(node, Release) and classes.universal(node.right):
             return node.right
+        if isinstance(node, WeakUntil) and classes.universal(node.left):
+            return chain(Or(node.left, node.right))
+        if isinstance(node, StrongRelease) and classes.eventual(node.left):
+            return chain(And(node.left, node.right))
         if isinstance(node, And | Or):
             return chain(node)
         return node
 
     return fold(as_formula(formula), combine)
+
+
+def is_syntactic_obligation(formula: Formula | str) -> bool:
+    """True when the negation normal form of the formula is a syntactic obligation.
+
+    On negation normal form, *syntactic safety* formulas are built from literals and
+    constants with ``& | G R W``, *syntactic guarantee* formulas with ``& | F U M``, and
+    *syntactic obligations* are safety or guarantee formulas and ``&``/``|`` of
+    obligations (Černá and Pelánek's classes, restricted to this grammar). Their
+    languages are obligations (Boolean combinations of safety and guarantee properties),
+    which weak deterministic automata recognise (:mod:`ltlcomm.omega.wdba`).
+
+    Examples
+    --------
+    >>> is_syntactic_obligation("F a -> (b U a)"), is_syntactic_obligation("G(a -> F b)")
+    (True, False)
+    >>> is_syntactic_obligation("G a | F(b & G c)")
+    False
+    """
+
+    def step(node: Formula, kids: tuple[tuple[bool, bool, bool], ...]) -> tuple[bool, bool, bool]:
+        if isinstance(node, Not):
+            lit = isinstance(node.operand, Atom)
+            return lit, lit, lit
+        if isinstance(node, Constant | Atom):
+            return True, True, True
+        safe = all(k[0] for k in kids)
+        guarantee = all(k[1] for k in kids)
+        if isinstance(node, Globally | Release | WeakUntil):
+            guarantee = False
+        elif isinstance(node, Finally | Until | StrongRelease):
+            safe = False
+        elif not isinstance(node, And | Or):
+            return False, False, False
+        obligation = safe or guarantee or (isinstance(node, And | Or) and all(k[2] for k in kids))
+        return safe, guarantee, obligation
+
+    return fold(nnf(formula), step)[2]

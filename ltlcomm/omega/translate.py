@@ -12,8 +12,8 @@ from __future__ import annotations
 from typing import TypeVar
 
 from ltlcomm.errors import ParameterError
-from ltlcomm.logic import Formula, as_formula
-from ltlcomm.logic.normal import is_eventual
+from ltlcomm.logic import Formula, Not, as_formula
+from ltlcomm.logic.normal import is_eventual, is_syntactic_obligation
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
@@ -22,6 +22,7 @@ from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
 from ltlcomm.omega.waiting import loops_everywhere, waits_already, with_waiting_state
+from ltlcomm.omega.wdba import disjoint, powerset_wdba, refuted_on_words
 
 __all__ = ["BACKENDS", "reduce", "translate"]
 
@@ -94,20 +95,33 @@ def _with_waiting(
     return _smaller(ba, variant)
 
 
-def translate_tableau(
-    formula: Formula | str,
-    *,
-    exclusive: bool = False,
-    reduced: bool = True,
-    timeout: float | None = None,
+def _with_wdba(
+    ba: BuchiAutomaton, f: Formula, *, exclusive: bool, budget: Budget
 ) -> BuchiAutomaton:
-    """The built-in pipeline: tableau, then GBA reduction, degeneralization, BA reduction.
+    """The minimal weak deterministic automaton (:mod:`~ltlcomm.omega.wdba`) when it is
+    smaller than ``ba`` and has the same language: ``f`` (the rewritten formula) is a
+    syntactic obligation, or the product with the tableau's automaton of ``!f`` is
+    empty. Else ``ba`` unchanged."""
+    if ba.num_states <= 1:
+        return ba
+    below = (ba.num_states, len(ba.edges))
+    small = powerset_wdba(ba, exclusive=exclusive, below=below, budget=budget)
+    if small is None:
+        return ba
+    if not is_syntactic_obligation(f):
+        if refuted_on_words(small, ba, exclusive=exclusive):
+            return ba  # cheaper than the negation's translation
+        negation = _translate(Not(f), exclusive=exclusive, budget=budget, wdba=False)
+        if not disjoint(small, negation, exclusive=exclusive):
+            return ba  # not an obligation: the powerset automaton accepts more
+    return small
 
-    ``timeout`` (seconds, default none) bounds the whole pipeline: every stage checks it
-    in its loops and raises :class:`~ltlcomm.errors.BackendTimeout` when it is spent.
-    """
-    budget = Budget(timeout)
-    f = as_formula(formula)
+
+def _translate(
+    f: Formula, *, exclusive: bool, budget: Budget, reduced: bool = True, wdba: bool = True
+) -> BuchiAutomaton:
+    """The stages of :func:`translate_tableau` (without its metadata); ``wdba`` tries
+    the WDBA minimization (off for the negation that checks it)."""
     gba = tableau(f, budget=budget, names=False)
     if reduced:
         # one simulation round on the generalized automaton: further rounds changed the
@@ -119,12 +133,35 @@ def translate_tableau(
     elif exclusive:
         gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)
-    if reduced:
-        # forward simulation and the backward-simulation quotient, alternated
-        ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
-        # on the reduced automaton (cheaper than before the reduction, same counts on
-        # R(k) and fair(k), k <= 5): R(k), fair(k) one state fewer, as Spot
-        ba = _with_waiting(ba, rewritten(f), exclusive=exclusive, budget=budget)
+    if not reduced:
+        return ba
+    # forward simulation and the backward-simulation quotient, alternated
+    ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
+    g = rewritten(f)
+    # on the reduced automaton (cheaper than before the reduction, same counts on R(k)
+    # and fair(k), k <= 5): R(k), fair(k) one state fewer, as Spot
+    ba = _with_waiting(ba, g, exclusive=exclusive, budget=budget)
+    if wdba:
+        ba = _with_wdba(ba, g, exclusive=exclusive, budget=budget)
+    return ba
+
+
+def translate_tableau(
+    formula: Formula | str,
+    *,
+    exclusive: bool = False,
+    reduced: bool = True,
+    timeout: float | None = None,
+) -> BuchiAutomaton:
+    """The built-in pipeline: tableau, then GBA reduction, degeneralization, BA
+    reduction, and for obligations the minimal weak deterministic automaton when smaller.
+
+    ``timeout`` (seconds, default none) bounds the whole pipeline: every stage checks it
+    in its loops and raises :class:`~ltlcomm.errors.BackendTimeout` when it is spent.
+    """
+    budget = Budget(timeout)
+    f = as_formula(formula)
+    ba = _translate(f, exclusive=exclusive, budget=budget, reduced=reduced)
     budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
     return _nonempty_shape(ba.replace(metadata=meta, names=None))

@@ -224,6 +224,11 @@ TEMPORAL_CASES = [
     ("a U G F b", "G F b"),
     ("a R G b", "G b"),  # x R u -> u
     ("a R F G b", "F G b"),
+    ("G a W b", "G a | b"),  # u W x -> u | x
+    ("F G a W (b W c)", "F G a | b W c"),
+    ("F a M b", "F a & b"),  # e M x -> e & x
+    ("G F a M (b & c)", "G F a & b & c"),
+    ("a W G b", "a W G b"),  # the universal part on the right: kept
     ("F(a | G F b)", "F a | G F b"),  # F(x | e) -> F x | e
     ("F(a | F b | c)", "F(a | c) | F b"),
     ("G(a & F G b)", "G a & F G b"),  # G(x & u) -> G x & u
@@ -296,6 +301,10 @@ INSTANCE_TEMPLATES = (
     "F({a}) & ({c}) & G(!({a}) | F G({b}) | G({c}))",
     "(F G({a}) & G F({b})) | (F G({c}) & G F({a})) | ({b})",
     "F G({a}) | F({b}) | ({c})",
+    "G({a}) W ({b})",
+    "F G({a}) W (({b}) | ({c}))",
+    "F({a}) M ({b})",
+    "G F({a}) M (({b}) & ({c}))",
 )
 
 

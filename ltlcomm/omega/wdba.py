@@ -1,0 +1,335 @@
+"""WDBA minimization: the minimal weak deterministic Büchi automaton of an obligation.
+
+An *obligation* property (a Boolean combination of safety and guarantee properties, such
+as ``F a -> (b U a)``) is recognised by a weak deterministic Büchi automaton (WDBA), and
+weak DBAs have a unique minimal form. The construction (Dax, Eisinger and Klaedtke 2007;
+Spot's ``minimize_obligation``):
+
+1. the powerset automaton ``W`` of the Büchi automaton ``A`` over the classes of letters
+   its guards distinguish (complete: the empty set is a rejecting sink);
+2. an SCC of ``W`` is accepting when the product of the SCC with ``A`` (pairs ``(P, q)``
+   with ``q`` in ``P``, moves inside the SCC) has a cycle through an accepting state of
+   ``A``; a state of ``W`` is accepting when its SCC is;
+3. Löding's normalisation: each SCC gets a colour, the least number at least as large as
+   its successors' colours that is even for accepting SCCs and odd for rejecting ones
+   (a trivial SCC takes its successors' maximum), and Moore's partition refinement,
+   starting from "even" and "odd", merges equivalent states.
+
+``L(A) ⊆ L(W)`` always holds: an accepting run of ``A`` ends inside one SCC of ``W``
+and gives that SCC an accepting product cycle. ``L(W) ⊆ L(A)`` holds when ``L(A)`` is an
+obligation, and fails otherwise (for ``F G a``, ``W`` accepts ``(a !a)^ω``): callers check
+it, with an automaton of the complement (:func:`minimize_wdba` takes one) or with the
+guarantee that the formula is a syntactic obligation
+(:func:`~ltlcomm.logic.normal.is_syntactic_obligation`).
+
+Examples
+--------
+>>> from ltlcomm.omega import translate
+>>> aut = translate("F a -> (b U a)", "tableau")          # a syntactic obligation
+>>> small = minimize_wdba(aut, obligation=True)
+>>> small.num_states, small.accepts([{"b"}], [{"a"}]), small.accepts([{"b"}, set()], [{"a"}])
+(3, True, False)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+
+from ltlcomm.errors import NotSupportedError
+from ltlcomm.logic import random_word
+from ltlcomm.omega.automaton import BuchiAutomaton, Edge
+from ltlcomm.omega.complement import letter_partition
+from ltlcomm.omega.exclusive import restrict_exclusive
+from ltlcomm.omega.guard import Guard, exclusive_letters
+from ltlcomm.omega.product import intersection
+from ltlcomm.omega.scc import tarjan
+from ltlcomm.omega.simulation import letter_classes, minimized
+from ltlcomm.omega.tableau import Budget
+from ltlcomm.omega.trim import trim
+
+__all__ = [
+    "MAX_LETTERS",
+    "MAX_SUBSETS",
+    "MAX_WORK",
+    "disjoint",
+    "minimize_wdba",
+    "powerset_wdba",
+    "refuted_on_words",
+]
+
+#: :func:`powerset_wdba` gives up (returns None) above this many subsets, or above this
+#: many subsets times letter classes (:data:`MAX_WORK`), or above :data:`MAX_LETTERS`
+#: letter classes. On the benchmark formulas every WDBA smaller than the tableau's
+#: automaton came from at most 148 subsets and 32 classes.
+MAX_SUBSETS = 512
+MAX_WORK = 16_384
+MAX_LETTERS = 64
+
+_NO_BUDGET = Budget(None)
+
+
+def _bits(x: int) -> list[int]:
+    out = []
+    while x:
+        low = x & -x
+        out.append(low.bit_length() - 1)
+        x ^= low
+    return out
+
+
+class _Powerset:
+    """The complete powerset automaton: ``sets[i]`` a bitset of states of ``aut``,
+    ``delta[i][c]`` the successor of subset ``i`` on letter class ``c``; ``succ[q][c]``
+    the bitset of successors of state ``q`` on class ``c``."""
+
+    def __init__(
+        self, aut: BuchiAutomaton, letters: Sequence[int], limit: int, budget: Budget
+    ) -> None:
+        self.succ = [
+            [sum(1 << r for r in aut.successors_mask(q, m)) for m in letters] for q in aut.states
+        ]
+        self.sets: list[int] = []
+        self.delta: list[list[int]] = []
+        ids: dict[int, int] = {}
+        start = sum(1 << q for q in aut.initial)
+        ids[start] = 0
+        self.sets.append(start)
+        classes = range(len(letters))
+        i = 0
+        while i < len(self.sets):
+            if len(self.sets) > limit:
+                raise NotSupportedError(f"more than {limit} subsets")
+            if i % 64 == 0:
+                budget.check("the powerset construction")
+            rows = [self.succ[q] for q in _bits(self.sets[i])]
+            row = []
+            for c in classes:
+                t = 0
+                for r in rows:
+                    t |= r[c]
+                k = ids.get(t)
+                if k is None:
+                    k = ids[t] = len(self.sets)
+                    self.sets.append(t)
+                row.append(k)
+            self.delta.append(row)
+            i += 1
+
+
+def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) -> list[bool]:
+    """Per SCC of the powerset automaton: does its product with ``aut`` have a cycle
+    through an accepting state of ``aut``?"""
+    comp_of = [0] * len(ps.sets)
+    for k, members in enumerate(comps):
+        for v in members:
+            comp_of[v] = k
+    out = []
+    for k, comp in enumerate(comps):
+        if not any(ps.sets[v] for v in comp):  # the empty set: the rejecting sink
+            out.append(False)
+            continue
+        nodes = [(v, q) for v in comp for q in _bits(ps.sets[v])]
+        index = {x: j for j, x in enumerate(nodes)}
+        adj: list[list[int]] = [[] for _ in nodes]
+        for j, (v, q) in enumerate(nodes):
+            for c, t in enumerate(ps.delta[v]):
+                if comp_of[t] == k:
+                    adj[j].extend(index[(t, r)] for r in _bits(ps.succ[q][c]))
+        accepting = False
+        for sub in tarjan(adj):
+            cyclic = len(sub) > 1 or sub[0] in adj[sub[0]]
+            if cyclic and any(nodes[j][1] in aut.accepting for j in sub):
+                accepting = True
+                break
+        out.append(accepting)
+    return out
+
+
+def _colours(ps: _Powerset, comps: list[list[int]], accepting: list[bool]) -> list[int]:
+    """Löding's colours, per state: SCCs in reverse topological order (successors
+    first), each at least its successors' maximum, even exactly for accepting SCCs."""
+    colour = [-1] * len(ps.sets)
+    for k, comp in enumerate(comps):
+        members = set(comp)
+        succ = [colour[w] for v in comp for w in ps.delta[v] if w not in members]
+        low = max(succ, default=0)
+        trivial = len(comp) == 1 and comp[0] not in ps.delta[comp[0]]
+        keep = trivial or (low % 2 == 0) == accepting[k]
+        c = low if keep else low + 1
+        for v in comp:
+            colour[v] = c
+    return colour
+
+
+def _moore(ps: _Powerset, parity: list[int]) -> list[int]:
+    """The coarsest partition refining ``parity`` that the transitions respect."""
+    block = parity
+    count = len(set(block))
+    while True:
+        sig: dict[tuple[int, ...], int] = {}
+        new = [
+            sig.setdefault((block[v], *(block[w] for w in ps.delta[v])), len(sig))
+            for v in range(len(block))
+        ]
+        if len(sig) == count:
+            return new
+        block, count = new, len(sig)
+
+
+def _pick(g: Guard) -> int:
+    m = g.pick()
+    assert m is not None  # letter classes are not empty
+    return m
+
+
+def _alphabet(aut: BuchiAutomaton, exclusive: bool) -> tuple[list[int], list[Guard]]:
+    """One letter (bitmask) per class of letters and the guard of the class: the classes
+    the guards distinguish, or the exclusive letters one by one."""
+    if exclusive:
+        letters = list(exclusive_letters(aut.atoms))
+        return letters, [Guard.from_masks([m], aut.atoms) for m in letters]
+    guards = [e.guard for e in aut.edges]
+    if len(letter_classes(guards, aut.atoms)) > MAX_LETTERS:  # cheap (and cached) count
+        raise NotSupportedError(f"more than {MAX_LETTERS} letter classes")
+    classes = letter_partition(guards, aut.atoms, max_letters=MAX_LETTERS)
+    return [_pick(g) for g in classes], classes
+
+
+def powerset_wdba(
+    aut: BuchiAutomaton,
+    *,
+    exclusive: bool = False,
+    max_subsets: int = MAX_SUBSETS,
+    below: tuple[int, int] | None = None,
+    budget: Budget | None = None,
+) -> BuchiAutomaton | None:
+    """The minimal weak deterministic automaton of the powerset construction (steps 1-3
+    of the module's description), trimmed; None above ``max_subsets`` subsets (or the
+    limits :data:`MAX_WORK`, :data:`MAX_LETTERS`), or when its (states, edges) would not
+    be smaller than ``below`` (compared in that order; checked before the guards are
+    built).
+
+    Its language contains ``L(aut)``, and equals it when ``L(aut)`` is an obligation.
+    With ``exclusive``, the alphabet is the exclusive letters (the empty letter and the
+    singletons) and guards are restricted to them: the statements hold on exclusive
+    words.
+    """
+    budget = budget or _NO_BUDGET
+    try:
+        letters, classes = _alphabet(aut, exclusive)
+        limit = min(max_subsets, MAX_WORK // max(1, len(letters)))
+        ps = _Powerset(aut, letters, limit, budget)
+    except NotSupportedError:
+        return None
+    comps = tarjan(ps.delta)
+    budget.check("the powerset construction")
+    colour = _colours(ps, comps, _accepting_sccs(aut, ps, comps))
+    block = _moore(ps, [c % 2 for c in colour])
+    n = max(block) + 1
+    rep: dict[int, int] = {}
+    for v, b in enumerate(block):
+        rep.setdefault(b, v)
+    if below is not None:
+        # the empty subset's class has no accepting future: trimmed away with its edges
+        dead = {block[v] for v, p in enumerate(ps.sets) if not p}
+        pairs = {(b, block[t]) for b in range(n) if b not in dead for t in ps.delta[rep[b]]}
+        size = (n - len(dead), sum(1 for _, d in pairs if d not in dead))
+        if size >= below:
+            return None
+    edges = []
+    for b in range(n):
+        targets: dict[int, Guard] = {}
+        for c, g in enumerate(classes):
+            d = block[ps.delta[rep[b]][c]]
+            targets[d] = targets[d] | g if d in targets else g
+        for d, g in targets.items():
+            edges.append(Edge(b, g.restrict_exclusive() if exclusive else minimized(g), d))
+    small = BuchiAutomaton(
+        num_states=n,
+        initial={block[0]},
+        edges=edges,
+        accepting={block[v] for v in range(len(block)) if colour[v] % 2 == 0},
+        atoms=aut.atoms,
+    )
+    return trim(small)
+
+
+def minimize_wdba(
+    aut: BuchiAutomaton,
+    *,
+    complement: BuchiAutomaton | None = None,
+    obligation: bool = False,
+    exclusive: bool = False,
+    max_subsets: int = MAX_SUBSETS,
+    budget: Budget | None = None,
+) -> BuchiAutomaton | None:
+    """The minimal WDBA of ``aut``, or None when it is not known to be equivalent.
+
+    Parameters
+    ----------
+    aut
+        A Büchi automaton.
+    complement
+        An automaton of the complement of ``L(aut)`` (the negated formula's): the WDBA
+        is returned only if its product with ``complement`` is empty.
+    obligation
+        The caller knows that ``L(aut)`` is an obligation (the formula is a syntactic
+        obligation): no check.
+    exclusive, max_subsets, budget
+        See :func:`powerset_wdba`.
+
+    Returns
+    -------
+    BuchiAutomaton | None
+        None when the construction gave up, or when neither ``obligation`` nor
+        ``complement`` shows the languages equal.
+    """
+    if not obligation and complement is None:
+        return None
+    small = powerset_wdba(aut, exclusive=exclusive, max_subsets=max_subsets, budget=budget)
+    if small is None:
+        return None
+    if not obligation:
+        assert complement is not None
+        if not disjoint(small, complement, exclusive=exclusive):
+            return None
+    return small
+
+
+def refuted_on_words(
+    w: BuchiAutomaton,
+    aut: BuchiAutomaton,
+    *,
+    exclusive: bool = False,
+    samples: int = 40,
+    seed: int = 0,
+) -> bool:
+    """Whether one of ``samples`` random lasso words (prefix 0-3, cycle 1-3 letters;
+    exclusive letters with ``exclusive``) is accepted by ``w`` and not by ``aut``: a
+    cheap refutation of ``L(w) ⊆ L(aut)`` before the complement's product.
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import translate
+    >>> fg = translate("F G a", "tableau")
+    >>> refuted_on_words(powerset_wdba(fg), fg), refuted_on_words(fg, fg)
+    (True, False)
+    """
+    rng = np.random.default_rng(seed)
+    atoms = aut.atoms
+    for _ in range(samples):
+        u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
+        if exclusive:
+            u = tuple(frozenset(sorted(x)[:1]) for x in u)
+            v = tuple(frozenset(sorted(x)[:1]) for x in v)
+        if w.accepts(u, v) and not aut.accepts(u, v):
+            return True
+    return False
+
+
+def disjoint(a: BuchiAutomaton, b: BuchiAutomaton, *, exclusive: bool = False) -> bool:
+    """Whether no word (no exclusive word, with ``exclusive``) is accepted by both."""
+    both = intersection(a, b)
+    return (restrict_exclusive(both) if exclusive else both).is_empty()
