@@ -38,11 +38,10 @@ from collections.abc import Sequence
 import numpy as np
 
 from ltlcomm.errors import NotSupportedError
-from ltlcomm.logic import random_word
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge
 from ltlcomm.omega.complement import letter_partition
 from ltlcomm.omega.exclusive import restrict_exclusive
-from ltlcomm.omega.guard import Guard, exclusive_letters
+from ltlcomm.omega.guard import Guard, exclusive_letters, mask_letter
 from ltlcomm.omega.product import intersection
 from ltlcomm.omega.scc import tarjan
 from ltlcomm.omega.simulation import letter_classes, minimized
@@ -184,16 +183,37 @@ def _pick(g: Guard) -> int:
     return m
 
 
-def _alphabet(aut: BuchiAutomaton, exclusive: bool) -> tuple[list[int], list[Guard]]:
+def _regions(guards: Sequence[Guard], atoms: tuple[str, ...], budget: Budget) -> list[Guard]:
+    """The classes of letters that every guard treats alike, as guards: enumerated when
+    the guards use at most 8 atoms, else refined guard by guard; NotSupportedError above
+    :data:`MAX_LETTERS` classes (checked at every step, so the refinement stays cheap)."""
+    distinct = list(dict.fromkeys(guards))
+    used = 0
+    for g in distinct:
+        for p, n in g.cubes:
+            used |= p | n
+    if used.bit_count() <= 8:
+        return letter_partition(distinct, atoms, max_letters=MAX_LETTERS)
+    regions = [Guard.true(atoms)]
+    for k, g in enumerate(distinct):
+        if k % 16 == 0:
+            budget.check("the letter classes of the powerset construction")
+        ng = ~g
+        regions = [part for r in regions for part in (r & g, r & ng) if not part.is_false]
+        if len(regions) > MAX_LETTERS:
+            raise NotSupportedError(f"more than {MAX_LETTERS} letter classes")
+    return regions
+
+
+def _alphabet(
+    aut: BuchiAutomaton, exclusive: bool, budget: Budget
+) -> tuple[list[int], list[Guard]]:
     """One letter (bitmask) per class of letters and the guard of the class: the classes
     the guards distinguish, or the exclusive letters one by one."""
     if exclusive:
         letters = list(exclusive_letters(aut.atoms))
         return letters, [Guard.from_masks([m], aut.atoms) for m in letters]
-    guards = [e.guard for e in aut.edges]
-    if len(letter_classes(guards, aut.atoms)) > MAX_LETTERS:  # cheap (and cached) count
-        raise NotSupportedError(f"more than {MAX_LETTERS} letter classes")
-    classes = letter_partition(guards, aut.atoms, max_letters=MAX_LETTERS)
+    classes = _regions([e.guard for e in aut.edges], aut.atoms, budget)
     return [_pick(g) for g in classes], classes
 
 
@@ -218,7 +238,7 @@ def powerset_wdba(
     """
     budget = budget or _NO_BUDGET
     try:
-        letters, classes = _alphabet(aut, exclusive)
+        letters, classes = _alphabet(aut, exclusive, budget)
         limit = min(max_subsets, MAX_WORK // max(1, len(letters)))
         ps = _Powerset(aut, letters, limit, budget)
     except NotSupportedError:
@@ -303,12 +323,13 @@ def refuted_on_words(
     aut: BuchiAutomaton,
     *,
     exclusive: bool = False,
-    samples: int = 40,
+    samples: int = 60,
     seed: int = 0,
 ) -> bool:
-    """Whether one of ``samples`` random lasso words (prefix 0-3, cycle 1-3 letters;
-    exclusive letters with ``exclusive``) is accepted by ``w`` and not by ``aut``: a
-    cheap refutation of ``L(w) ⊆ L(aut)`` before the complement's product.
+    """Whether one of ``samples`` random lasso words (prefix 0-3, cycle 1-3 letters,
+    each letter drawn uniformly from the classes of letters the guards of both automata
+    distinguish; exclusive letters with ``exclusive``) is accepted by ``w`` and not by
+    ``aut``: a cheap refutation of ``L(w) ⊆ L(aut)`` before the complement's product.
 
     Examples
     --------
@@ -317,13 +338,17 @@ def refuted_on_words(
     >>> refuted_on_words(powerset_wdba(fg), fg), refuted_on_words(fg, fg)
     (True, False)
     """
+    guards = [e.guard for e in (*w.edges, *aut.edges)]
+    letters = [
+        mask_letter(m, aut.atoms) for m in letter_classes(guards, aut.atoms, exclusive=exclusive)
+    ]
     rng = np.random.default_rng(seed)
-    atoms = aut.atoms
+
+    def pick(n: int) -> tuple[frozenset[str], ...]:
+        return tuple(letters[int(k)] for k in rng.integers(0, len(letters), n))
+
     for _ in range(samples):
-        u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
-        if exclusive:
-            u = tuple(frozenset(sorted(x)[:1]) for x in u)
-            v = tuple(frozenset(sorted(x)[:1]) for x in v)
+        u, v = pick(int(rng.integers(0, 4))), pick(int(rng.integers(1, 4)))
         if w.accepts(u, v) and not aut.accepts(u, v):
             return True
     return False
