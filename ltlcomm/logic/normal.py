@@ -524,7 +524,8 @@ def temporal_simplify(formula: Formula | str) -> Formula:
       (when ``u`` holds it holds forever), ``e M x -> e & x`` (when ``e`` holds later it
       holds now);
     * ``F(x | e) -> F x | e``, ``G(x & u) -> G x & u``, ``F(x & q) -> F x & q``,
-      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out), and
+      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out),
+      ``G(x W q) -> G x | q``, ``F(x M q) -> F x & q``, and
       ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over ``&``);
     * first occurrences: ``G x | F(!x & e) -> x W (!x & e)`` and ``F x & G(!x | u) -> !x U
       (x & u)`` (in n-ary chains);
@@ -571,9 +572,15 @@ def temporal_simplify(formula: Formula | str) -> Formula:
                 rest = [p for p in parts if not classes.independent(p)]
                 if out:
                     return _chain(And, [Finally(_chain(And, rest)), *out])
+            if isinstance(op, StrongRelease) and classes.independent(op.right):
+                # x M q == (x R q) & F x == q & F x, and F(q & F x) == q & F x
+                return chain(And(pull(Finally(op.left)), op.right))
             return node
         if classes.universal(op):
             return op
+        if isinstance(op, WeakUntil) and classes.independent(op.right):
+            # x W q == (x U q) | G x == q | G x, and G(q | G x) == q | G x
+            return chain(Or(pull(Globally(op.left)), op.right))
         if isinstance(op, And):
             return spread(node, _flatten(op, And))
         if isinstance(op, Or):

@@ -229,6 +229,9 @@ TEMPORAL_CASES = [
     ("F a M b", "F a & b"),  # e M x -> e & x
     ("G F a M (b & c)", "G F a & b & c"),
     ("a W G b", "a W G b"),  # the universal part on the right: kept
+    ("G(a W F G b)", "G a | F G b"),  # G(x W q) -> G x | q
+    ("F(a M G F b)", "F a & G F b"),  # F(x M q) -> F x & q
+    ("G(a W F b)", "G(a W F b)"),  # F b is not suffix independent: kept
     ("F(a | G F b)", "F a | G F b"),  # F(x | e) -> F x | e
     ("F(a | F b | c)", "F(a | c) | F b"),
     ("G(a & F G b)", "G a & F G b"),  # G(x & u) -> G x & u
@@ -305,6 +308,8 @@ INSTANCE_TEMPLATES = (
     "F G({a}) W (({b}) | ({c}))",
     "F({a}) M ({b})",
     "G F({a}) M (({b}) & ({c}))",
+    "G(({a}) W F G({b}))",
+    "F(({a}) M G F(({b}) | ({c})))",
 )
 
 
