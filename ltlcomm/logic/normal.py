@@ -46,7 +46,17 @@ from ltlcomm.logic.ast import (
 )
 from ltlcomm.logic.parser import as_formula, parse
 
-__all__ = ["RULES", "Rule", "is_nnf", "nnf", "simplify", "temporal_simplify"]
+__all__ = [
+    "RULES",
+    "Rule",
+    "is_eventual",
+    "is_nnf",
+    "is_syntactic_obligation",
+    "is_universal",
+    "nnf",
+    "simplify",
+    "temporal_simplify",
+]
 
 # the negation of each operator in negation normal form
 _DUAL: dict[type[BinaryOperator], type[BinaryOperator]] = {
@@ -439,6 +449,35 @@ class _Classes:
         return ev and un
 
 
+def is_eventual(formula: Formula | str) -> bool:
+    """True when the formula is recognised as a pure eventuality (``f == F f``).
+
+    The test is syntactic, on the formula as written (best in negation normal form):
+    constants, ``F x``, ``G e``, ``x U e`` with ``e`` a pure eventuality, and ``&``/``|``
+    of pure eventualities. False means "not recognised", not "not an eventuality".
+
+    Examples
+    --------
+    >>> is_eventual("G F a & (F G b | F c)"), is_eventual("a U F b"), is_eventual("F a | b")
+    (True, True, False)
+    """
+    return _Classes().eventual(as_formula(formula))
+
+
+def is_universal(formula: Formula | str) -> bool:
+    """True when the formula is recognised as purely universal (``f == G f``).
+
+    Syntactic, like :func:`is_eventual`: constants, ``G x``, ``F u``, ``x R u`` with
+    ``u`` purely universal, and ``&``/``|`` of purely universal formulas.
+
+    Examples
+    --------
+    >>> is_universal("G a | F G b"), is_universal("G a & b")
+    (True, False)
+    """
+    return _Classes().universal(as_formula(formula))
+
+
 def _absorb(parts: list[Formula], inner: type[BinaryOperator]) -> list[Formula]:
     """Drop each operand of an n-ary ``&`` (``|``) whose ``|`` (``&``) operands include
     all those of another operand: ``x & (x | y) == x``."""
@@ -481,9 +520,12 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     x``, ...), ``u`` purely universal (``u == G u``: ``G x``, ``F G x``, ...) and ``q``
     both (suffix independent: ``G F x``, ``F G x``):
 
-    * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``;
+    * ``F e -> e``, ``G u -> u``, ``x U e -> e``, ``x R u -> u``, ``u W x -> u | x``
+      (when ``u`` holds it holds forever), ``e M x -> e & x`` (when ``e`` holds later it
+      holds now);
     * ``F(x | e) -> F x | e``, ``G(x & u) -> G x & u``, ``F(x & q) -> F x & q``,
-      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out), and
+      ``G(x | q) -> G x | q`` (over n-ary chains: every such operand is pulled out),
+      ``G(x W q) -> G x | q``, ``F(x M q) -> F x & q``, and
       ``G(x & (y | q)) -> G x & (G y | q)`` (``G`` distributes over ``&``);
     * first occurrences: ``G x | F(!x & e) -> x W (!x & e)`` and ``F x & G(!x | u) -> !x U
       (x & u)`` (in n-ary chains);
@@ -530,9 +572,15 @@ def temporal_simplify(formula: Formula | str) -> Formula:
                 rest = [p for p in parts if not classes.independent(p)]
                 if out:
                     return _chain(And, [Finally(_chain(And, rest)), *out])
+            if isinstance(op, StrongRelease) and classes.independent(op.right):
+                # x M q == (x R q) & F x == q & F x, and F(q & F x) == q & F x
+                return chain(And(pull(Finally(op.left)), op.right))
             return node
         if classes.universal(op):
             return op
+        if isinstance(op, WeakUntil) and classes.independent(op.right):
+            # x W q == (x U q) | G x == q | G x, and G(q | G x) == q | G x
+            return chain(Or(pull(Globally(op.left)), op.right))
         if isinstance(op, And):
             return spread(node, _flatten(op, And))
         if isinstance(op, Or):
@@ -672,8 +720,50 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return node.right
         if isinstance(node, Release) and classes.universal(node.right):
             return node.right
+        if isinstance(node, WeakUntil) and classes.universal(node.left):
+            return chain(Or(node.left, node.right))
+        if isinstance(node, StrongRelease) and classes.eventual(node.left):
+            return chain(And(node.left, node.right))
         if isinstance(node, And | Or):
             return chain(node)
         return node
 
     return fold(as_formula(formula), combine)
+
+
+def is_syntactic_obligation(formula: Formula | str) -> bool:
+    """True when the negation normal form of the formula is a syntactic obligation.
+
+    On negation normal form, *syntactic safety* formulas are built from literals and
+    constants with ``& | G R W``, *syntactic guarantee* formulas with ``& | F U M``, and
+    *syntactic obligations* are safety or guarantee formulas and ``&``/``|`` of
+    obligations (Černá and Pelánek's classes, restricted to this grammar). Their
+    languages are obligations (Boolean combinations of safety and guarantee properties),
+    which weak deterministic automata recognise (:mod:`ltlcomm.omega.wdba`).
+
+    Examples
+    --------
+    >>> is_syntactic_obligation("F a -> (b U a)"), is_syntactic_obligation("G(a -> F b)")
+    (True, False)
+    >>> is_syntactic_obligation("G a | F(b & G c)")
+    False
+    """
+
+    def step(node: Formula, kids: tuple[tuple[bool, bool, bool], ...]) -> tuple[bool, bool, bool]:
+        if isinstance(node, Not):
+            lit = isinstance(node.operand, Atom)
+            return lit, lit, lit
+        if isinstance(node, Constant | Atom):
+            return True, True, True
+        safe = all(k[0] for k in kids)
+        guarantee = all(k[1] for k in kids)
+        if isinstance(node, Globally | Release | WeakUntil):
+            guarantee = False
+        elif isinstance(node, Finally | Until | StrongRelease):
+            safe = False
+        elif not isinstance(node, And | Or):
+            return False, False, False
+        obligation = safe or guarantee or (isinstance(node, And | Or) and all(k[2] for k in kids))
+        return safe, guarantee, obligation
+
+    return fold(nnf(formula), step)[2]
