@@ -57,6 +57,7 @@ _FORCE: str | None = None  # tests set "plain", "cover" or "sparse" to force a r
 _SPARSE_OVERHEAD = 2500
 _SPARSE_SPEED = 33
 _COVER_CHECK = 256  # pairs of states checked between two looks at the budget
+_ENTRIES_CHECK = 1 << 16  # sparse-matrix entries built between two looks at the budget
 _CHUNK = 1 << 21  # entries of the stacked intermediate matrices of one product
 _SMALL = 512  # up to this many letters x guards, letter classes by plain loops
 
@@ -351,43 +352,44 @@ def _stacked_entries(
     nl = len(letters)
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters_arr = np.array(letters, dtype=np.int64)
-    on = {g: np.flatnonzero(_satisfying(g, letters_arr)).tolist() for g in guards}
+    on = {g: np.flatnonzero(_satisfying(g, letters_arr)) for g in guards}
     used = sorted({marks[k] for k in range(len(aut.edges))})
     index = {m: j for j, m in enumerate(used)}
-    # stacked letter of (mark value m, class i): index[m] * nl + i
-    p_let: list[int] = []
-    p_src: list[int] = []
-    p_dst: list[int] = []
-    d_let: list[int] = []
-    d_src: list[int] = []
-    d_dst: list[int] = []
+    # for each mark value, the stacked letters' offsets of the values it contains
+    above = {m2: [index[m] * nl for m in used if m & ~m2 == 0] for m2 in used}
+    p_parts: list[tuple[np.ndarray, int, int]] = []
+    d_parts: list[tuple[np.ndarray, int, int]] = []
+    since = 0  # entries added since the last look at the budget
     for k, e in enumerate(aut.edges):
-        if budget is not None and k % 256 == 0:
-            budget.check("direct simulation")
-        m2 = marks[k]
         ls = on[e.guard]
-        base = index[m2] * nl
-        d_let += [base + i for i in ls]
-        d_src += [e.src] * len(ls)
-        d_dst += [e.dst] * len(ls)
-        for m in used:
-            if m & ~m2 == 0:
-                base = index[m] * nl
-                p_let += [base + i for i in ls]
-                p_src += [e.src] * len(ls)
-                p_dst += [e.dst] * len(ls)
+        m2 = marks[k]
+        since += len(ls) * (1 + len(above[m2]))
+        if budget is not None and since > _ENTRIES_CHECK:
+            budget.check("direct simulation")
+            since = 0
+        d_parts.append((index[m2] * nl + ls, e.src, e.dst))
+        p_parts.extend((base + ls, e.src, e.dst) for base in above[m2])
     total = len(used) * nl
-    return total, _by_letter(p_let, p_src, p_dst), _by_letter(d_let, d_src, d_dst)
+    return total, _by_letter(p_parts, budget), _by_letter(d_parts, budget)
 
 
-def _by_letter(
-    let: list[int], src: list[int], dst: list[int]
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """The entries as arrays, sorted by stacked letter (stable), so that every block of
-    letters is one slice."""
-    la = np.array(let, dtype=np.int64)
-    order = np.argsort(la, kind="stable")
-    return la[order], np.array(src, dtype=np.int64)[order], np.array(dst, dtype=np.int64)[order]
+def _by_letter(parts: list[tuple[np.ndarray, int, int]], budget: Budget | None) -> Entries:
+    """The entries ``(stacked letters, source, target)`` of ``parts`` as three arrays
+    sorted by stacked letter (stable), so that every block of letters is one slice; the
+    budget is looked at between the steps."""
+    if not parts:
+        empty = np.zeros(0, dtype=np.int64)
+        return empty, empty, empty
+    sizes = np.array([len(x) for x, _, _ in parts], dtype=np.int64)
+    let = np.concatenate([x for x, _, _ in parts]).astype(np.int64, copy=False)
+    src = np.repeat(np.array([q for _, q, _ in parts], dtype=np.int64), sizes)
+    dst = np.repeat(np.array([d for _, _, d in parts], dtype=np.int64), sizes)
+    if budget is not None:
+        budget.check("direct simulation")
+    order = np.argsort(let, kind="stable")
+    if budget is not None:
+        budget.check("direct simulation")
+    return let[order], src[order], dst[order]
 
 
 def _violations(

@@ -17,6 +17,7 @@ from ltlcomm.logic.normal import is_eventual, is_syntactic_obligation
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
+from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
@@ -101,8 +102,10 @@ def _with_wdba(
     """The minimal weak deterministic automaton (:mod:`~ltlcomm.omega.wdba`) when it is
     smaller than ``ba`` and has the same language: ``f`` (the rewritten formula) is a
     syntactic obligation, or the product with the tableau's automaton of ``!f`` is
-    empty. Else ``ba`` unchanged."""
-    if ba.num_states <= 1:
+    empty. Else ``ba`` unchanged; not tried when ``ba`` is deterministic already."""
+    if ba.num_states <= 1 or is_deterministic(ba, exclusive=exclusive):
+        # already deterministic: of 118 such automata among the 290 benchmark formulas
+        # none got smaller (E(k), U-left(k), response(k) spent half their time here)
         return ba
     below = (ba.num_states, len(ba.edges))
     small = powerset_wdba(ba, exclusive=exclusive, below=below, budget=budget)
