@@ -413,21 +413,29 @@ def _violations(
 def simulation_cost(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
 ) -> int:
-    """The size of one full refinement round of :func:`direct_simulation`: states
-    squared, times letter classes, times distinct mark values (the dense entries its
-    products compute). Cheap: the letter classes are remembered for the simulation.
+    """The estimated work of :func:`direct_simulation` on ``aut``, by the refinement it
+    will use, in dense entries of the sparse products (states squared, times letter
+    classes, times distinct mark values, for one full round); a step of the cover
+    refinement (an edge group against a state) counts as ``_SPARSE_SPEED`` entries, the
+    cost model's exchange rate. Cheap: the letter classes are remembered for the
+    simulation.
 
     Examples
     --------
     >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
     >>> p = Guard.parse("p", ("p",))
     >>> simulation_cost(BuchiAutomaton(num_states=2, initial={0}, accepting={1},
-    ...     atoms=("p",), edges=[Edge(0, p, 1), Edge(1, ~p, 1)]))
-    16
+    ...     atoms=("p",), edges=[Edge(0, p, 1), Edge(1, ~p, 1)]))     # 2 groups x 2 x 33
+    132
     """
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
-    return aut.num_states**2 * len(letters) * max(1, len(set(_marked(aut))))
+    marks = _marked(aut)
+    n = aut.num_states
+    if _method(aut, marks, len(letters)) == "cover":
+        groups = len({(e.src, e.dst, m) for e, m in zip(aut.edges, marks, strict=True)})
+        return groups * n * _SPARSE_SPEED
+    return n * n * len(letters) * max(1, len(set(marks)))
 
 
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:

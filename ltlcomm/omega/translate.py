@@ -32,10 +32,11 @@ A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 BACKENDS = ("auto", "tableau", "spot", "ltl2tgba", "ltl2ba", "spin", "lbt")
 
 # Above this simulation_cost the generalized automaton goes to degeneralization without
-# its simulation round (about 0.5-1 s of CPU at the limit). On the benchmark families the
-# skipped round changed no final state count (R(5): 5.6 s -> 0.3 s, Q(6): 3.6 s -> 0.3 s);
-# of 150 random formulas one was above the limit (383 GBA states: 204 final states
-# instead of 91).
+# its simulation round (about 0.5-5 s of CPU at the limit). The cost is that of the
+# refinement the simulation will use (letter bitsets or sparse products): with it, of 150
+# random formulas 7 more get the round (the final states 1663 -> 1574, one of them 159 ->
+# 70, Spot 75), no family's count moves, and fair(5) and R(5) take about 0.5 s and 0.2 s
+# more (fair(6) 5.5 s: it times out at 5 s, as Spot does).
 GBA_SIMULATION_LIMIT = 10**8
 
 

@@ -243,8 +243,8 @@ def test_costly_gba_simulation_is_skipped(monkeypatch, small_corpus):
         return original(aut, **kwargs)
 
     monkeypatch.setattr(translate_module, "reduce", recorded)
-    r5 = " & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 6))
-    assert simulation_cost(trim(tableau(r5))) > translate_module.GBA_SIMULATION_LIMIT
+    r6 = " & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 7))
+    assert simulation_cost(trim(tableau(r6))) > translate_module.GBA_SIMULATION_LIMIT
     translate_module.translate_tableau("G F p1 | F G p2")
     assert calls == ["GeneralizedBuchiAutomaton"]  # small: simulated
     monkeypatch.setattr(translate_module, "GBA_SIMULATION_LIMIT", -1)  # even empty ones
