@@ -119,23 +119,31 @@ class _Powerset:
 
 def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) -> list[bool]:
     """Per SCC of the powerset automaton: does its product with ``aut`` have a cycle
-    through an accepting state of ``aut``?"""
+    through an accepting state of ``aut``? Such a cycle projects onto a cycle of ``aut``
+    inside one of its SCCs that holds an accepting state, so the product is built on
+    those states only, each with the edges that stay in its own SCC of ``aut``."""
     comp_of = [0] * len(ps.sets)
     for k, members in enumerate(comps):
         for v in members:
             comp_of[v] = k
+    own = _accepting_components(aut, ps)  # own[q]: q's SCC of aut if it can accept, else 0
+    good = 0
+    for q, mask in enumerate(own):
+        if mask:
+            good |= 1 << q
     out = []
     for k, comp in enumerate(comps):
-        if not any(ps.sets[v] for v in comp):  # the empty set: the rejecting sink
-            out.append(False)
+        if not any(ps.sets[v] & good for v in comp):
+            out.append(False)  # among them the empty set, the rejecting sink
             continue
-        nodes = [(v, q) for v in comp for q in _bits(ps.sets[v])]
+        nodes = [(v, q) for v in comp for q in _bits(ps.sets[v] & good)]
         index = {x: j for j, x in enumerate(nodes)}
         adj: list[list[int]] = [[] for _ in nodes]
         for j, (v, q) in enumerate(nodes):
+            inside = own[q]
             for c, t in enumerate(ps.delta[v]):
                 if comp_of[t] == k:
-                    adj[j].extend(index[(t, r)] for r in _bits(ps.succ[q][c]))
+                    adj[j].extend(index[(t, r)] for r in _bits(ps.succ[q][c] & inside))
         accepting = False
         for sub in tarjan(adj):
             cyclic = len(sub) > 1 or sub[0] in adj[sub[0]]
@@ -143,6 +151,28 @@ def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) 
                 accepting = True
                 break
         out.append(accepting)
+    return out
+
+
+def _accepting_components(aut: BuchiAutomaton, ps: _Powerset) -> list[int]:
+    """For each state of ``aut``: the bitset of its SCC when that SCC has a cycle
+    through an accepting state, else 0."""
+    n = aut.num_states
+    adj = [_bits(_or(ps.succ[q])) for q in range(n)]
+    own = [0] * n
+    for sub in tarjan(adj):
+        mask = sum(1 << q for q in sub)
+        cyclic = len(sub) > 1 or sub[0] in adj[sub[0]]
+        if cyclic and any(q in aut.accepting for q in sub):
+            for q in sub:
+                own[q] = mask
+    return own
+
+
+def _or(values: list[int]) -> int:
+    out = 0
+    for v in values:
+        out |= v
     return out
 
 
