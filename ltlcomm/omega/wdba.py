@@ -44,7 +44,7 @@ from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard, exclusive_letters, mask_letter
 from ltlcomm.omega.product import intersection
 from ltlcomm.omega.scc import tarjan
-from ltlcomm.omega.simulation import letter_classes, minimized
+from ltlcomm.omega.simulation import letter_bits, letter_classes, minimized
 from ltlcomm.omega.tableau import Budget
 from ltlcomm.omega.trim import trim
 
@@ -86,9 +86,15 @@ class _Powerset:
     def __init__(
         self, aut: BuchiAutomaton, letters: Sequence[int], limit: int, budget: Budget
     ) -> None:
-        self.succ = [
-            [sum(1 << r for r in aut.successors_mask(q, m)) for m in letters] for q in aut.states
-        ]
+        # the successor table from each guard's set of letters (bits over ``letters``)
+        bits = letter_bits(list(dict.fromkeys(e.guard for e in aut.edges)), letters)
+        self.succ = [[0] * len(letters) for _ in aut.states]
+        for e in aut.edges:
+            row, b, dst = self.succ[e.src], bits[e.guard], 1 << e.dst
+            while b:
+                low = b & -b
+                b ^= low
+                row[low.bit_length() - 1] |= dst
         self.sets: list[int] = []
         self.delta: list[list[int]] = []
         ids: dict[int, int] = {}
