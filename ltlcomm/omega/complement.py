@@ -103,18 +103,14 @@ def letter_partition(
     if len(support) <= _ENUMERATE_ATOMS:
         # letters over the atoms the guards mention; the others do not matter
         local_atoms = tuple(atoms_t[i] for i in support)
-        classes: dict[tuple[bool, ...], list[int]] = {}
-        for local in range(1 << len(support)):
-            m = sum(1 << i for j, i in enumerate(support) if local >> j & 1)
-            sig = tuple(g.evaluate_mask(m) for g in distinct)
-            classes.setdefault(sig, []).append(local)
+        classes = _letter_classes_by_bits(distinct, support)
         if len(classes) > max_letters:
             raise NotSupportedError(
                 f"complement: the guards split the {1 << len(support)} letters over the "
                 f"{len(support)} atoms they use into {len(classes)} classes, more than "
                 f"max_letters={max_letters}; raise max_letters or use backend='spot'"
             )
-        return [Guard.from_masks(ms, local_atoms).with_atoms(atoms_t) for ms in classes.values()]
+        return [Guard.from_masks(ms, local_atoms).with_atoms(atoms_t) for ms in classes]
     regions = [Guard.true(atoms_t)]
     for g in distinct:
         nxt = []
@@ -130,6 +126,33 @@ def letter_partition(
                 "backend='spot'"
             )
     return regions
+
+
+def _letter_classes_by_bits(distinct: list[Guard], support: list[int]) -> list[list[int]]:
+    """The letters over the atoms ``support`` (local masks: bit j is atom support[j])
+    that every guard treats alike, each class in increasing order, the classes by their
+    least letter: the set of all letters split by each guard's set of letters."""
+    from ltlcomm.omega.simulation import letter_bits
+
+    count = 1 << len(support)
+    letters = [
+        sum(1 << i for j, i in enumerate(support) if local >> j & 1) for local in range(count)
+    ]
+    bits = letter_bits(distinct, letters)
+    parts = [(1 << count) - 1]
+    for g in distinct:
+        b = bits[g]
+        parts = [x for part in parts for x in (part & b, part & ~b) if x]
+    out = []
+    for part in parts:
+        members = []
+        while part:
+            low = part & -part
+            part ^= low
+            members.append(low.bit_length() - 1)
+        out.append(members)
+    out.sort(key=lambda ms: ms[0])
+    return out
 
 
 def _meta(aut: Automaton, construction: str) -> dict[str, object]:
