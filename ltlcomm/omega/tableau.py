@@ -29,6 +29,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 import math
 import time
 from collections import deque
@@ -108,11 +109,14 @@ class Budget:
 _NO_BUDGET = Budget(None)
 
 
+@functools.lru_cache(maxsize=1024)
 def rewritten(formula: Formula) -> Formula:
     """The formula the tableau translates: simplified (:func:`~ltlcomm.logic.simplify`),
     in negation normal form, rewritten by
     :func:`~ltlcomm.logic.normal.temporal_simplify`, and simplified again when that
     changed something (:func:`~ltlcomm.logic.simplify` keeps negation normal form).
+    Remembered: the pipeline asks for it again after the tableau (its last steps depend
+    on the formula's class).
 
     Examples
     --------
