@@ -134,6 +134,20 @@ def _bits(m: int) -> list[int]:
     return out
 
 
+def bit_indices(x: int) -> list[int]:
+    """The indices of the set bits of ``x``, in increasing order.
+
+    >>> bit_indices(0b10110)
+    [1, 2, 4]
+    """
+    out = []
+    while x:
+        low = x & -x
+        out.append(low.bit_length() - 1)
+        x ^= low
+    return out
+
+
 def _complement_iter(cubes: tuple[Cube, ...], care: int) -> Iterator[Cube]:
     """Complement of a DNF by Shannon expansion on the variables in ``care``, cube by cube.
 

@@ -55,7 +55,7 @@ from ltlcomm.logic import (
 )
 from ltlcomm.logic.normal import temporal_simplify
 from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.guard import Guard
+from ltlcomm.omega.guard import Guard, bit_indices
 
 __all__ = ["Budget", "tableau"]
 
@@ -196,15 +196,6 @@ def _product(xs: list[Term], ys: list[Term], budget: Budget = _NO_BUDGET) -> lis
     return _prune(out, budget)
 
 
-def _bits(x: int) -> list[int]:
-    out = []
-    while x:
-        low = x & -x
-        out.append(low.bit_length() - 1)
-        x ^= low
-    return out
-
-
 class _Table:
     """The distinct subformulas of one formula in negation normal form, hash-consed
     (children numbered before parents), with the expansion of each computed once, from
@@ -304,7 +295,7 @@ class _Table:
         if not gs:
             return obligations
         drop = 0
-        for i in _bits(gs):
+        for i in bit_indices(gs):
             drop |= self.drops[i]
         return obligations & ~drop
 
@@ -315,7 +306,7 @@ class _Table:
         simplified."""
         terms: list[Term] = [(0, 0, 0, 0)]
         prefix = 0
-        for i in reversed(_bits(state)):
+        for i in reversed(bit_indices(state)):
             prefix |= 1 << i
             got = self.memo.get(prefix)
             if got is None:
@@ -465,4 +456,4 @@ def _names(table: _Table, order: list[int]) -> list[str]:
             got = text[i] = str(table.nodes[i])
         return got
 
-    return [" & ".join(sorted(name(i) for i in _bits(s))) if s else "true" for s in order]
+    return [" & ".join(sorted(name(i) for i in bit_indices(s))) if s else "true" for s in order]

@@ -41,7 +41,7 @@ from ltlcomm.errors import NotSupportedError
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge
 from ltlcomm.omega.complement import letter_partition
 from ltlcomm.omega.exclusive import restrict_exclusive
-from ltlcomm.omega.guard import Guard, exclusive_letters, mask_letter
+from ltlcomm.omega.guard import Guard, bit_indices, exclusive_letters, mask_letter
 from ltlcomm.omega.product import intersection
 from ltlcomm.omega.scc import tarjan
 from ltlcomm.omega.simulation import letter_bits, letter_classes, minimized
@@ -67,15 +67,6 @@ MAX_WORK = 16_384
 MAX_LETTERS = 64
 
 _NO_BUDGET = Budget(None)
-
-
-def _bits(x: int) -> list[int]:
-    out = []
-    while x:
-        low = x & -x
-        out.append(low.bit_length() - 1)
-        x ^= low
-    return out
 
 
 class _Powerset:
@@ -108,7 +99,7 @@ class _Powerset:
                 raise NotSupportedError(f"more than {limit} subsets")
             if i % 64 == 0:
                 budget.check("the powerset construction")
-            rows = [self.succ[q] for q in _bits(self.sets[i])]
+            rows = [self.succ[q] for q in bit_indices(self.sets[i])]
             row = []
             for c in classes:
                 t = 0
@@ -142,14 +133,14 @@ def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) 
         if not any(ps.sets[v] & good for v in comp):
             out.append(False)  # among them the empty set, the rejecting sink
             continue
-        nodes = [(v, q) for v in comp for q in _bits(ps.sets[v] & good)]
+        nodes = [(v, q) for v in comp for q in bit_indices(ps.sets[v] & good)]
         index = {x: j for j, x in enumerate(nodes)}
         adj: list[list[int]] = [[] for _ in nodes]
         for j, (v, q) in enumerate(nodes):
             inside = own[q]
             for c, t in enumerate(ps.delta[v]):
                 if comp_of[t] == k:
-                    adj[j].extend(index[(t, r)] for r in _bits(ps.succ[q][c] & inside))
+                    adj[j].extend(index[(t, r)] for r in bit_indices(ps.succ[q][c] & inside))
         accepting = False
         for sub in tarjan(adj):
             cyclic = len(sub) > 1 or sub[0] in adj[sub[0]]
@@ -164,7 +155,7 @@ def _accepting_components(aut: BuchiAutomaton, ps: _Powerset) -> list[int]:
     """For each state of ``aut``: the bitset of its SCC when that SCC has a cycle
     through an accepting state, else 0."""
     n = aut.num_states
-    adj = [_bits(_or(ps.succ[q])) for q in range(n)]
+    adj = [bit_indices(_or(ps.succ[q])) for q in range(n)]
     own = [0] * n
     for sub in tarjan(adj):
         mask = sum(1 << q for q in sub)
