@@ -457,6 +457,34 @@ def letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, 
     >>> {str(g): bin(x) for g, x in letter_bits([a, b], letters).items()}
     {'a': '0b1010', 'b': '0b1100'}
     """
+    key = tuple(letters)
+    known = _LETTER_BITS.get(key)
+    if known is None:
+        if len(_LETTER_BITS) >= 64:
+            _LETTER_BITS.clear()
+        known = _LETTER_BITS[key] = {}
+    elif len(known) > 100_000:
+        known.clear()
+    out: dict[Guard, int] = {}
+    missing = []
+    for g in guards:
+        got = known.get(g)
+        if got is None:
+            missing.append(g)
+        else:
+            out[g] = got
+    if missing:
+        for g, b in _letter_bits(missing, letters).items():
+            known[g] = out[g] = b
+    return out
+
+
+# per tuple of letter classes, the letter sets of the guards met so far: the stages of a
+# translation (determinism, simulation, pruning) ask again for the same guards
+_LETTER_BITS: dict[tuple[int, ...], dict[Guard, int]] = {}
+
+
+def _letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
     everything = (1 << len(letters)) - 1
     per_atom: dict[int, int] = {}  # atom bit -> the letters holding it
 
@@ -701,17 +729,25 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     n = aut.num_states
     if n == 0:
         return aut
-    sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
-    cls, reps = mutual_classes(sim)
+    marks = _marked(aut)
+    bisim = _deterministic_classes(aut, marks, exclusive, budget)
+    if bisim is not None:
+        # deterministic: mutual simulation is bisimulation, and no two edges of a state
+        # share a letter, so no edge has a brother to lose letters to
+        cls, reps = bisim
+        up = [1 << c for c in range(len(reps))]
+    else:
+        sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
+        cls, reps = mutual_classes(sim)
+        up = [_class_bits(sim[q], cls) for q in reps]  # up[c]: the classes simulating c
     m = len(reps)
-    up = [_class_bits(sim[q], cls) for q in reps]  # up[c]: the classes simulating c
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
         return bool(up[c] >> d & 1)
 
-    marks = _marked(aut)
-    # letter sets (bitsets over the letter classes of every guard) decide overlaps
-    bits = _pruning_bits(aut, exclusive)
+    # letter sets (bitsets over the letter classes of every guard) decide overlaps; a
+    # deterministic automaton has none to decide
+    bits = {} if bisim is not None else _pruning_bits(aut, exclusive)
     merged: dict[tuple[int, int, int], tuple[Guard, int]] = {}
     touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
@@ -733,7 +769,7 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         for d1, m1, g1, b1 in outs:
             g = minimized(g1) if (c, d1, m1) in touched else g1
             u1 = up[d1]
-            for d2, m2, g2, b2 in outs:
+            for d2, m2, g2, b2 in () if bisim is not None else outs:
                 # d2 simulates d1 with at least m1's marks, strictly (as a state or by
                 # the marks): its letters leave the edge into d1
                 if not u1 >> d2 & 1 or m1 & ~m2 or (m1 == m2 and up[d2] >> d1 & 1):
@@ -757,6 +793,66 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _deterministic_classes(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    exclusive: bool,
+    budget: Budget | None,
+) -> tuple[list[int], list[int]] | None:
+    """For a deterministic ``aut`` (see :func:`~ltlcomm.omega.determinism.is_deterministic`),
+    the classes of mutual direct simulation as :func:`mutual_classes` numbers them; None
+    when ``aut`` is not deterministic.
+
+    In a deterministic automaton ``q`` and ``r`` simulate each other exactly when they
+    read the same letters with the same marks into states that again simulate each
+    other (each letter has one answer, and the marks must hold both ways): the coarsest
+    bisimulation, computed by Moore's refinement of the signatures "letters read, per
+    (marks, class of the target)".
+    """
+    if len(aut.initial) > 1:
+        return None
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
+    n = aut.num_states
+    read = [0] * n
+    out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
+    for k, e in enumerate(aut.edges):
+        b = bits[e.guard]
+        if not b:
+            continue
+        if read[e.src] & b:
+            return None
+        read[e.src] |= b
+        out[e.src].append((marks[k], e.dst, b))
+    block = [0] * n
+    count = 1
+    while True:
+        if budget is not None:
+            budget.check("direct simulation")
+        sig: dict[frozenset[tuple[int, int, int]], int] = {}
+        new = []
+        for q in range(n):
+            per: dict[tuple[int, int], int] = {}
+            for mk, d, b in out[q]:
+                key = (mk, block[d])
+                per[key] = per.get(key, 0) | b
+            new.append(sig.setdefault(frozenset((*k, b) for k, b in per.items()), len(sig)))
+        if len(sig) == count:
+            break
+        block, count = new, len(sig)
+    # number the classes by their least member, as mutual_classes does
+    cls = [-1] * n
+    reps: list[int] = []
+    number: dict[int, int] = {}
+    for q in range(n):
+        c = number.get(new[q])
+        if c is None:
+            c = number[new[q]] = len(reps)
+            reps.append(q)
+        cls[q] = c
+    return cls, reps
 
 
 def _pruning_bits(

@@ -156,6 +156,56 @@ def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     return kept
 
 
+def _sharpen(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
+    """The terms of one state with each guard restricted to the letters on which no
+    better term applies.
+
+    A term ``u`` is better than ``t`` when its obligations and promises are subsets of
+    ``t``'s: the state it leads to accepts more (a state is the conjunction of its
+    obligations) and it postpones fewer eventualities. Where ``u``'s guard is ``t``'s and
+    one more literal ``l``, ``t`` is given ``!l`` (and dropped when both ``l`` and ``!l``
+    give better terms): a run taking ``t`` on such a letter can take ``u`` instead and
+    go on as accepting. The comparisons are against the original terms; "better" with a
+    strictly longer guard is a strict order, so the letters taken from ``t`` stay
+    covered by a chain that ends in a term kept whole.
+    """
+    if len(terms) < 2:
+        return terms
+    by_guard: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    lits = 0
+    for p, n, o, r in terms:
+        by_guard.setdefault((p, n), []).append((o, r))
+        lits |= p | n
+    if len(by_guard) < 2:
+        return terms
+    out: list[Term] = []
+    changed = False
+    for k, (p, n, o, r) in enumerate(terms):
+        if k & 63 == 63:
+            budget.check("the tableau's expansion")
+        free = lits & ~(p | n)
+        neg = pos = 0  # literals to add to the guard
+        while free:
+            b = free & -free
+            free ^= b
+            for uo, ur in by_guard.get((p | b, n), ()):
+                if uo & o == uo and ur & r == ur:
+                    neg |= b
+                    break
+            for uo, ur in by_guard.get((p, n | b), ()):
+                if uo & o == uo and ur & r == ur:
+                    pos |= b
+                    break
+        if neg or pos:
+            changed = True
+            if neg & pos:
+                continue
+            out.append((p | pos, n | neg, o, r))
+        else:
+            out.append((p, n, o, r))
+    return _prune(out, budget) if changed else terms
+
+
 def _support(terms: list[Term]) -> tuple[int, int]:
     """The atoms and the obligations that occur in some term."""
     lits = obls = 0
@@ -316,9 +366,9 @@ class _Table:
                 break
         simplified = self.simplified
         out = [(p, n, simplified(o), r) for p, n, o, r in terms]
-        if all(t[2] == u[2] for t, u in zip(terms, out, strict=True)):
-            return terms  # nothing simplified: the product is pruned already
-        return _prune(out, self.budget)
+        if any(t[2] != u[2] for t, u in zip(terms, out, strict=True)):
+            out = _prune(out, self.budget)
+        return _sharpen(out, self.budget)
 
 
 def tableau(

@@ -135,9 +135,14 @@ def lassos_through_accepting_states(aut):
                 break
 
 
-def _spot_and_tableau_agree(f) -> None:
+def _spot_and_tableau_agree(f) -> bool:
+    """Cross-check Spot's and the tableau's automata of ``f`` (see the comments); True
+    when the exact inclusion check ran (the complement of Spot's automaton was within
+    the complement's limits)."""
+    from ltlcomm.errors import NotSupportedError
     from ltlcomm.logic import Not, holds
     from ltlcomm.omega import intersection
+    from ltlcomm.omega.inclusion import difference_word
 
     spot_aut, tab = translate(f, "spot"), translate(f, "tableau", timeout=20.0)
     autos = {("spot", f): spot_aut, ("tableau", f): tab}
@@ -154,35 +159,41 @@ def _spot_and_tableau_agree(f) -> None:
     for a, b in ((tab, spot_aut), (spot_aut, tab)):
         for u, v in lassos_through_accepting_states(a):
             assert holds(f, u, v) and b.accepts(u, v), (f, u, v)
+    # and exactly: no word of the tableau's automaton is missing from Spot's
+    try:
+        lost = difference_word(tab, spot_aut)
+    except NotSupportedError:  # the complement of a large automaton
+        return False
+    assert lost is None, f"spot({f}) misses the word {lost}"
+    return True
 
 
 @needs_spot
 def test_cross_check_catches_the_213_bug():
     # the same check on Spot 2.13's default high-level state-based automaton fails on
-    # the regression formula: a lasso of the tableau's automaton is not accepted
+    # the regression formula: the tableau's automaton has a word that it misses
     import spot
 
     from ltlcomm.logic import holds
     from ltlcomm.omega.hoa import read_hoa
+    from ltlcomm.omega.inclusion import difference_word
 
     f = SPOT_BA_SIMUL_REGRESSION
     default = read_hoa(spot.translate(f, "Buchi", "state-based", "small", "high").to_str("hoa"))
     if spot.version() != "2.13":  # the bug is Spot 2.13's; later versions may fix it
         return
-    lost = [
-        (u, v)
-        for u, v in lassos_through_accepting_states(translate(f, "tableau"))
-        if holds(f, u, v) and not default.accepts(u, v)
-    ]
-    assert lost
+    lost = difference_word(translate(f, "tableau"), default)
+    assert lost is not None
+    assert holds(f, *lost) and not default.accepts(*lost)
 
 
 @needs_spot
 def test_spot_cross_checked_against_the_tableau_on_random_formulas():
     # larger formulas than the corpus (size 10-30, 4-6 atoms): both products
     # Spot(f) x tableau(!f) and tableau(f) x Spot(!f) are empty, each automaton's
-    # accepting lassos are accepted by the other and satisfy f, and Spot agrees with
-    # holds on random words. The tableau's DNF expansion is exponential on some random
+    # accepting lassos are accepted by the other and satisfy f, the tableau's language is
+    # included in Spot's (where the complement is within its limits), and Spot agrees
+    # with holds on random words. The tableau's DNF expansion is exponential on some random
     # formulas with nested xor/<-> (Spot is not): a formula on which it runs past 20 s is
     # not cross-checked, at most 2 of the 24 (they are named on failure).
     import numpy as np
@@ -192,11 +203,12 @@ def test_spot_cross_checked_against_the_tableau_on_random_formulas():
 
     rng = np.random.default_rng(1513)
     skipped = []
+    exact = 0
     for k in range(24):
         atoms = ["a", "b", "c", "d", "e", "f"][: 4 + k % 3]
         f = random_formula(rng, 10 + (7 * k) % 21, atoms)
         try:
-            _spot_and_tableau_agree(f)
+            exact += _spot_and_tableau_agree(f)
         except BackendTimeout:
             skipped.append(str(f))
         spot_aut = translate(f, "spot")
@@ -204,3 +216,4 @@ def test_spot_cross_checked_against_the_tableau_on_random_formulas():
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
             assert spot_aut.accepts(u, v) == holds(f, u, v), (f, u, v)
     assert len(skipped) <= 2, skipped
+    assert exact >= 18, exact  # the exact inclusion check ran on most of them

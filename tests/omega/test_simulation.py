@@ -234,3 +234,92 @@ def test_the_cover_refinement_looks_at_the_budget_throughout(monkeypatch):
         with pytest.raises(BackendTimeout, match="direct simulation"):
             relation(gba, budget=budget)
         assert ticks[0] == looks // 2 + 2  # created, looked until the first late look
+
+
+def _random_deterministic(rng, n: int, atoms: tuple[str, ...], sets: int):
+    """A deterministic automaton: each of ``n`` states sends each letter of a random
+    subset of the alphabet to one of a few targets (unions of letters as minimised
+    guards), plus up to three copies of random states whose edges lead to the same
+    targets or to copies of them (so that some states are bisimilar). Büchi
+    (``sets == 0``) or generalized Büchi with random marks per edge."""
+    from ltlcomm.omega import GeneralizedBuchiAutomaton
+
+    copies = [rng.randrange(n) for _ in range(rng.randint(0, 3))]
+    total = n + len(copies)
+    group = {q: [q] for q in range(n)}
+    for k, q in enumerate(copies):
+        group[q].append(n + k)
+    plan: dict[int, list[tuple[int, int, list[int]]]] = {}
+    for q in range(n):
+        targets = [rng.randrange(total) for _ in range(rng.randint(1, 3))]
+        groups: dict[tuple[int, int], list[int]] = {}
+        for m in range(1 << len(atoms)):
+            if rng.random() < 0.85:
+                key = (rng.choice(targets), rng.randrange(2) if sets else 0)
+                groups.setdefault(key, []).append(m)
+        plan[q] = [(d, mk, ms) for (d, mk), ms in groups.items()]
+    origin = list(range(n)) + copies
+    edges, marks = [], []
+    for q in range(total):
+        for d, mk, ms in plan[origin[q]]:
+            d = rng.choice(group[origin[d]])  # the target or a copy of it
+            edges.append(Edge(q, Guard.from_masks(ms, atoms), d))
+            marks.append(frozenset(range(sets)) if mk else frozenset())
+    if sets:
+        return GeneralizedBuchiAutomaton(
+            num_states=total, initial={0}, edges=edges, marks=marks, num_sets=sets, atoms=atoms
+        )
+    good = {q for q in range(n) if rng.random() < 0.5}
+    accepting = {q for q in range(total) if origin[q] in good}
+    return BuchiAutomaton(
+        num_states=total, initial={0}, edges=edges, accepting=accepting, atoms=atoms
+    )
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_deterministic_classes_are_those_of_mutual_simulation(exclusive):
+    # the shortcut of reduce_simulation for deterministic automata (Moore's refinement)
+    # against the classes of the plain iteration's relation, and the reduction with the
+    # shortcut against the one without, on random deterministic automata
+    import random
+
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    rng = random.Random(11)
+    merged = 0
+    for k in range(250):
+        atoms = ("a", "b") if k % 2 else ("a", "b", "c")
+        aut = _random_deterministic(rng, rng.randint(1, 7), atoms, sets=k % 3)
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        letters = letter_classes(guards, atoms, exclusive=exclusive)
+        marks = simulation._marked(aut)
+        plain = simulation._small_simulation(aut, marks, letters, None)
+        got = simulation._deterministic_classes(aut, marks, exclusive, None)
+        assert got == simulation.mutual_classes(plain), k
+        merged += len(got[1]) < aut.num_states
+        fast = reduce_simulation(aut, exclusive=exclusive)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_deterministic_classes", lambda *args: None)
+            slow = reduce_simulation(aut, exclusive=exclusive)
+        assert to_hoa(fast) == to_hoa(slow), k
+    assert merged >= 40
+    # not deterministic: two initial states, or two edges of a state sharing a letter
+    t = Guard.true(A)
+    for aut in (
+        BuchiAutomaton(
+            num_states=2,
+            initial={0, 1},
+            accepting={0},
+            atoms=A,
+            edges=[Edge(0, t, 0), Edge(1, t, 1)],
+        ),
+        BuchiAutomaton(
+            num_states=2,
+            initial={0},
+            accepting={0},
+            atoms=A,
+            edges=[Edge(0, t, 0), Edge(0, Guard.parse("a", A), 1)],
+        ),
+    ):
+        assert simulation._deterministic_classes(aut, simulation._marked(aut), False, None) is None

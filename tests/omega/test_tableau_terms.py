@@ -90,3 +90,41 @@ def test_families_against_holds():
         for _ in range(60):
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 5)))
             assert gba.accepts(u, v) == holds(f, u, v), f
+
+
+def _enabled(terms, letter):
+    return [t for t in terms if t[0] & letter == t[0] and not t[1] & letter]
+
+
+@settings(max_examples=400)
+@given(terms)
+def test_sharpen_keeps_a_better_term_on_every_letter(ts):
+    # on every letter (3 atoms): each term whose guard holds leaves a term after the
+    # sharpening whose guard holds, with a subset of its obligations and promises, and
+    # the sharpening only strengthens guards
+    ts = sorted(minimal(ts))
+    got = T._sharpen(ts)
+    assert len(got) == len(set(got))
+    for p, n, o, r in got:
+        assert not p & n
+        assert any(u[2:] == (o, r) and u[0] & p == u[0] and u[1] & n == u[1] for u in ts), (
+            "a term not derived from the input"
+        )
+    for letter in range(8):
+        for t in _enabled(ts, letter):
+            assert any(
+                u[2] & t[2] == u[2] and u[3] & t[3] == u[3] for u in _enabled(got, letter)
+            ), (letter, t)
+
+
+def test_sharpen_hand_checked():
+    # F b with b true: fulfilling (guard b, nothing left) beats postponing (guard true,
+    # F b promised), which keeps only the letters without b
+    b, fb = 0b1, 0b10
+    assert sorted(T._sharpen([(b, 0, 0, 0), (0, 0, fb, fb)])) == [(0, b, fb, fb), (b, 0, 0, 0)]
+    # both polarities of an atom give better terms: the worse term goes
+    a = 0b10
+    got = T._sharpen([(a, 0, 0, 0), (0, a, 0, 0), (0, 0, fb, fb)])
+    assert sorted(got) == [(0, a, 0, 0), (a, 0, 0, 0)]
+    # incomparable obligations: nothing changes
+    assert T._sharpen([(b, 0, 4, 0), (0, 0, fb, fb)]) == [(b, 0, 4, 0), (0, 0, fb, fb)]
