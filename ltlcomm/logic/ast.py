@@ -70,7 +70,7 @@ class Formula:
     :class:`Or` nodes.
     """
 
-    __slots__ = ("_atoms", "_depth", "_hash", "_size")
+    __slots__ = ("_atoms", "_depth", "_hash", "_size", "_text")
 
     #: number of children (0, 1 or 2); set by each subclass
     arity: ClassVar[int] = 0
@@ -79,6 +79,7 @@ class Formula:
     _size: int
     _depth: int
     _atoms: frozenset[str] | None
+    _text: str | None
 
     @property
     def children(self) -> tuple[Formula, ...]:
@@ -128,6 +129,7 @@ class Formula:
         _slot(self, "_depth", 1 + max((c._depth for c in children), default=0))
         _slot(self, "_hash", hash((type(self).__name__, *(c._hash for c in children))))
         _slot(self, "_atoms", None if children else frozenset())
+        _slot(self, "_text", None)
 
     def __hash__(self) -> int:
         return self._hash
@@ -159,9 +161,12 @@ class Formula:
         return result if result is NotImplemented else not result
 
     def __str__(self) -> str:
-        from ltlcomm.logic.printer import to_str
+        if self._text is None:  # remembered: pipelines print a formula several times
+            from ltlcomm.logic.printer import to_str
 
-        return to_str(self)
+            _slot(self, "_text", to_str(self))
+        assert self._text is not None
+        return self._text
 
     def __repr__(self) -> str:
         out: list[str] = []
@@ -214,6 +219,7 @@ class Constant(Formula):
         if not isinstance(self.value, bool):
             raise ParameterTypeError(f"Constant.value must be a bool, got {self.value!r}")
         self._finish(())
+        _slot(self, "_hash", hash(("Constant", self.value)))
 
 
 @dataclass(frozen=True, slots=True, eq=False, repr=False)
@@ -230,6 +236,9 @@ class Atom(Formula):
                 f"an atom name cannot contain line breaks or control characters: {self.name!r}"
             )
         self._finish(())
+        # the name is part of the hash: otherwise every formula of one shape collides
+        # (dictionaries and caches of formulas over other atoms compare whole trees)
+        _slot(self, "_hash", hash(("Atom", self.name)))
         _slot(self, "_atoms", frozenset((self.name,)))
 
 
@@ -248,6 +257,7 @@ class UnaryOperator(Formula):
         _slot(self, "_depth", operand._depth + 1)
         _slot(self, "_hash", hash((type(self).__name__, operand._hash)))
         _slot(self, "_atoms", None)
+        _slot(self, "_text", None)
 
     @property
     def children(self) -> tuple[Formula, ...]:
@@ -271,6 +281,7 @@ class BinaryOperator(Formula):
         _slot(self, "_depth", max(left._depth, right._depth) + 1)
         _slot(self, "_hash", hash((type(self).__name__, left._hash, right._hash)))
         _slot(self, "_atoms", None)
+        _slot(self, "_text", None)
 
     @property
     def children(self) -> tuple[Formula, ...]:

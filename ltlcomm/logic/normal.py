@@ -331,14 +331,27 @@ class _Simplifier:
                 for c in lhs.children
             )
             self.by_class.setdefault(type(lhs), []).append((lhs, rhs, shape))
+        # per (root class, children's classes): the rules whose shape fits, in order
+        self.fitting: dict[_Shape, list[tuple[Formula, Formula]]] = {}
+
+    def _fitting(self, key: _Shape) -> list[tuple[Formula, Formula]]:
+        cls, kinds = key[0], key[1:]
+        assert cls is not None
+        got = self.fitting[key] = [
+            (lhs, rhs)
+            for lhs, rhs, shape in self.by_class.get(cls, ())
+            if all(t is None or t is k for t, k in zip(shape, kinds, strict=True))
+        ]
+        return got
 
     def node(self, node: Formula) -> Formula:
         """Rewrite at the root of ``node``, whose children are already simplified."""
         while True:
-            kinds = tuple(type(c) for c in node.children)
-            for lhs, rhs, shape in self.by_class.get(type(node), ()):
-                if any(t is not None and t is not k for t, k in zip(shape, kinds, strict=True)):
-                    continue  # a child of the wrong class: no match
+            key = (type(node), *(type(c) for c in node.children))
+            rules = self.fitting.get(key)
+            if rules is None:
+                rules = self._fitting(key)
+            for lhs, rhs in rules:
                 binding: dict[str, Formula] = {}
                 if _match(lhs, node, binding):
                     node = _instantiate(rhs, binding, self.node)

@@ -160,42 +160,53 @@ def _sharpen(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     """The terms of one state with each guard restricted to the letters on which no
     better term applies.
 
-    A term ``u`` is better than ``t`` when its obligations and promises are subsets of
-    ``t``'s: the state it leads to accepts more (a state is the conjunction of its
-    obligations) and it postpones fewer eventualities. Where ``u``'s guard is ``t``'s and
-    one more literal ``l``, ``t`` is given ``!l`` (and dropped when both ``l`` and ``!l``
-    give better terms): a run taking ``t`` on such a letter can take ``u`` instead and
-    go on as accepting. The comparisons are against the original terms; "better" with a
-    strictly longer guard is a strict order, so the letters taken from ``t`` stay
-    covered by a chain that ends in a term kept whole.
+    A term ``u`` is *better* than ``t`` when its obligations and promises are subsets of
+    ``t``'s, not both equal: the state it leads to accepts at least as much (a state is
+    the conjunction of its obligations) and it postpones no more eventualities. Where
+    ``u``'s guard holds whenever ``t``'s and one more literal ``l`` do (``u``'s guard
+    has no other literal that ``t``'s lacks, and none contradicting it), ``t`` is given
+    ``!l``; it is dropped when it gets both ``l`` and ``!l``. A run taking ``t`` on such a
+    letter can take ``u`` instead and go on as accepting. The comparisons are against
+    the original terms, and "better" is a strict order on (obligations, promises), so
+    the letters taken from ``t`` stay covered by a chain that ends in a term kept whole.
     """
     if len(terms) < 2:
         return terms
-    by_guard: dict[tuple[int, int], list[tuple[int, int]]] = {}
-    lits = 0
+    groups: dict[tuple[int, int], list[tuple[int, int]]] = {}
     for p, n, o, r in terms:
-        by_guard.setdefault((p, n), []).append((o, r))
-        lits |= p | n
-    if len(by_guard) < 2:
+        groups.setdefault((o, r), []).append((p, n))
+    if len(groups) < 2:
         return terms
+    keys = list(groups)
+    # per (obligations, promises): the guards of the strictly better terms
+    better: dict[tuple[int, int], list[tuple[int, int]]] = {}
+    for o, r in keys:
+        better[(o, r)] = [
+            g
+            for uo, ur in keys
+            if uo & o == uo and ur & r == ur and (uo, ur) != (o, r)
+            for g in groups[(uo, ur)]
+        ]
     out: list[Term] = []
     changed = False
     for k, (p, n, o, r) in enumerate(terms):
         if k & 63 == 63:
             budget.check("the tableau's expansion")
-        free = lits & ~(p | n)
         neg = pos = 0  # literals to add to the guard
-        while free:
-            b = free & -free
-            free ^= b
-            for uo, ur in by_guard.get((p | b, n), ()):
-                if uo & o == uo and ur & r == ur:
-                    neg |= b
-                    break
-            for uo, ur in by_guard.get((p, n | b), ()):
-                if uo & o == uo and ur & r == ur:
-                    pos |= b
-                    break
+        for up, un in better[(o, r)]:
+            if up & n or un & p:
+                continue  # never on the same letter
+            ep, en = up & ~p, un & ~n
+            extra = ep | en
+            if extra & (extra - 1):
+                continue  # two literals or more
+            if ep:
+                neg |= ep
+            elif en:
+                pos |= en
+            else:  # u holds wherever t does (not after _prune, which drops t)
+                neg = pos = -1
+                break
         if neg or pos:
             changed = True
             if neg & pos:

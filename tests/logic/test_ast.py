@@ -47,6 +47,16 @@ def test_structural_equality_and_hashing():
     assert len({f1, f2, parse("F p & q")}) == 1
 
 
+def test_hashes_tell_atoms_and_constants_apart():
+    # formulas of one shape over other atoms must not collide: dictionaries and caches
+    # of formulas (the tableau's rewriting is remembered) would compare whole trees
+    shapes = {hash(parse(f"G p{i} & F(q{i} U r{i})")) for i in range(200)}
+    assert len(shapes) >= 195
+    assert hash(TRUE) != hash(FALSE)
+    pickled = __import__("pickle").loads(__import__("pickle").dumps(parse("a U b")))
+    assert hash(pickled) == hash(parse("a U b"))
+
+
 def test_nodes_are_frozen_and_slotted():
     f = Atom("a")
     with pytest.raises(dataclasses.FrozenInstanceError):

@@ -9,13 +9,14 @@ from ltlcomm.omega.tableau import rewritten
 
 def test_hand_checked_until():
     gba = tableau("a U b")
-    # {a U b} --b--> {} (true, a U b fulfilled), {a U b} --a--> {a U b} promising a U b
+    # {a U b} --b--> {} (true, a U b fulfilled), {a U b} --a & !b--> {a U b} promising
+    # a U b (on b, fulfilling it is better: the guards are sharpened)
     assert gba.names == ("a U b", "true")
     assert gba.num_sets == 1
     edges = {(e.src, str(e.guard), e.dst, m) for e, m in zip(gba.edges, gba.marks, strict=True)}
     assert edges == {
         (0, "b", 1, frozenset({0})),
-        (0, "a", 0, frozenset()),
+        (0, "a & !b", 0, frozenset()),
         (1, "true", 1, frozenset({0})),
     }
 
