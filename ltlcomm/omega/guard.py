@@ -505,9 +505,18 @@ class Guard:
         def loc(m: int) -> int:
             return sum(local[v] for v in vars_ if m >> v & 1)
 
-        lc = [(loc(p), loc(n)) for p, n in self.cubes]
         full = (1 << k) - 1
-        minterms = [m for m in range(1 << k) if any(m & p == p and not m & n for p, n in lc)]
+        found: set[int] = set()
+        for p0, n0 in self.cubes:
+            p, n = loc(p0), loc(n0)
+            free = full & ~(p | n)
+            sub = 0
+            while True:  # the cube's minterms: p with every subset of its free variables
+                found.add(p | sub)
+                if sub == free:
+                    break
+                sub = (sub - free) & free
+        minterms = sorted(found)
         if len(minterms) == 1 << k:
             return Guard.true(self.atoms)
         cover = _prime_cover(k, tuple(minterms))

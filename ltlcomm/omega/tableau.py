@@ -143,16 +143,34 @@ def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
         return terms
     uniq = list(dict.fromkeys(terms))
     uniq.sort(key=lambda t: ((t[0] | t[1]).bit_count(), t[2].bit_count(), t[3].bit_count()))
-    kept: list[Term] = []
+    if len(uniq) < 16:
+        kept: list[Term] = []
+        for t in uniq:
+            p, n, o, r = t
+            for u in kept:
+                if u[0] & p == u[0] and u[1] & n == u[1] and u[2] & o == u[2] and u[3] & r == u[3]:
+                    break
+            else:
+                kept.append(t)
+        return kept
+    # each term packed into one int (the four bitsets side by side): dominance is one test
+    a = b = 0
+    for p, n, o, _ in uniq:
+        a = max(a, (p | n).bit_length())
+        b = max(b, o.bit_length())
+    kept = []
+    packed: list[int] = []
     for k, t in enumerate(uniq):
         if k & 63 == 63:
             budget.check("the tableau's expansion")
         p, n, o, r = t
-        for u in kept:
-            if u[0] & p == u[0] and u[1] & n == u[1] and u[2] & o == u[2] and u[3] & r == u[3]:
+        c = p | n << a | o << 2 * a | r << 2 * a + b
+        for u in packed:
+            if u & c == u:
                 break
         else:
             kept.append(t)
+            packed.append(c)
     return kept
 
 
