@@ -137,10 +137,12 @@ def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) 
         index = {x: j for j, x in enumerate(nodes)}
         adj: list[list[int]] = [[] for _ in nodes]
         for j, (v, q) in enumerate(nodes):
-            inside = own[q]
+            inside, row = own[q], ps.succ[q]
+            reach: dict[int, int] = {}  # per target subset: the states reached (merged classes)
             for c, t in enumerate(ps.delta[v]):
                 if comp_of[t] == k:
-                    adj[j].extend(index[(t, r)] for r in bit_indices(ps.succ[q][c] & inside))
+                    reach[t] = reach.get(t, 0) | row[c] & inside
+            adj[j] = [index[(t, r)] for t, rs in reach.items() for r in bit_indices(rs)]
         accepting = False
         for sub in tarjan(adj):
             cyclic = len(sub) > 1 or sub[0] in adj[sub[0]]
