@@ -5,6 +5,7 @@
 :mod:`~.parser`            :func:`parse` (Spot's syntax, LALR grammar ``ltl.lark``)
 :mod:`~.printer`           ``str(f)`` (Spot), :func:`to_spin`, :func:`to_lbt`
 :mod:`~.normal`            :func:`nnf`, :func:`simplify` and its rewrite rules
+:mod:`~.implication`       syntactic implication ``f => g`` (sound, incomplete)
 :mod:`~.semantics`         :func:`holds` on lasso words ``prefix . cycle^omega``
 :mod:`~.word`              :func:`parse_word`, :func:`format_word` (Spot's word syntax)
 :mod:`~.generate`          :func:`random_formula`, :func:`random_word` (seeded)

@@ -44,6 +44,7 @@ from ltlcomm.logic.ast import (
     Xor,
     fold,
 )
+from ltlcomm.logic.implication import Implication
 from ltlcomm.logic.parser import as_formula, parse
 
 __all__ = [
@@ -431,10 +432,21 @@ class _Classes:
         elif isinstance(f, And | Or):
             (e1, u1), (e2, u2) = self.of(f.left), self.of(f.right)
             ev, un = e1 and e2, u1 and u2
-        elif isinstance(f, Until):  # a U e == e, and a U b implies F b
-            ev = self.of(f.right)[0]
-        elif isinstance(f, Release):  # a R u == u
-            un = self.of(f.right)[1]
+        elif isinstance(f, Until | Release):
+            # x U e == e, x R u == u; and x U u, x R e: where y (u or e) holds, it held
+            # at every earlier position (e) or holds at every later one (u), so the
+            # whole formula does (x R e: y at all earlier positions; x U u: y from then on)
+            ev, un = self.of(f.right)
+        elif isinstance(f, WeakUntil):
+            # x W y == G x | x U y: x U u is universal, and G e with e eventual is
+            # eventual (both parts eventual: x W e == G x | e)
+            (e1, _), (e2, u2) = self.of(f.left), self.of(f.right)
+            ev, un = e1 and e2, u2
+        elif isinstance(f, StrongRelease):
+            # x M y == y U (x & y): x M e is eventual as x R e; x M u is universal
+            # when x is too (y U (x & u) with x & u universal)
+            (_, u1), (e2, u2) = self.of(f.left), self.of(f.right)
+            ev, un = e2, u1 and u2
         self.memo[f] = (ev, un)
         return ev, un
 
@@ -453,13 +465,16 @@ def is_eventual(formula: Formula | str) -> bool:
     """True when the formula is recognised as a pure eventuality (``f == F f``).
 
     The test is syntactic, on the formula as written (best in negation normal form):
-    constants, ``F x``, ``G e``, ``x U e`` with ``e`` a pure eventuality, and ``&``/``|``
-    of pure eventualities. False means "not recognised", not "not an eventuality".
+    constants, ``F x``, ``G e``, ``x U e``, ``x R e`` and ``x M e`` with ``e`` a pure
+    eventuality, ``e1 W e2``, and ``&``/``|`` of pure eventualities. False means "not
+    recognised", not "not an eventuality".
 
     Examples
     --------
     >>> is_eventual("G F a & (F G b | F c)"), is_eventual("a U F b"), is_eventual("F a | b")
     (True, True, False)
+    >>> is_eventual("a R F b"), is_eventual("a W F b")
+    (True, False)
     """
     return _Classes().eventual(as_formula(formula))
 
@@ -467,13 +482,14 @@ def is_eventual(formula: Formula | str) -> bool:
 def is_universal(formula: Formula | str) -> bool:
     """True when the formula is recognised as purely universal (``f == G f``).
 
-    Syntactic, like :func:`is_eventual`: constants, ``G x``, ``F u``, ``x R u`` with
-    ``u`` purely universal, and ``&``/``|`` of purely universal formulas.
+    Syntactic, like :func:`is_eventual`: constants, ``G x``, ``F u``, ``x R u``, ``x U
+    u`` and ``x W u`` with ``u`` purely universal, ``u1 M u2``, and ``&``/``|`` of purely
+    universal formulas.
 
     Examples
     --------
-    >>> is_universal("G a | F G b"), is_universal("G a & b")
-    (True, False)
+    >>> is_universal("G a | F G b"), is_universal("G a & b"), is_universal("a U G b")
+    (True, False, True)
     """
     return _Classes().universal(as_formula(formula))
 
@@ -534,7 +550,11 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     * in an n-ary ``&``: the ``F G`` operands merge (``F G x & F G y -> F G(x & y)``); in an
       n-ary ``|``: the ``G F`` and the ``F`` operands merge (``G F(x | y)``, ``F(x | y)``);
     * absorption over n-ary chains (``x & (y | x) -> x``, ``x | (y & x) -> x``) and
-      factoring of a common operand (``(x | a) & (x | b) -> x | (a & b)``, dually).
+      factoring of a common operand (``(x | a) & (x | b) -> x | (a & b)``, dually);
+    * syntactic implication (:class:`~ltlcomm.logic.implication.Implication`): ``x U y
+      -> y`` and ``x W y -> y`` when ``x => y``, ``x R y -> y`` and ``x M y -> y`` when
+      ``y => x`` (``c W F c -> F c``), and in an n-ary ``&`` (``|``) an operand implied
+      by (implying) another one is dropped (``G a & F a -> G a``, ``a | G a -> a``).
 
     Every rule is an equivalence of LTL (tests prove each by Spot on its instances and on
     random lasso words); the result is in negation normal form when the input is.
@@ -552,18 +572,34 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     'G d & (G a | F G b) & (G c | F G !b)'
     >>> str(temporal_simplify(parse("G !a | F(a & F b)")))
     '!a W (a & F b)'
+    >>> str(temporal_simplify(parse("a U (F b U (c R (b W F b)))")))
+    'c R F b'
     """
     classes = _Classes()
+    implies = Implication(classes.eventual, classes.universal)
+
+    def pulled(p: Formula) -> bool:
+        # the eventualities F(x | e) -> F x | e takes out of F: not an eventual U R W M
+        # (its own obligations stay, and outside F it no longer shares F's waiting
+        # state with x: F((!b M G F !d) | G b) is one state smaller than F G b | (!b M
+        # G F !d) on a bench formula)
+        if isinstance(p, Until | Release | WeakUntil | StrongRelease):
+            return classes.independent(p)
+        return classes.eventual(p)
 
     def pull(node: Formula) -> Formula:
         op = node.children[0]
         if isinstance(node, Finally):
+            if isinstance(op, StrongRelease) and classes.independent(op.right):
+                # x M q == (x R q) & F x == q & F x, and F(q & F x) == q & F x (before
+                # the next rule, as its dual above)
+                return chain(And(pull(Finally(op.left)), op.right))
             if classes.eventual(op):
                 return op
             if isinstance(op, Or):
                 parts = _flatten(op, Or)
-                out = [p for p in parts if classes.eventual(p)]
-                rest = [p for p in parts if not classes.eventual(p)]
+                out = [p for p in parts if pulled(p)]
+                rest = [p for p in parts if not pulled(p)]
                 if out:
                     return _chain(Or, [Finally(_chain(Or, rest)), *out])
             if isinstance(op, And):
@@ -572,15 +608,13 @@ def temporal_simplify(formula: Formula | str) -> Formula:
                 rest = [p for p in parts if not classes.independent(p)]
                 if out:
                     return _chain(And, [Finally(_chain(And, rest)), *out])
-            if isinstance(op, StrongRelease) and classes.independent(op.right):
-                # x M q == (x R q) & F x == q & F x, and F(q & F x) == q & F x
-                return chain(And(pull(Finally(op.left)), op.right))
             return node
+        if isinstance(op, WeakUntil) and classes.independent(op.right):
+            # x W q == (x U q) | G x == q | G x, and G(q | G x) == q | G x (before the
+            # next rule: x W q is universal, and G x | q costs fewer states under G)
+            return chain(Or(pull(Globally(op.left)), op.right))
         if classes.universal(op):
             return op
-        if isinstance(op, WeakUntil) and classes.independent(op.right):
-            # x W q == (x U q) | G x == q | G x, and G(q | G x) == q | G x
-            return chain(Or(pull(Globally(op.left)), op.right))
         if isinstance(op, And):
             return spread(node, _flatten(op, And))
         if isinstance(op, Or):
@@ -690,6 +724,25 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return parts
         return [pushed.get(k, p) for k, p in enumerate(parts)]
 
+    def implied(parts: list[Formula], outer: type[BinaryOperator]) -> list[Formula]:
+        """Drop from an n-ary ``&`` every operand another operand implies (``x & y ==
+        x`` when ``x => y``) and from an n-ary ``|`` every operand that implies another
+        (``x | y == y`` when ``x => y``); of operands that imply each other the first
+        stays."""
+        if len(parts) < 2:
+            return parts
+
+        def covers(q: Formula, p: Formula) -> bool:  # q makes p redundant
+            return implies(q, p) if outer is And else implies(p, q)
+
+        dropped: set[int] = set()
+        for i, p in enumerate(parts):
+            for j, q in enumerate(parts):
+                if j != i and j not in dropped and covers(q, p) and (j < i or not covers(p, q)):
+                    dropped.add(i)
+                    break
+        return [p for k, p in enumerate(parts) if k not in dropped]
+
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
         parts = first(list(dict.fromkeys(_flatten(node, outer))), outer)
@@ -707,6 +760,7 @@ def temporal_simplify(formula: Formula | str) -> Formula:
                 parts = [p for p in parts if not isinstance(p, Finally)] + [merged]
         inner: type[BinaryOperator] = Or if outer is And else And
         parts = _absorb(parts, inner)
+        parts = implied(parts, outer)
         parts = factor(parts, outer)
         result = _chain(outer, parts)
         return node if result == node else result  # unchanged: keep the object
@@ -726,6 +780,13 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return chain(And(node.left, node.right))
         if isinstance(node, And | Or):
             return chain(node)
+        if isinstance(node, Until | WeakUntil) and implies(node.left, node.right):
+            # x => y: x U y == x W y == y (y holds at the first position where x
+            # does, if any; before it nothing is asked)
+            return node.right
+        if isinstance(node, Release | StrongRelease) and implies(node.right, node.left):
+            # y => x: x R y == x M y == y (where y first holds, x does: released)
+            return node.right
         return node
 
     return fold(as_formula(formula), combine)

@@ -267,6 +267,23 @@ TEMPORAL_CASES = [
     ("F G a | F b", "F(G a | b)"),
     ("F G a | b", "F G a | b"),  # nothing to merge with: kept
     ("(F G a & b) | F c", "F G a & b | F c"),  # b is not suffix independent
+    # the classes of U R W M by their right operand: x R e is eventual, x U u universal
+    ("a U (b R F c)", "b R F c"),  # x U e -> e
+    ("a R (b U G c)", "b U G c"),  # x R u -> u
+    ("F(a R F b)", "a R F b"),  # F e -> e
+    ("G(a W G b)", "a W G b"),  # G u -> u
+    ("F(b M F a)", "b M F a"),
+    ("F(a | b R F c)", "F(a | b R F c)"),  # an eventual R stays inside F(x | ...)
+    # syntactic implication: x U y == x W y == y when x => y, x R y == x M y == y
+    # when y => x, and implied operands leave & and |
+    ("c W F c", "F c"),
+    ("a U (a | b)", "a | b"),
+    ("(a | b) R a", "a"),
+    ("(a | b) M a", "a"),
+    ("G a & F a & b", "G a & b"),
+    ("a | G a | b", "a | b"),
+    ("a & (b | G c) & G c", "a & G c"),
+    ("(e -> F b R f xor d) U F c U a R c W F c", "a R F c"),  # from a random formula
 ]
 
 
@@ -310,6 +327,19 @@ INSTANCE_TEMPLATES = (
     "G F({a}) M (({b}) & ({c}))",
     "G(({a}) W F G({b}))",
     "F(({a}) M G F(({b}) | ({c})))",
+    "({a}) U (({b}) R F({c}))",
+    "({a}) R (({b}) U G({c}))",
+    "F(({a}) R F({b}))",
+    "G(({a}) W G({b}))",
+    "F(({a}) M F({b}))",
+    "G(({a}) M G({b}))",
+    "({a}) W F({a})",
+    "({a}) U (({a}) | ({b}))",
+    "(({a}) | ({b})) R (({a}) & ({c}))",
+    "({b}) M (({a}) & ({b}))",
+    "G({a}) & F({a}) & ({b})",
+    "({a}) | G({a}) | ({c})",
+    "(({a}) | ({b})) & (({c}) W ({a}))",
 )
 
 
@@ -385,6 +415,14 @@ def test_temporal_simplify_returns_its_input_when_nothing_applies():
         ("F G a | G F b", True, True),
         ("a U F b", True, False),
         ("a R G b", False, True),
+        ("a R F b", True, False),
+        ("a U G b", False, True),
+        ("a W G b", False, True),
+        ("F a W F b", True, False),
+        ("a W F b", False, False),
+        ("a M F b", True, False),
+        ("G a M G b", False, True),
+        ("a M G b", False, False),
         ("F a & b", False, False),
         ("a", False, False),
         ("true", True, True),

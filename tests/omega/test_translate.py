@@ -254,3 +254,22 @@ def test_costly_gba_simulation_is_skipped(monkeypatch, small_corpus):
         check_words(translate(f, "tableau"), f, atoms, rng)
         check_words(translate(f, "tableau", exclusive=True), f, atoms, rng, exclusive=True)
     assert calls == []  # every one skipped
+
+
+def test_issue_random_formulas_reach_spots_counts():
+    # two random formulas of bench/translate.py that were 2.5x and 1.4x Spot's states
+    # (40 vs 16, 7 vs 5): syntactic implication (c W F c == F c) and the eventual class
+    # of x R e make the first a R F c | G(...), implied operands leave the second
+    cases = {
+        "(e -> F b R f xor d) U F c U a R c W F c | G(G(c M b) xor G c xor (d M b <-> true))": 16,
+        "F F G(G((d -> c M F c) & F((c & b) M d) M F(G(d | d) <-> a)) -> !c)": 5,
+    }
+    rng = np.random.default_rng(15)
+    for f, states in cases.items():
+        aut = translate(f, "tableau")
+        assert aut.num_states <= states, (f, aut.num_states)
+        check_words(aut, parse(f), sorted(parse(f).atoms), rng, words=200)
+        if spot_available():
+            other = translate(f"!({f})", "spot")
+            assert intersection(aut, other).is_empty()
+            assert intersection(translate(f, "spot"), translate(f"!({f})", "tableau")).is_empty()
