@@ -65,7 +65,10 @@ class Implication:
     def __init__(self, eventual: Predicate = _false, universal: Predicate = _false) -> None:
         self.eventual = eventual
         self.universal = universal
-        self.memo: dict[tuple[Formula, Formula], bool] = {}
+        # keyed by the objects' ids (equal formulas that are distinct objects would cost a
+        # structural comparison per look-up); the value keeps both objects alive, so an
+        # id is not reused while its entry exists
+        self.memo: dict[tuple[int, int], tuple[Formula, Formula, bool]] = {}
         self._left = 0
 
     def __call__(self, f: Formula, g: Formula) -> bool:
@@ -78,16 +81,20 @@ class Implication:
             return True
         if isinstance(f, Constant) and not f.value:
             return True
-        key = (f, g)
-        got = self.memo.get(key)
-        if got is not None:
-            return got
+        if f.atoms.isdisjoint(g.atoms):
+            # every proof ends in equal subformulas or constants (done above): none
+            # without a common atom (False is always a safe answer)
+            return False
+        key = (id(f), id(g))
+        seen = self.memo.get(key)
+        if seen is not None:
+            return seen[2]
         if depth == 0 or self._left <= 0:
             return False  # given up: not remembered, a later question may have more room
         self._left -= 1
         got = f == g or self._step(f, g, depth - 1)
         if got or self._left > 0:  # a False found after giving up is not final
-            self.memo[key] = got
+            self.memo[key] = (f, g, got)
         return got
 
     def _step(self, f: Formula, g: Formula, d: int) -> bool:
