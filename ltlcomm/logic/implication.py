@@ -77,6 +77,10 @@ class Implication:
         return self._implies(f, g, DEPTH)
 
     def _implies(self, f: Formula, g: Formula, depth: int) -> bool:
+        key = (id(f), id(g))
+        seen = self.memo.get(key)
+        if seen is not None:
+            return seen[2]
         if f is g or (isinstance(g, Constant) and g.value):
             return True
         if isinstance(f, Constant) and not f.value:
@@ -85,14 +89,10 @@ class Implication:
             # every proof ends in equal subformulas or constants (done above): none
             # without a common atom (False is always a safe answer)
             return False
-        key = (id(f), id(g))
-        seen = self.memo.get(key)
-        if seen is not None:
-            return seen[2]
         if depth == 0 or self._left <= 0:
             return False  # given up: not remembered, a later question may have more room
         self._left -= 1
-        got = f == g or self._step(f, g, depth - 1)
+        got = (hash(f) == hash(g) and f == g) or self._step(f, g, depth - 1)
         if got or self._left > 0:  # a False found after giving up is not final
             self.memo[key] = (f, g, got)
         return got
