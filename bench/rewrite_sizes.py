@@ -7,8 +7,8 @@ them (``translate(f, "tableau", timeout=T)``) in a fresh worker process whose
 ``PYTHONPATH`` is that tree; the two trees alternate for ``--repeat`` rounds and each
 formula keeps its smallest CPU time per tree (``time.process_time`` in the worker; the
 machine is shared, so the minimum is the least noisy figure). Prints the formulas whose
-state or edge count differs, the totals, and saves ``bench/results/rewrite_sizes.json``
-(or ``--out``).
+state or edge count differs, the totals and the CPU time per family, and saves
+``bench/results/rewrite_sizes.json`` and ``.txt`` (or ``--out``).
 
 Usage: .venv/bin/python bench/rewrite_sizes.py --baseline /path/to/main [--repeat 3]
        [--kmax 5] [--random 150] [--timeout 20] [--out PATH]
@@ -94,6 +94,29 @@ def _commit(tree: Path) -> str | None:
     return got.stdout.strip() or None
 
 
+def _families(items: list[tuple[str, str]], best: dict[str, list[list[float | None]]]) -> list[str]:
+    """Per family: the CPU seconds (sums of the per-formula minima), baseline and this."""
+    sums: dict[str, list[float]] = {}
+    for (fam, _), b, a in zip(items, best["baseline"], best["this"], strict=True):
+        acc = sums.setdefault(fam, [0.0, 0.0])
+        acc[0] += b[2]  # type: ignore[operator]
+        acc[1] += a[2]  # type: ignore[operator]
+    out = [f"{'family':9} {'CPU ms b':>9} {'CPU ms a':>9} {'a/b':>5}"]
+    for fam, (b, a) in sums.items():
+        out.append(f"{fam:9} {1000 * b:9.1f} {1000 * a:9.1f} {a / b:5.2f}")
+    return out
+
+
+def _versions() -> dict[str, str | None]:
+    try:
+        import spot
+
+        spot_version: str | None = spot.version()
+    except ImportError:
+        spot_version = None
+    return {"python": platform.python_version(), "spot": spot_version}
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--baseline", type=Path, required=False)
@@ -128,28 +151,35 @@ def main() -> None:
                     old[2] = min(old[2], new[2])  # type: ignore[type-var]
     os.unlink(path_in)
     changed = []
-    print(f"{'family':9} {'before':>11} {'after':>11} {'ms b':>8} {'ms a':>8}  formula")
+    lines = [
+        f"baseline {trees['baseline']} ({_commit(trees['baseline'])}), this {TREE} "
+        f"({_commit(TREE)}); states edges, and CPU ms (min of {args.repeat} runs each)",
+        f"{'family':9} {'before':>11} {'after':>11} {'ms b':>8} {'ms a':>8}  formula",
+    ]
     for (fam, f), b, a in zip(items, best["baseline"], best["this"], strict=True):
         if b[:2] != a[:2]:
             changed.append({"family": fam, "formula": f, "before": b, "after": a})
-            print(
+            lines.append(
                 f"{fam:9} {b[0]!s:>4} {b[1]!s:>6} {a[0]!s:>4} {a[1]!s:>6}"
                 f" {1000 * b[2]:8.1f} {1000 * a[2]:8.1f}  {f}"  # type: ignore[operator]
             )
     states = {k: sum(r[0] or 0 for r in v) for k, v in best.items()}
     edges = {k: sum(r[1] or 0 for r in v) for k, v in best.items()}
     cpu = {k: sum(r[2] for r in v) for k, v in best.items()}  # type: ignore[misc]
-    print(f"{len(items)} formulas, {len(changed)} changed")
+    lines.append(f"{len(items)} formulas, {len(changed)} changed")
     for k in trees:
         runs = " ".join(f"{t:.2f}" for t in totals[k])
-        print(
+        lines.append(
             f"{k:9} states {states[k]} edges {edges[k]} CPU s: sum of per-formula minima "
             f"{cpu[k]:.2f}, per run {runs}"
         )
+    lines += _families(items, best)
+    print("\n".join(lines))
     args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.with_suffix(".txt").write_text("\n".join(lines) + "\n")
     result = {
         "machine": platform.platform(),
-        "python": platform.python_version(),
+        "versions": _versions(),
         "commits": {k: _commit(t) for k, t in trees.items()},
         "kmax": args.kmax,
         "random": args.random,
