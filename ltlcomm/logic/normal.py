@@ -433,9 +433,10 @@ class _Classes:
             (e1, u1), (e2, u2) = self.of(f.left), self.of(f.right)
             ev, un = e1 and e2, u1 and u2
         elif isinstance(f, Until | Release):
-            # x U e == e, x R u == u; and x U u, x R e: where y (u or e) holds, it held
-            # at every earlier position (e) or holds at every later one (u), so the
-            # whole formula does (x R e: y at all earlier positions; x U u: y from then on)
+            # x U e == e and x R u == u. Also x U u is universal (once u holds it holds
+            # at every later position, and before that x U u holds as before), and x R e
+            # is eventual (e at a position holds at every earlier one, so x R e holding
+            # at a position holds at every earlier one too)
             ev, un = self.of(f.right)
         elif isinstance(f, WeakUntil):
             # x W y == G x | x U y: x U u is universal, and G e with e eventual is
