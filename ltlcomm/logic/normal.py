@@ -438,16 +438,12 @@ class _Classes:
             # is eventual (e at a position holds at every earlier one, so x R e holding
             # at a position holds at every earlier one too)
             ev, un = self.of(f.right)
-        elif isinstance(f, WeakUntil):
-            # x W y == G x | x U y: x U u is universal, and G e with e eventual is
-            # eventual (both parts eventual: x W e == G x | e)
-            (e1, _), (e2, u2) = self.of(f.left), self.of(f.right)
-            ev, un = e1 and e2, u2
-        elif isinstance(f, StrongRelease):
-            # x M y == y U (x & y): x M e is eventual as x R e; x M u is universal
-            # when x is too (y U (x & u) with x & u universal)
-            (_, u1), (e2, u2) = self.of(f.left), self.of(f.right)
-            ev, un = e2, u1 and u2
+        elif isinstance(f, WeakUntil):  # x W u == G x | x U u: both parts universal
+            un = self.of(f.right)[1]
+        elif isinstance(f, StrongRelease):  # x M e == e U (x & e): eventual as x R e
+            ev = self.of(f.right)[0]
+        # e1 W e2 is eventual and u1 M u2 universal too, but not recognised: then e M x
+        # -> e & x fired on them and cost states (one random formula 49 -> 58)
         self.memo[f] = (ev, un)
         return ev, un
 
@@ -467,8 +463,8 @@ def is_eventual(formula: Formula | str) -> bool:
 
     The test is syntactic, on the formula as written (best in negation normal form):
     constants, ``F x``, ``G e``, ``x U e``, ``x R e`` and ``x M e`` with ``e`` a pure
-    eventuality, ``e1 W e2``, and ``&``/``|`` of pure eventualities. False means "not
-    recognised", not "not an eventuality".
+    eventuality, and ``&``/``|`` of pure eventualities. False means "not recognised",
+    not "not an eventuality".
 
     Examples
     --------
@@ -484,8 +480,8 @@ def is_universal(formula: Formula | str) -> bool:
     """True when the formula is recognised as purely universal (``f == G f``).
 
     Syntactic, like :func:`is_eventual`: constants, ``G x``, ``F u``, ``x R u``, ``x U
-    u`` and ``x W u`` with ``u`` purely universal, ``u1 M u2``, and ``&``/``|`` of purely
-    universal formulas.
+    u`` and ``x W u`` with ``u`` purely universal, and ``&``/``|`` of purely universal
+    formulas.
 
     Examples
     --------
@@ -614,6 +610,10 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             # x W q == (x U q) | G x == q | G x, and G(q | G x) == q | G x (before the
             # next rule: x W q is universal, and G x | q costs fewer states under G)
             return chain(Or(pull(Globally(op.left)), op.right))
+        if isinstance(op, WeakUntil) and classes.eventual(op.left) and classes.eventual(op.right):
+            # x W e == (x U e) | G x == e | G x, and G x is suffix independent for an
+            # eventual x: G(G x | e) == G x | G e (before the next rule, as above)
+            return chain(Or(pull(Globally(op.left)), pull(Globally(op.right))))
         if classes.universal(op):
             return op
         if isinstance(op, And):
