@@ -165,8 +165,8 @@ def _prune(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
             budget.check("the tableau's expansion")
         p, n, o, r = t
         c = p | n << a | o << 2 * a | r << 2 * a + b
-        for u in packed:
-            if u & c == u:
+        for w in packed:
+            if w & c == w:
                 break
         else:
             kept.append(t)
