@@ -33,6 +33,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.guard import Guard, exclusive_letters
 from ltlcomm.omega.tableau import Budget
 
@@ -811,21 +812,17 @@ def _deterministic_classes(
     bisimulation, computed by Moore's refinement of the signatures "letters read, per
     (marks, class of the target)".
     """
-    if len(aut.initial) > 1:
+    if not is_deterministic(aut, exclusive=exclusive):
         return None
+    # the letter sets were just computed (and remembered) by is_deterministic
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
     n = aut.num_states
-    read = [0] * n
     out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
     for k, e in enumerate(aut.edges):
         b = bits[e.guard]
-        if not b:
-            continue
-        if read[e.src] & b:
-            return None
-        read[e.src] |= b
-        out[e.src].append((marks[k], e.dst, b))
+        if b:
+            out[e.src].append((marks[k], e.dst, b))
     block = [0] * n
     count = 1
     while True:
