@@ -153,6 +153,7 @@ def terminate_pool(pool: ProcessPoolExecutor, timeout: float = 5.0) -> None:
     # ProcessPoolExecutor has no public handle on its processes; _processes is stable
     # from Python 3.8 to 3.13 (and shutdown() drops it, so read it first).
     procs = list((getattr(pool, "_processes", None) or {}).values())
+    manager = getattr(pool, "_executor_manager_thread", None)
     pool.shutdown(wait=False, cancel_futures=True)
     for p in procs:
         with contextlib.suppress(OSError, ValueError, AttributeError):
@@ -164,6 +165,12 @@ def terminate_pool(pool: ProcessPoolExecutor, timeout: float = 5.0) -> None:
             if p.is_alive():
                 p.kill()
                 p.join(1.0)
+    # Wait for the pool's manager thread too: it closes its wake-up pipe as it ends. If it
+    # were still closing that pipe when the interpreter exits, concurrent.futures' exit
+    # hook (which writes to the pipe without a lock, CPython 3.11) could race it and print
+    # "OSError: [Errno 9] Bad file descriptor" after our one-line message.
+    if isinstance(manager, threading.Thread) and manager is not threading.current_thread():
+        manager.join(max(1.0, deadline - time.monotonic()))
 
 
 @contextlib.contextmanager

@@ -177,6 +177,22 @@ def test_pool_is_terminated_when_the_block_is_left_by_an_exception():
     assert all(f.done() for f in futures)
 
 
+def test_terminated_pool_has_closed_its_wakeup_before_returning():
+    # concurrent.futures' exit hook writes to the manager thread's wake-up pipe without a
+    # lock; if that thread were still closing the pipe at exit, Ctrl-C printed "Bad file
+    # descriptor" after the CLI's one line (seen once in CI). terminate_pool waits for it.
+    with pytest.raises(KeyboardInterrupt), make_executor(2) as ex:
+        ex.submit(_sleep_and_pid, 60)
+        ex.submit(_sleep_and_pid, 60)
+        _wait_until(lambda: len(ex._processes or {}) == 2, 10)  # type: ignore[attr-defined]
+        manager = ex._executor_manager_thread  # type: ignore[attr-defined]
+        wakeup = ex._executor_manager_thread_wakeup  # type: ignore[attr-defined]
+        assert manager is not None and manager.is_alive()
+        raise KeyboardInterrupt
+    assert not manager.is_alive()
+    assert wakeup._closed
+
+
 def test_normal_exit_still_waits_for_the_jobs():
     with make_executor(2) as ex:
         f = ex.submit(_sleep_and_pid, 0.2)
