@@ -104,9 +104,13 @@ def _letter_classes(
             for m in letters.tolist():
                 seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
             return tuple(sorted(seen.values()))
-        table = np.stack([_satisfying(g, letters) for g in distinct], axis=1)
-        _, first = np.unique(table, axis=0, return_index=True)
-        return tuple(sorted(int(letters[i]) for i in first))
+        # a letter's class is its column of the table, packed into bytes (np.unique(table,
+        # axis=0), which sorted rows of 1024 fields, took 90 ms of response(5)'s 250)
+        packed = np.packbits(_satisfying_table(distinct, letters.tolist()), axis=0)
+        seen: dict[bytes, int] = {}
+        for i, row in enumerate(np.ascontiguousarray(packed.T)):
+            seen.setdefault(row.tobytes(), i)
+        return tuple(sorted(int(letters[i]) for i in seen.values()))
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
@@ -118,6 +122,48 @@ def _letter_classes(
         regions = nxt
     picks = [r.pick() for r in regions]
     return tuple(sorted(m for m in picks if m is not None))
+
+
+def _satisfying_table(guards: Sequence[Guard], letters: Sequence[int]) -> np.ndarray:
+    """The boolean matrix ``t[j, i]``: ``letters[i]`` (a bitmask) satisfies ``guards[j]``.
+
+    All cubes of all guards at once, in the narrowest unsigned integers that hold the
+    masks; each guard's cubes, consecutive rows, are OR-ed as packed bits.
+
+    Examples
+    --------
+    >>> atoms = ("a", "b")
+    >>> gs = [Guard.parse("a", atoms), Guard.parse("a & b | !a & !b", atoms), Guard.false(atoms)]
+    >>> _satisfying_table(gs, range(4)).astype(int).tolist()
+    [[0, 1, 0, 1], [1, 0, 0, 1], [0, 0, 0, 0]]
+    """
+    pos, neg, owner = [], [], []
+    for j, g in enumerate(guards):
+        for p, n in g.cubes:
+            pos.append(p)
+            neg.append(n)
+            owner.append(j)
+    nl = len(letters)
+    table = np.zeros((len(guards), nl), dtype=bool)
+    if not owner or not nl:
+        return table
+    width = max(max(letters), max(pos), max(neg)).bit_length()
+    dtype = next(
+        (t for t in (np.uint16, np.uint32, np.uint64) if width <= 8 * t().itemsize), object
+    )
+    letters_arr = np.array(list(letters), dtype=dtype)[None, :]
+    own = np.array(owner)
+    starts = np.flatnonzero(np.r_[True, own[1:] != own[:-1]])
+    step = max(1, _CHUNK // nl)  # cubes per chunk: at most _CHUNK entries at once
+    packed = []
+    for lo in range(0, len(owner), step):
+        p_arr = np.array(pos[lo : lo + step], dtype=dtype)[:, None]
+        n_arr = np.array(neg[lo : lo + step], dtype=dtype)[:, None]
+        hit = ((letters_arr & p_arr) == p_arr) & ((letters_arr & n_arr) == 0)
+        packed.append(np.packbits(hit, axis=1))
+    rows = np.bitwise_or.reduceat(np.concatenate(packed), starts, axis=0)
+    table[own[starts]] = np.unpackbits(rows, axis=1, count=nl).astype(bool)
+    return table
 
 
 def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:

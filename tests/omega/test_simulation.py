@@ -323,3 +323,42 @@ def test_deterministic_classes_are_those_of_mutual_simulation(exclusive):
         ),
     ):
         assert simulation._deterministic_classes(aut, simulation._marked(aut), False, None) is None
+
+
+@st.composite
+def _guards(draw, n_atoms: int):  # type: ignore[no-untyped-def]
+    atoms = tuple(f"x{i}" for i in range(n_atoms))
+    full = (1 << n_atoms) - 1
+    cube = st.tuples(st.integers(0, full), st.integers(0, full))
+    return atoms, [
+        Guard(tuple(draw(st.lists(cube, max_size=4))), atoms)
+        for _ in range(draw(st.integers(0, 40)))
+    ]
+
+
+@settings(max_examples=150, deadline=None)
+@given(data=st.data())
+def test_letter_classes_and_the_satisfying_table_against_evaluation(data):
+    # the vectorised table (all cubes at once, chunked, packed ORs) and the classes built
+    # on it, against evaluate_mask letter by letter and classes by the tuple of answers
+    from ltlcomm.omega import simulation
+
+    n_atoms = data.draw(st.integers(1, 9))
+    atoms, guards = data.draw(_guards(n_atoms))
+    letters = list(range(1 << n_atoms))
+    chunk = data.draw(st.sampled_from([1, 5, 64, 1 << 21]))
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(simulation, "_CHUNK", chunk)
+        table = simulation._satisfying_table(guards, letters)
+    assert table.shape == (len(guards), len(letters))
+    for j, g in enumerate(guards):
+        assert table[j].tolist() == [g.evaluate_mask(m) for m in letters]
+    first: dict[tuple[bool, ...], int] = {}
+    for m in letters:
+        first.setdefault(tuple(g.evaluate_mask(m) for g in guards), m)
+    assert letter_classes(guards, atoms) == sorted(first.values())
+    exclusive = exclusive_letters(atoms)
+    first_x: dict[tuple[bool, ...], int] = {}
+    for m in exclusive:
+        first_x.setdefault(tuple(g.evaluate_mask(m) for g in guards), m)
+    assert letter_classes(guards, atoms, exclusive=True) == sorted(first_x.values())
