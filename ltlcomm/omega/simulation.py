@@ -107,10 +107,10 @@ def _letter_classes(
         # a letter's class is its column of the table, packed into bytes (np.unique(table,
         # axis=0), which sorted rows of 1024 fields, took 90 ms of response(5)'s 250)
         packed = np.packbits(_satisfying_table(distinct, letters.tolist()), axis=0)
-        seen: dict[bytes, int] = {}
+        column: dict[bytes, int] = {}
         for i, row in enumerate(np.ascontiguousarray(packed.T)):
-            seen.setdefault(row.tobytes(), i)
-        return tuple(sorted(int(letters[i]) for i in seen.values()))
+            column.setdefault(row.tobytes(), i)
+        return tuple(sorted(int(letters[i]) for i in column.values()))
     # symbolic refinement of the alphabet into regions on which every guard is constant
     regions = [Guard.true(tuple(atoms))]
     for g in distinct:
