@@ -17,6 +17,7 @@ True
 from __future__ import annotations
 
 from collections import deque
+from typing import Any
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.degeneralize import degeneralize
@@ -30,9 +31,13 @@ def _as_gba(aut: Automaton) -> GeneralizedBuchiAutomaton:
     return aut if isinstance(aut, GeneralizedBuchiAutomaton) else aut.to_generalized()
 
 
-def product(a: Automaton, b: Automaton) -> GeneralizedBuchiAutomaton:
+def product(
+    a: Automaton, b: Automaton, *, budget: Any = None, names: bool = True
+) -> GeneralizedBuchiAutomaton:
     """The synchronous product; marks of ``a`` keep their numbers, marks of ``b`` are
-    shifted by ``a``'s number of sets. State names are ``"qa,qb"``."""
+    shifted by ``a``'s number of sets. State names are ``"qa,qb"`` (none with
+    ``names=False``). ``budget``: a :class:`~ltlcomm.omega.tableau.Budget` checked every
+    64 states (:class:`~ltlcomm.errors.BackendTimeout` when it is spent)."""
     ga, gb = _as_gba(a), _as_gba(b)
     atoms = ga.atoms + tuple(x for x in gb.atoms if x not in ga.atoms)
     ea = [
@@ -51,37 +56,46 @@ def product(a: Automaton, b: Automaton) -> GeneralizedBuchiAutomaton:
         out_b.setdefault(x[0], []).append(x)
     shift = ga.num_sets
     ids: dict[tuple[int, int], int] = {}
-    names: list[str] = []
+    state_names: list[str] = []
     queue: deque[tuple[int, int]] = deque()
 
     def state(p: int, q: int) -> int:
         v = ids.get((p, q))
         if v is None:
-            v = ids[(p, q)] = len(names)
-            names.append(f"{ga.state_name(p)},{gb.state_name(q)}")
+            v = ids[(p, q)] = len(ids)
+            if names:
+                state_names.append(f"{ga.state_name(p)},{gb.state_name(q)}")
             queue.append((p, q))
         return v
 
     initial = [state(p, q) for p in sorted(ga.initial) for q in sorted(gb.initial)]
     edges, marks = [], []
+    shifted: dict[frozenset[int], frozenset[int]] = {}
+    done = 0
     while queue:
         p, q = queue.popleft()
         src = ids[(p, q)]
+        done += 1
+        if budget is not None and done & 63 == 0:
+            budget.check("the product")
         for _, g1, d1, m1 in out_a.get(p, ()):
             for _, g2, d2, m2 in out_b.get(q, ()):
                 g = g1 & g2
                 if g.is_false:
                     continue
                 edges.append(Edge(src, g, state(d1, d2)))
-                marks.append(m1 | {x + shift for x in m2})
+                m = shifted.get(m2)
+                if m is None:
+                    m = shifted[m2] = frozenset(x + shift for x in m2)
+                marks.append(m1 | m)
     return GeneralizedBuchiAutomaton(
-        num_states=len(names),
+        num_states=len(ids),
         initial=initial,
         edges=edges,
         marks=marks,
         num_sets=ga.num_sets + gb.num_sets,
         atoms=atoms,
-        names=names,
+        names=state_names if names else None,
         metadata={"backend": "product", "formula": ""},
     )
 

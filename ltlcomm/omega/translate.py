@@ -19,6 +19,7 @@ from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
+from ltlcomm.omega.factoring import independent_conjuncts, product_of_parts
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
@@ -121,21 +122,52 @@ def _with_wdba(
     return small
 
 
+def _gba_round(
+    gba: GeneralizedBuchiAutomaton, *, exclusive: bool, budget: Budget
+) -> GeneralizedBuchiAutomaton:
+    # one simulation round on the generalized automaton: further rounds changed the
+    # final state count of none of 280 benchmark formulas (150 random, the pattern
+    # lists, the families up to k = 4); skipped when too costly
+    gba = restrict_exclusive(gba) if exclusive else trim(gba)
+    if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
+        gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
+    return gba
+
+
+def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedBuchiAutomaton:
+    """The tableau's generalized automaton after one simulation round; for a conjunction
+    of parts that share no atom (:func:`~ltlcomm.omega.factoring.independent_conjuncts`),
+    the product of the parts' reduced automata, reduced again.
+
+    Not split with ``exclusive``: exclusive letters tie the atoms of the parts together
+    (the product would still be right, restricted afterwards, but the parts' reductions
+    could not use the restriction)."""
+    parts = [f] if exclusive else independent_conjuncts(rewritten(f))
+    if len(parts) < 2:
+        return _gba_round(
+            tableau(f, budget=budget, names=False), exclusive=exclusive, budget=budget
+        )
+    atoms = tuple(sorted(f.atoms))
+    reduced = [
+        _gba_round(
+            tableau(p, atoms=atoms, budget=budget, names=False), exclusive=False, budget=budget
+        )
+        for p in parts
+    ]
+    return _gba_round(product_of_parts(reduced, budget), exclusive=False, budget=budget)
+
+
 def _translate(
     f: Formula, *, exclusive: bool, budget: Budget, reduced: bool = True, wdba: bool = True
 ) -> BuchiAutomaton:
     """The stages of :func:`translate_tableau` (without its metadata); ``wdba`` tries
     the WDBA minimization (off for the negation that checks it)."""
-    gba = tableau(f, budget=budget, names=False)
     if reduced:
-        # one simulation round on the generalized automaton: further rounds changed the
-        # final state count of none of 280 benchmark formulas (150 random, the pattern
-        # lists, the families up to k = 4); skipped when too costly
-        gba = restrict_exclusive(gba) if exclusive else trim(gba)
-        if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
-            gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
-    elif exclusive:
-        gba = restrict_exclusive(gba)
+        gba = _reduced_gba(f, exclusive=exclusive, budget=budget)
+    else:
+        gba = tableau(f, budget=budget, names=False)
+        if exclusive:
+            gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)
     if not reduced:
         return ba
