@@ -26,9 +26,13 @@ milliseconds and ratio to Spot, timeouts, and the paper's formula with exclusive
 Saves ``bench/results/translate.json`` (or ``--out``).
 
 Usage: .venv/bin/python bench/translate.py [--timeout T] [--random N] [--kmax K]
-       [--families f1,f2] [--quick] [--out PATH]
+       [--families f1,f2] [--repeat R] [--quick] [--out PATH]
 The table's times are CPU times of the worker processes (``time.process_time``; the JSON
-also has wall times); ratios are from the same run.
+also has wall times); ratios are from the same run. Each formula runs ``--repeat`` times
+(default 3) in each worker, the two workers alternating, and the least time is kept; the
+tableau's caches (:func:`ltlcomm.omega.clear_caches`) are cleared before each run, so a
+repeat does not find its own results. On this project's 2-core machine, one run per
+formula moved a family's ratio by up to 1.9x between two runs of the same code.
 """
 
 from __future__ import annotations
@@ -154,7 +158,9 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         msg = conn.recv()
         if msg is None:
             return
-        f, budget = msg
+        f, budget, check = msg
+        if backend != "spot":
+            _forget()  # a repeat measures the translation, not the remembered results
         t0, c0 = time.perf_counter(), time.process_time()
         if backend == "spot":
             aut = spot.translate(f, *args, xargs=xargs)
@@ -182,7 +188,7 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         g = parse(f)
         atoms = sorted(g.atoms)
         bad_words = 0
-        for _ in range(WORDS):
+        for _ in range(WORDS if check else 0):
             u, v = random_word(rng, atoms, int(rng.integers(0, 4)), int(rng.integers(1, 4)))
             if aut.accepts(u, v) != holds(g, u, v):
                 bad_words += 1
@@ -195,6 +201,34 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
                 "bad_words": bad_words,
             }
         )
+
+
+def _forget() -> None:
+    """Clear the tableau pipeline's caches (``omega.clear_caches``; an older tree without
+    it: the caches it had, by name)."""
+    import functools
+
+    try:
+        from ltlcomm.omega import clear_caches
+    except ImportError:
+        import importlib
+
+        for mod, name in (
+            ("tableau", "rewritten"),
+            ("simulation", "minimized"),
+            ("simulation", "_pruned"),
+            ("simulation", "_LETTER_CLASSES"),
+            ("simulation", "_LETTER_BITS"),
+            ("guard", "_restricted"),
+            ("guard", "_prime_cover"),
+        ):
+            obj = getattr(importlib.import_module(f"ltlcomm.omega.{mod}"), name, None)
+            if isinstance(obj, functools._lru_cache_wrapper):
+                obj.cache_clear()
+            elif isinstance(obj, dict):
+                obj.clear()
+        return
+    clear_caches()
 
 
 class Worker:
@@ -210,8 +244,8 @@ class Worker:
         self.proc = self.ctx.Process(target=_worker, args=(child, self.backend), daemon=True)
         self.proc.start()
 
-    def run(self, f: str, timeout: float) -> dict[str, object]:
-        self.conn.send((f, timeout))
+    def run(self, f: str, timeout: float, check: bool = True) -> dict[str, object]:
+        self.conn.send((f, timeout, check))
         # the translation gets `timeout`; the word checks after it a small margin
         if self.conn.poll(timeout + 5.0):
             out = self.conn.recv()
@@ -244,6 +278,18 @@ def _commit() -> str | None:
     return out.stdout.strip() or None
 
 
+def _fastest(first: dict[str, object], again: dict[str, object]) -> dict[str, object]:
+    """``first`` (with its word checks) with the smaller times of the two runs; a repeat
+    that timed out keeps ``first``'s times."""
+    if again.get("timeout"):
+        return first
+    out = dict(first)
+    for key in ("seconds", "cpu_seconds"):
+        out[key] = min(first[key], again[key])  # type: ignore[type-var]
+    out["runs"] = int(first.get("runs", 1)) + 1  # type: ignore[call-overload]
+    return out
+
+
 def _fmt_ratio(x: float | None) -> str:
     return f"{x:6.2f}" if x is not None else "   n/a"
 
@@ -255,6 +301,13 @@ def main() -> None:
     ap.add_argument("--seed", type=int, default=2026)
     ap.add_argument("--kmax", type=int, default=6)
     ap.add_argument("--families", default="", help="comma-separated subset")
+    ap.add_argument(
+        "--repeat",
+        type=int,
+        default=3,
+        help="runs per formula and translator, alternating, the minimum time kept "
+        "(the tableau's caches cleared before each run)",
+    )
     ap.add_argument("--out", default=str(OUT))
     ap.add_argument(
         "--quick",
@@ -280,7 +333,8 @@ def main() -> None:
         f"budget; {WORDS} words per tableau automaton (bad = disagreements with holds);\n"
         "t/o, s/o = timeouts of the tableau, of Spot; states and ms over the formulas both "
         "finished;\nms = CPU milliseconds (time.process_time in the worker; wall times in the "
-        "JSON); >2s = tableau runs over 2 s of CPU"
+        f"JSON), the least of {args.repeat} runs each, alternating the translators (the "
+        "tableau's caches cleared before each run); >2s = tableau runs over 2 s of CPU"
     )
     header = (
         f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
@@ -295,6 +349,13 @@ def main() -> None:
         for f in fs:
             s = spot_worker.run(f, args.timeout)
             t = tab.run(f, args.timeout)
+            # repeats, alternating the two workers; the minimum CPU and wall times are
+            # kept (each is a lower bound of the same work; noise only adds)
+            for _ in range(args.repeat - 1):
+                if t.get("timeout") or s.get("timeout"):
+                    break
+                s = _fastest(s, spot_worker.run(f, args.timeout, check=False))
+                t = _fastest(t, tab.run(f, args.timeout, check=False))
             fam_rows.append({"formula": f, "tableau": t, "spot": s})
         rows[name] = fam_rows
         done = [r for r in fam_rows if not r["tableau"].get("timeout")]  # type: ignore[union-attr]
@@ -371,6 +432,7 @@ def main() -> None:
         "benchmark": "translate-families",
         "seed": args.seed,
         "timeout_s": args.timeout,
+        "repeat": args.repeat,
         "words_per_automaton": WORDS,
         "machine": {
             "platform": platform.platform(),

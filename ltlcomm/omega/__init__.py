@@ -16,6 +16,7 @@ from __future__ import annotations
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.backends import available_backends, spot_available
+from ltlcomm.omega.caches import clear_caches
 from ltlcomm.omega.complement import complement
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.dot import to_dot, to_text
@@ -46,6 +47,7 @@ __all__ = [
     "accepts",
     "are_equivalent",
     "available_backends",
+    "clear_caches",
     "complement",
     "complete",
     "contains",

@@ -273,3 +273,27 @@ def test_issue_random_formulas_reach_spots_counts():
             other = translate(f"!({f})", "spot")
             assert intersection(aut, other).is_empty()
             assert intersection(translate(f, "spot"), translate(f"!({f})", "tableau")).is_empty()
+
+
+def test_clear_caches_empties_every_cache_of_the_pipeline():
+    # every functools cache of the omega modules (a new one must be added to
+    # clear_caches), and the module-level tables of the simulation
+    import importlib
+    import pkgutil
+
+    import ltlcomm.omega
+    from ltlcomm.omega import clear_caches, simulation
+
+    translate("G(a -> F b) & (F G c | G F d)", "tableau", exclusive=True)
+    translate("(a U b) & G(c -> F d) & F G e", "tableau")
+    wrappers = []
+    for info in pkgutil.iter_modules(ltlcomm.omega.__path__):
+        mod = importlib.import_module(f"ltlcomm.omega.{info.name}")
+        for name, obj in vars(mod).items():
+            if hasattr(obj, "cache_info") and getattr(obj, "__module__", None) == mod.__name__:
+                wrappers.append((f"{info.name}.{name}", obj))
+    assert len(wrappers) >= 5
+    assert any(obj.cache_info().currsize for _, obj in wrappers)
+    clear_caches()
+    assert [name for name, obj in wrappers if obj.cache_info().currsize] == []
+    assert not simulation._LETTER_CLASSES and not simulation._LETTER_BITS
