@@ -104,6 +104,14 @@ def _absorb(cubes: Iterable[Cube]) -> tuple[Cube, ...]:
     return tuple(sorted(kept))
 
 
+def _used(cubes: tuple[Cube, ...]) -> int:
+    """The atoms (a bitmask) the cubes mention."""
+    used = 0
+    for p, n in cubes:
+        used |= p | n
+    return used
+
+
 def _absorbed(p: int, n: int, k: int, kept: list[Cube], smaller: int, kept_set: set[Cube]) -> bool:
     if k < 20 and 1 << k < smaller:
         lits = _bits(p | n)
@@ -393,10 +401,18 @@ class Guard:
 
     def __and__(self, other: Guard) -> Guard:
         self._check_same(other)
-        return Guard(
-            tuple((p1 | p2, n1 | n2) for p1, n1 in self.cubes for p2, n2 in other.cubes),
-            self.atoms,
-        )
+        cubes = tuple((p1 | p2, n1 | n2) for p1, n1 in self.cubes for p2, n2 in other.cubes)
+        if _used(self.cubes) & _used(other.cubes):
+            return Guard(cubes, self.atoms)
+        # disjoint supports (the products of independent automata): the cross product of
+        # two normal forms is one already (no contradiction, no duplicate, and a cube
+        # absorbs another only if each factor's does), once sorted
+        out = object.__new__(Guard)
+        cubes = tuple(sorted(cubes))
+        object.__setattr__(out, "atoms", self.atoms)
+        object.__setattr__(out, "cubes", cubes)
+        object.__setattr__(out, "_hash", hash((cubes, self.atoms)))
+        return out
 
     def __or__(self, other: Guard) -> Guard:
         self._check_same(other)

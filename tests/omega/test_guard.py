@@ -1,7 +1,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given
+from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlcomm.errors import AutomatonError
@@ -158,3 +158,28 @@ def test_a_guard_read_in_another_process_hashes_as_there(tmp_path):
     )
     assert out.stdout.split() == ["True", "True", "1", "True"]
     assert hash(pickle.loads(pickle.dumps(g))) == hash(g)
+
+
+@settings(max_examples=300)
+@given(data=st.data())
+def test_conjunction_is_the_normal_form_of_the_cross_product(data):
+    # the shortcut for disjoint supports builds the normal form without normalising:
+    # it must equal (cubes, hash, equality) what the normalising constructor gives
+    atoms = tuple(f"x{i}" for i in range(6))
+    split = data.draw(st.integers(0, 6))
+    disjoint = data.draw(st.booleans())
+    masks_g = (1 << split) - 1 if disjoint else 63
+    masks_h = 63 & ~masks_g if disjoint else 63
+
+    def guard(mask):
+        cube = st.tuples(st.integers(0, 63), st.integers(0, 63)).map(
+            lambda c: (c[0] & mask, c[1] & mask)
+        )
+        return Guard(tuple(data.draw(st.lists(cube, max_size=5))), atoms)
+
+    g, h = guard(masks_g), guard(masks_h)
+    both = g & h
+    want = Guard(tuple((p1 | p2, n1 | n2) for p1, n1 in g.cubes for p2, n2 in h.cubes), atoms)
+    assert both.cubes == want.cubes and both == want and hash(both) == hash(want)
+    for m in range(64):
+        assert both.evaluate_mask(m) == (g.evaluate_mask(m) and h.evaluate_mask(m))
