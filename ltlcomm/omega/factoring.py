@@ -10,7 +10,8 @@ of the reduced parts gives the same automaton in a fraction of the time.
 
 :func:`independent_conjuncts` finds the parts: the conjuncts of ``f`` (through ``&`` and
 through ``G``, since ``G(x & y) == G x & G y``) grouped by shared atoms, so that two
-groups never share one. :func:`product_of_parts` multiplies their automata.
+groups never share one; :func:`translation_parts` keeps those worth a translation of
+their own. :func:`product_of_parts` multiplies their automata.
 
 Examples
 --------
@@ -28,11 +29,23 @@ from __future__ import annotations
 from collections.abc import Sequence
 from functools import reduce
 
-from ltlcomm.logic import And, Formula, Globally
+from ltlcomm.logic import (
+    And,
+    Atom,
+    Constant,
+    Equiv,
+    Finally,
+    Formula,
+    Globally,
+    Implies,
+    Not,
+    Or,
+    Xor,
+)
 from ltlcomm.omega.automaton import GeneralizedBuchiAutomaton
 from ltlcomm.omega.product import product
 
-__all__ = ["independent_conjuncts", "product_of_parts"]
+__all__ = ["independent_conjuncts", "product_of_parts", "translation_parts"]
 
 
 def _conjuncts(f: Formula) -> list[Formula]:
@@ -79,6 +92,58 @@ def independent_conjuncts(f: Formula) -> list[Formula]:
         return [f]
     order = {id(p): k for k, p in enumerate(parts)}
     return [reduce(And, sorted(ps, key=lambda p: order[id(p)])) for _, ps in groups]
+
+
+_BOOLEAN = (Constant, Atom, Not, And, Or, Implies, Equiv, Xor)
+
+
+def _propositional(f: Formula) -> bool:
+    stack = [f]
+    while stack:
+        g = stack.pop()
+        if not isinstance(g, _BOOLEAN):
+            return False
+        stack.extend(g.children)
+    return True
+
+
+def _one_state(f: Formula) -> bool:
+    """``f`` is propositional, ``G p`` or ``G F p`` with ``p`` propositional: a part
+    whose tableau has one state (``G F p`` promises ``F p`` on its loop), or two for a
+    propositional one (the initial state, then ``true``)."""
+    if _propositional(f):
+        return True
+    if isinstance(f, Globally):
+        x = f.operand
+        return _propositional(x) or (isinstance(x, Finally) and _propositional(x.operand))
+    return False
+
+
+def translation_parts(f: Formula) -> list[Formula]:
+    """The parts of ``f`` worth translating apart: :func:`independent_conjuncts`, with the
+    parts of one state (:func:`_one_state`) gathered into one part, last; ``[f]`` when
+    fewer than two parts have more states.
+
+    Each part costs a translation of its own, and a part of one state multiplies no
+    states: the tableau of ``G p1 & G p2 & G p3`` or ``G F p1 & ... & G F pk`` is as
+    cheap as one part's (measured: C2(1..5) 8 % more instructions when split).
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> [str(g) for g in translation_parts(parse("F a & G b & F c & G F d"))]
+    ['F a', 'F c', 'G b & G F d']
+    >>> [str(g) for g in translation_parts(parse("G(a & b & F c & F d)"))]
+    ['G(a & b & F c & F d)']
+    """
+    parts = independent_conjuncts(f)
+    simple = [p for p in parts if _one_state(p)]
+    if len(parts) - len(simple) < 2:
+        return [f]
+    out = [p for p in parts if not _one_state(p)]
+    if simple:
+        out.append(reduce(And, simple))
+    return out
 
 
 def product_of_parts(

@@ -19,7 +19,7 @@ from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
-from ltlcomm.omega.factoring import independent_conjuncts, product_of_parts
+from ltlcomm.omega.factoring import product_of_parts, translation_parts
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
@@ -136,7 +136,7 @@ def _gba_round(
 
 def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedBuchiAutomaton:
     """The tableau's generalized automaton after one simulation round; for a conjunction
-    of parts that share no atom (:func:`~ltlcomm.omega.factoring.independent_conjuncts`),
+    of parts that share no atom (:func:`~ltlcomm.omega.factoring.translation_parts`),
     the product of the parts' automata, each reduced until nothing changes.
 
     The product is not reduced again: over disjoint atoms, with every state of a part
@@ -149,7 +149,7 @@ def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedB
     Not split with ``exclusive``: exclusive letters tie the atoms of the parts together
     (the product would still be right, restricted afterwards, but the parts' reductions
     could not use the restriction)."""
-    parts = [f] if exclusive else independent_conjuncts(rewritten(f))
+    parts = [f] if exclusive else translation_parts(rewritten(f))
     if len(parts) < 2:
         return _gba_round(
             tableau(f, budget=budget, names=False), exclusive=exclusive, budget=budget

@@ -15,10 +15,10 @@ from hypothesis import strategies as st
 from ltlcomm.errors import BackendTimeout
 from ltlcomm.logic import And, Globally, holds, parse, random_formula, random_word
 from ltlcomm.omega import translate
-from ltlcomm.omega.factoring import independent_conjuncts, product_of_parts
+from ltlcomm.omega.factoring import independent_conjuncts, product_of_parts, translation_parts
 from ltlcomm.omega.generate import random_automaton
 from ltlcomm.omega.inclusion import difference_word
-from ltlcomm.omega.tableau import Budget
+from ltlcomm.omega.tableau import Budget, rewritten
 
 PIPELINE = "ltlcomm.omega.translate"  # the module (the package's name is the function)
 GROUPS = (("a", "b"), ("c", "d"), ("e",))
@@ -71,6 +71,17 @@ def test_the_parts_share_no_atom_and_their_conjunction_is_the_formula(seed):
         assert holds(both, u, v) == holds(f, u, v), (f, parts, u, v)
 
 
+def test_parts_of_one_state_are_translated_together():
+    def parts(text):
+        return [str(g) for g in translation_parts(parse(text))]
+
+    assert parts("G p1 & G p2 & G p3") == ["G p1 & G p2 & G p3"]
+    assert parts("G(F p1 & F p2 & F p3)") == ["G(F p1 & F p2 & F p3)"]
+    assert parts("F p1 & G p2") == ["F p1 & G p2"]  # one part with states: no split
+    assert parts("F p1 & G p2 & G(p3 | p4) & F p5") == ["F p1", "F p5", "G p2 & G(p3 | p4)"]
+    assert parts("G(!a | F b) & G(!c | F d)") == ["G(!a | F b)", "G(!c | F d)"]
+
+
 def test_the_split_is_as_fine_as_the_atoms_allow():
     # G(x1 & ... & xk) and x1 & ... & xk over k disjoint atoms: k parts
     for k in range(2, 6):
@@ -85,7 +96,7 @@ def whole(monkeypatch):
 
     def translate_whole(f):
         with monkeypatch.context() as m:
-            m.setattr(importlib.import_module(PIPELINE), "independent_conjuncts", lambda g: [g])
+            m.setattr(importlib.import_module(PIPELINE), "translation_parts", lambda g: [g])
             return translate(f, "tableau")
 
     return translate_whole
@@ -94,11 +105,11 @@ def whole(monkeypatch):
 def test_split_translation_has_the_language_of_the_whole_one(whole):
     rng = np.random.default_rng(2026)
     split = 0
-    for _ in range(60):
+    for _ in range(80):
         f, _ = _planted(rng)
         aut = translate(f, "tableau")
         ref = whole(f)
-        split += len(independent_conjuncts(f)) > 1
+        split += len(translation_parts(rewritten(f))) > 1
         assert difference_word(aut, ref) is None, f
         assert difference_word(ref, aut) is None, f
         assert aut.num_states <= ref.num_states + 1, (f, aut.num_states, ref.num_states)
@@ -106,7 +117,7 @@ def test_split_translation_has_the_language_of_the_whole_one(whole):
         for _ in range(15):
             u, v = random_word(rng, atoms, int(rng.integers(0, 3)), int(rng.integers(1, 4)))
             assert aut.accepts(u, v) == holds(f, u, v), (f, u, v)
-    assert split >= 30  # most of the planted conjunctions do split
+    assert split >= 30  # many of the planted conjunctions do split
 
 
 def test_families_keep_their_sizes(whole):
