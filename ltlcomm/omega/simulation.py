@@ -348,49 +348,59 @@ def _stacked_entries(
 ) -> tuple[int, Entries, Entries]:
     """The entries of the matrices ``P`` (stacked letter, ``r``, ``r2``) and ``D``
     (stacked letter, ``q``, ``q2``) of :func:`direct_simulation`, as arrays sorted by
-    stacked letter, and the number of stacked letters: the stacked letter of (mark value
-    ``m``, letter class ``i``) is ``index[m] * len(letters) + i``."""
+    stacked letter (stable: equal letters in the order of the edges), and the number of
+    stacked letters: the stacked letter of (mark value ``m``, letter class ``i``) is
+    ``index[m] * len(letters) + i``.
+
+    The pairs (edge, letter class it reads) come from the guards' letter sets
+    (:func:`letter_bits`, remembered across the stages of a translation) unpacked into
+    a boolean table, in blocks of edges of about ``_CHUNK`` entries: on the automaton of
+    Q(4) (183 edges, 32 letters) 0.2 ms, where one array per edge built in Python took
+    1.7 ms, the larger part of the whole refinement."""
     nl = len(letters)
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    letters_arr = np.array(letters, dtype=np.int64)
-    on = {g: np.flatnonzero(_satisfying(g, letters_arr)) for g in guards}
-    used = sorted({marks[k] for k in range(len(aut.edges))})
-    index = {m: j for j, m in enumerate(used)}
-    # for each mark value, the stacked letters' offsets of the values it contains
-    above = {m2: [index[m] * nl for m in used if m & ~m2 == 0] for m2 in used}
-    p_parts: list[tuple[np.ndarray, int, int]] = []
-    d_parts: list[tuple[np.ndarray, int, int]] = []
-    since = 0  # entries added since the last look at the budget
-    for k, e in enumerate(aut.edges):
-        ls = on[e.guard]
-        m2 = marks[k]
-        since += len(ls) * (1 + len(above[m2]))
-        if budget is not None and since > _ENTRIES_CHECK:
-            budget.check("direct simulation")
-            since = 0
-        d_parts.append((index[m2] * nl + ls, e.src, e.dst))
-        p_parts.extend((base + ls, e.src, e.dst) for base in above[m2])
+    edges = aut.edges
+    used = sorted(set(marks))
     total = len(used) * nl
-    return total, _by_letter(p_parts, budget), _by_letter(d_parts, budget)
-
-
-def _by_letter(parts: list[tuple[np.ndarray, int, int]], budget: Budget | None) -> Entries:
-    """The entries ``(stacked letters, source, target)`` of ``parts`` as three arrays
-    sorted by stacked letter (stable), so that every block of letters is one slice; the
-    budget is looked at between the steps."""
-    if not parts:
+    if not edges:
         empty = np.zeros(0, dtype=np.int64)
-        return empty, empty, empty
-    sizes = np.array([len(x) for x, _, _ in parts], dtype=np.int64)
-    let = np.concatenate([x for x, _, _ in parts]).astype(np.int64, copy=False)
-    src = np.repeat(np.array([q for _, q, _ in parts], dtype=np.int64), sizes)
-    dst = np.repeat(np.array([d for _, _, d in parts], dtype=np.int64), sizes)
+        return total, (empty, empty, empty), (empty, empty, empty)
+    guards = list(dict.fromkeys(e.guard for e in edges))
+    bits = letter_bits(guards, letters)
+    table = _unpack([bits[g] for g in guards], nl)  # table[guard, letter class]
+    number = {g: i for i, g in enumerate(guards)}
+    index = {m: j for j, m in enumerate(used)}
+    of_guard = np.array([number[e.guard] for e in edges], dtype=np.int64)
+    src = np.array([e.src for e in edges], dtype=np.int64)
+    dst = np.array([e.dst for e in edges], dtype=np.int64)
+    mark = np.array([index[m] for m in marks], dtype=np.int64)
+    step = max(1, _CHUNK // max(1, nl))  # edges per block of the table
+    edge_parts, letter_parts = [], []
+    for start in range(0, len(edges), step):
+        if budget is not None:
+            budget.check("direct simulation")
+        e_at, l_at = np.nonzero(table[of_guard[start : start + step]])
+        edge_parts.append(e_at + start)
+        letter_parts.append(l_at)
+    on_edge = np.concatenate(edge_parts)  # the pairs, by edge then letter class
+    on_letter = np.concatenate(letter_parts)
+    # D: each pair at the stacked letter of the edge's own marks
+    d_let = mark[on_edge] * nl + on_letter
+    # P: each pair at the stacked letters of every mark value the edge's contains
+    contains = np.array([[not m & ~m2 for m in used] for m2 in used], dtype=bool)
+    pair, j = np.nonzero(contains[mark[on_edge]])
+    p_edge = on_edge[pair]
+    p_let = j * nl + on_letter[pair]
     if budget is not None:
         budget.check("direct simulation")
-    order = np.argsort(let, kind="stable")
-    if budget is not None:
-        budget.check("direct simulation")
-    return let[order], src[order], dst[order]
+    d_order = np.argsort(d_let, kind="stable")
+    p_order = np.argsort(p_let, kind="stable")
+    d_edge = on_edge[d_order]
+    p_edge = p_edge[p_order]
+    return (
+        total,
+        (p_let[p_order], src[p_edge], dst[p_edge]),
+        (d_let[d_order], src[d_edge], dst[d_edge]),
+    )
 
 
 def _violations(
@@ -440,9 +450,10 @@ def simulation_cost(
 
 
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
-    """The boolean matrix ``m[q, r] = bitsets[q] >> r & 1``."""
+    """The boolean matrix ``m[q, r] = bitsets[q] >> r & 1`` (``len(bitsets)`` rows, ``n``
+    columns; every bitset below ``1 << n``)."""
     raw = b"".join(int(b).to_bytes((n + 7) // 8, "little") for b in bitsets)
-    rows = np.frombuffer(raw, dtype=np.uint8).reshape(n, (n + 7) // 8)
+    rows = np.frombuffer(raw, dtype=np.uint8).reshape(len(bitsets), (n + 7) // 8)
     return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
 
 
@@ -646,29 +657,50 @@ def _cover_simulation(
 
 def _readable_first(out: Groups, sim: list[int]) -> list[int]:
     """The first refinement step, cheaply: ``r`` can only simulate ``q`` if it reads
-    every letter ``q`` reads with at least the same marks (into any state). States that
-    read the same letters with the same marks are decided together."""
+    every letter ``q`` reads with at least the same marks (into any state). For each
+    mark value ``m`` and letter set ``L`` that some state needs, the states reading all
+    of ``L`` with marks containing ``m`` are found once (over the distinct letter sets
+    read per mark value) and shared by every state that needs them: on the GBA of Q(4)
+    (42 states, 16 mark values) this costs about 0.3 ms where comparing each state with
+    each class of equal readers cost 2.2 ms."""
     used = sorted({m for groups in out for _, _, m in groups})
     index = {m: j for j, m in enumerate(used)}
-    readers: dict[tuple[int, ...], int] = {}  # letters read per marks -> those states
+    # below[m2]: the mark values m (their indices) that m2 contains
+    below = {m2: [j for j, m in enumerate(used) if not m & ~m2] for m2 in used}
+    # readers[j]: letters read with marks containing used[j] -> the states reading them
+    readers: list[dict[int, int]] = [{} for _ in used]
     for r, groups in enumerate(out):
-        mine = [0] * len(used)
+        per: dict[int, int] = {}  # marks -> letters, this state's groups merged
         for l2, _, m2 in groups:
-            for j, m in enumerate(used):
-                if not m & ~m2:
-                    mine[j] |= l2
-        key = tuple(mine)
-        readers[key] = readers.get(key, 0) | 1 << r
+            per[m2] = per.get(m2, 0) | l2
+        have = [0] * len(used)
+        for m2, l2 in per.items():
+            for j in below[m2]:
+                have[j] |= l2
+        bit = 1 << r
+        for j, h in enumerate(have):
+            readers[j][h] = readers[j].get(h, 0) | bit
+    covering: dict[tuple[int, int], int] = {}  # (j, letters) -> the states reading them
+
+    def cover(j: int, letters_of: int) -> int:
+        got = covering.get((j, letters_of))
+        if got is None:
+            got = 0
+            for h, states in readers[j].items():
+                if not letters_of & ~h:
+                    got |= states
+            covering[(j, letters_of)] = got
+        return got
+
     for q, groups in enumerate(out):
         need: dict[int, int] = {}
         for letters_of, _, m in groups:
             j = index[m]
             need[j] = need.get(j, 0) | letters_of
         row = sim[q]
-        for have, states in readers.items():
-            if states & row and any(letters_of & ~have[j] for j, letters_of in need.items()):
-                row &= ~states | 1 << q
-        sim[q] = row
+        for j, letters_of in need.items():
+            row &= cover(j, letters_of)
+        sim[q] = row | sim[q] & 1 << q  # q reads its own letters
     return sim
 
 
@@ -740,7 +772,8 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     else:
         sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
         cls, reps = mutual_classes(sim)
-        up = [_class_bits(sim[q], cls) for q in reps]  # up[c]: the classes simulating c
+        # up[c]: the classes simulating c (with no two states merged, class q is state q)
+        up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
     m = len(reps)
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
@@ -886,13 +919,21 @@ def mutual_classes(rel: Sequence[int]) -> tuple[list[int], list[int]]:
     n = len(rel)
     cls = [-1] * n
     reps: list[int] = []
+    free = (1 << n) - 1  # the states in no class yet: all above q (q's turn included)
     for q in range(n):
         if cls[q] >= 0:
             continue
-        cls[q] = len(reps)
-        for r in range(q + 1, n):
-            if cls[r] < 0 and rel[q] >> r & 1 and rel[r] >> q & 1:
-                cls[r] = len(reps)
+        c = cls[q] = len(reps)
+        free &= ~(1 << q)
+        # only the states of q's row are candidates (a few, in a sparse relation)
+        candidates = rel[q] & free
+        while candidates:
+            low = candidates & -candidates
+            candidates ^= low
+            r = low.bit_length() - 1
+            if rel[r] >> q & 1:
+                cls[r] = c
+                free ^= low
         reps.append(q)
     return cls, reps
 

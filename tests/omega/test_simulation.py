@@ -323,3 +323,120 @@ def test_deterministic_classes_are_those_of_mutual_simulation(exclusive):
         ),
     ):
         assert simulation._deterministic_classes(aut, simulation._marked(aut), False, None) is None
+
+
+def _brute_readable(aut, marks, letters, sim):
+    """The definition of the first refinement step: r keeps simulating q only if, for
+    every edge of q, r reads each of its letters with at least its marks."""
+    n = aut.num_states
+    reads_any = [[set() for _ in letters] for _ in range(n)]  # per state and letter: marks
+    for k, e in enumerate(aut.edges):
+        for i, m in enumerate(letters):
+            if e.guard.evaluate_mask(m):
+                reads_any[e.src][i].add(marks[k])
+    out = []
+    for q in range(n):
+        row = sim[q]
+        for r in range(n):
+            if r == q or not row >> r & 1:
+                continue
+            for i in range(len(letters)):
+                if any(not any(m & ~m2 == 0 for m2 in reads_any[r][i]) for m in reads_any[q][i]):
+                    row &= ~(1 << r)
+                    break
+        out.append(row)
+    return out
+
+
+@pytest.mark.parametrize("acceptance", ["states", "edges"])
+def test_the_first_refinement_step_is_its_definition(acceptance):
+    # _readable_first (shared covers per mark value and letter set) against a brute-force
+    # reading of its definition, letter by letter, on random automata with up to three
+    # acceptance sets: it must remove exactly the pairs the definition removes (removing
+    # fewer would go unnoticed by the fixpoint tests)
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.generate import random_automaton
+
+    removed = 0
+    for seed in range(150):
+        aut = random_automaton(
+            3 + seed % 6,
+            1 + seed % 3,
+            density=(0.2, 0.4, 0.7)[seed % 3],
+            acceptance=acceptance,
+            sets=1 + seed % 3 if acceptance == "edges" else 1,
+            seed=seed,
+        )
+        marks = simulation._marked(aut)
+        letters = letter_classes(list(dict.fromkeys(e.guard for e in aut.edges)), aut.atoms)
+        out, _, _ = simulation._edge_groups(aut, marks, letters)
+        start = simulation._initial_relation(aut, None)
+        expected = _brute_readable(aut, marks, letters, start)
+        assert simulation._readable_first(out, list(start)) == expected, seed
+        removed += sum((a ^ b).bit_count() for a, b in zip(start, expected, strict=True))
+    assert removed > 100  # the step has work to do on these automata
+
+
+def test_the_stacked_entries_are_their_definition():
+    # the (stacked letter, source, target) entries built from the letter sets, against
+    # the definition edge by edge and letter by letter (in that order, then sorted
+    # stably by stacked letter), in blocks of every size
+    import numpy as np
+
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.generate import random_automaton
+
+    for seed in range(90):
+        acceptance = ("states", "edges")[seed % 2]
+        aut = random_automaton(
+            2 + seed % 7,
+            1 + seed % 3,
+            density=(0.2, 0.5)[seed % 2],
+            acceptance=acceptance,
+            sets=1 + seed % 3 if acceptance == "edges" else 1,
+            seed=seed,
+        )
+        exclusive = seed % 5 == 0
+        marks = simulation._marked(aut)
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+        used = sorted(set(marks))
+        nl = len(letters)
+        p, d = [], []
+        for k, e in enumerate(aut.edges):
+            for j, m in enumerate(used):
+                for i, x in enumerate(letters):
+                    if e.guard.evaluate_mask(x):
+                        if m == marks[k]:
+                            d.append((j * nl + i, e.src, e.dst))
+                        if m & ~marks[k] == 0:
+                            p.append((j * nl + i, e.src, e.dst))
+        p.sort(key=lambda t: t[0])
+        d.sort(key=lambda t: t[0])
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_CHUNK", (1, 5, 1 << 21)[seed % 3])
+            total, pe, de = simulation._stacked_entries(aut, marks, letters, None)
+        assert total == len(used) * nl
+        for got, want in ((pe, p), (de, d)):
+            assert [tuple(int(x) for x in t) for t in zip(*got, strict=True)] == want, seed
+            assert all(isinstance(a, np.ndarray) for a in got)
+
+
+@settings(max_examples=200)
+@given(st.integers(1, 9), st.data())
+def test_mutual_classes_by_definition(n, data):
+    # the classes of a random reflexive relation (not transitive: the first state of a
+    # class takes every later state related both ways to it, as documented)
+    from ltlcomm.omega import simulation
+
+    rel = [data.draw(st.integers(0, (1 << n) - 1)) | 1 << q for q in range(n)]
+    cls = [-1] * n
+    reps: list[int] = []
+    for q in range(n):
+        if cls[q] < 0:
+            cls[q] = len(reps)
+            for r in range(q + 1, n):
+                if cls[r] < 0 and rel[q] >> r & 1 and rel[r] >> q & 1:
+                    cls[r] = len(reps)
+            reps.append(q)
+    assert simulation.mutual_classes(rel) == (cls, reps)
