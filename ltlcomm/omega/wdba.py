@@ -33,7 +33,7 @@ Examples
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Iterable, Sequence
 
 import numpy as np
 
@@ -66,6 +66,8 @@ MAX_SUBSETS = 512
 MAX_WORK = 16_384
 MAX_LETTERS = 64
 
+_FEW_ATOMS = 8  # up to this many atoms, the letter classes of the simulations are reused
+
 _NO_BUDGET = Budget(None)
 
 
@@ -92,7 +94,6 @@ class _Powerset:
         start = sum(1 << q for q in aut.initial)
         ids[start] = 0
         self.sets.append(start)
-        classes = range(len(letters))
         i = 0
         while i < len(self.sets):
             if len(self.sets) > limit:
@@ -100,11 +101,15 @@ class _Powerset:
             if i % 64 == 0:
                 budget.check("the powerset construction")
             rows = [self.succ[q] for q in bit_indices(self.sets[i])]
+            # the successor on each class: the states' rows united column by column
+            if len(rows) == 1:
+                targets = rows[0]
+            elif rows:
+                targets = [_or(col) for col in zip(*rows, strict=True)]
+            else:  # the empty set: the rejecting sink
+                targets = [0] * len(letters)
             row = []
-            for c in classes:
-                t = 0
-                for r in rows:
-                    t |= r[c]
+            for t in targets:
                 k = ids.get(t)
                 if k is None:
                     k = ids[t] = len(self.sets)
@@ -130,6 +135,9 @@ def _accepting_sccs(aut: BuchiAutomaton, ps: _Powerset, comps: list[list[int]]) 
             good |= 1 << q
     out = []
     for k, comp in enumerate(comps):
+        if len(comp) == 1 and comp[0] not in ps.delta[comp[0]]:
+            out.append(False)  # a trivial SCC: no move stays inside it, no cycle
+            continue
         if not any(ps.sets[v] & good for v in comp):
             out.append(False)  # among them the empty set, the rejecting sink
             continue
@@ -168,7 +176,7 @@ def _accepting_components(aut: BuchiAutomaton, ps: _Powerset) -> list[int]:
     return own
 
 
-def _or(values: list[int]) -> int:
+def _or(values: Iterable[int]) -> int:
     out = 0
     for v in values:
         out |= v
@@ -236,14 +244,38 @@ def _regions(guards: Sequence[Guard], atoms: tuple[str, ...], budget: Budget) ->
 
 def _alphabet(
     aut: BuchiAutomaton, exclusive: bool, budget: Budget
-) -> tuple[list[int], list[Guard]]:
-    """One letter (bitmask) per class of letters and the guard of the class: the classes
-    the guards distinguish, or the exclusive letters one by one."""
+) -> tuple[list[int], Callable[[], list[Guard]]]:
+    """One letter (bitmask) per class of letters, and a function giving the guard of
+    each class, in the same order: the classes the guards distinguish, or the exclusive
+    letters one by one.
+
+    Over at most :data:`_FEW_ATOMS` atoms the letters are those of
+    :func:`~ltlcomm.omega.simulation.letter_classes`, remembered from the simulations
+    of the same guards, and the guards are built only when the automaton is (after the
+    size check against ``below``): the guards of the classes cost 1.7 ms of the 7 ms of
+    Q(4)'s construction, which the size check then refuses."""
     if exclusive:
         letters = list(exclusive_letters(aut.atoms))
-        return letters, [Guard.from_masks([m], aut.atoms) for m in letters]
-    classes = _regions([e.guard for e in aut.edges], aut.atoms, budget)
-    return [_pick(g) for g in classes], classes
+        return letters, lambda: [Guard.from_masks([m], aut.atoms) for m in letters]
+    guards = list(dict.fromkeys(e.guard for e in aut.edges))
+    if len(aut.atoms) > _FEW_ATOMS:
+        classes = _regions(guards, aut.atoms, budget)
+        return [_pick(g) for g in classes], lambda: classes
+    reps = letter_classes(guards, aut.atoms)
+    if len(reps) > MAX_LETTERS:
+        raise NotSupportedError(f"more than {MAX_LETTERS} letter classes")
+
+    def in_order() -> list[Guard]:
+        # the same partition (the letters every guard treats alike), in the order of the
+        # representatives: the class of each is the one guard of the partition it meets
+        regions = letter_partition(guards, aut.atoms, max_letters=MAX_LETTERS)
+        assert len(regions) == len(reps)
+        return [
+            g if g.evaluate_mask(m) else next(r for r in regions if r.evaluate_mask(m))
+            for m, g in zip(reps, regions, strict=True)
+        ]
+
+    return reps, in_order
 
 
 def powerset_wdba(
@@ -267,12 +299,14 @@ def powerset_wdba(
     """
     budget = budget or _NO_BUDGET
     try:
-        letters, classes = _alphabet(aut, exclusive, budget)
+        letters, class_guards = _alphabet(aut, exclusive, budget)
         limit = min(max_subsets, MAX_WORK // max(1, len(letters)))
         ps = _Powerset(aut, letters, limit, budget)
     except NotSupportedError:
         return None
-    comps = tarjan(ps.delta)
+    # each successor once (the same components: a repeated edge changes nothing in
+    # Tarjan's algorithm); Q(4)'s 77 subsets have 32 successors each, mostly the same
+    comps = tarjan([list(dict.fromkeys(row)) for row in ps.delta])
     budget.check("the powerset construction")
     colour = _colours(ps, comps, _accepting_sccs(aut, ps, comps))
     block = _moore(ps, [c % 2 for c in colour])
@@ -287,6 +321,7 @@ def powerset_wdba(
         size = (n - len(dead), sum(1 for _, d in pairs if d not in dead))
         if size >= below:
             return None
+    classes = class_guards()
     edges = []
     for b in range(n):
         targets: dict[int, Guard] = {}

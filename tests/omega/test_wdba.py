@@ -193,3 +193,31 @@ def test_pipeline_never_larger_than_without_it():
             assert size <= (max(1, without.num_states), len(without.edges)), str(f)
             replaced += size < (without.num_states, len(without.edges))
     assert replaced >= 5
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_alphabet_pairs_each_letter_with_its_class(exclusive):
+    # _alphabet's letters (from the simulations' letter classes up to 8 atoms, from the
+    # classes' guards above) and its guards, built later: the guards partition the
+    # letters (exclusive letters with ``exclusive``), the i-th holds the i-th letter,
+    # and every edge's guard treats all the letters of one class alike (brute force)
+    from ltlcomm.omega import wdba
+    from ltlcomm.omega.tableau import Budget
+
+    rng = np.random.default_rng(3)
+    for k in range(60):
+        atoms = ("a", "b", "c", "d", "e", "f", "g", "h", "i")[: (2, 3, 5, 9)[k % 4]]
+        aut = translate(random_formula(rng, int(rng.integers(2, 12)), atoms), "tableau")
+        try:
+            letters, class_guards = wdba._alphabet(aut, exclusive, Budget(None))
+        except wdba.NotSupportedError:
+            continue
+        classes = class_guards()
+        assert len(classes) == len(letters)
+        everything = exclusive_letters(aut.atoms) if exclusive else range(1 << len(aut.atoms))
+        for x in everything:
+            holding = [i for i, g in enumerate(classes) if g.evaluate_mask(x)]
+            assert len(holding) == 1, (k, x)
+            rep = letters[holding[0]]
+            assert all(e.guard.evaluate_mask(x) == e.guard.evaluate_mask(rep) for e in aut.edges)
+        assert all(g.evaluate_mask(m) for g, m in zip(classes, letters, strict=True)), k
