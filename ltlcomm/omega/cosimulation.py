@@ -43,7 +43,7 @@ from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.simulation import (
-    direct_simulation,
+    _Start,
     minimized,
     mutual_classes,
     quotient_automaton,
@@ -102,10 +102,31 @@ def backward_simulation(
     n = aut.num_states
     if n == 0:
         return []
+    if budget is not None:
+        budget.check("direct simulation")
+    return _backward_start(aut, exclusive).relation(budget)
+
+
+def _backward_start(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> _Start:
+    """The start of the backward simulation's refinement: the reversed automaton, within
+    the pairs that respect the initial states."""
+    n = aut.num_states
     init = sum(1 << q for q in aut.initial)
     everything = (1 << n) - 1
     within = [init if q in aut.initial else everything for q in range(n)]
-    return direct_simulation(_reversed(aut), exclusive=exclusive, budget=budget, within=within)
+    return _Start(_reversed(aut), exclusive, within)
+
+
+def _mutual_pair(rel: list[int]) -> bool:
+    """Whether two distinct states are related both ways by ``rel`` (row bitsets)."""
+    for q, row in enumerate(rel):
+        later = row >> (q + 1)  # the states r > q that rel[q] holds
+        while later:
+            low = later & -later
+            later ^= low
+            if rel[q + low.bit_length()] >> q & 1:
+                return True
+    return False
 
 
 def _marks_of(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> list[int]:
@@ -138,7 +159,17 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
         not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
     ):
         return aut  # every state has its own past: nothing to merge
-    bw = backward_simulation(aut, exclusive=exclusive, budget=budget)
+    if budget is not None:
+        budget.check("direct simulation")
+    start = _backward_start(aut, exclusive)
+    if not _mutual_pair(start.first()) and (
+        not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
+    ):
+        # the first refinement step (states entered on the same letters with the same
+        # marks) already separates every two states: nothing to merge. So on the
+        # automata of Q(k), where the refinement was 3 ms of Q(4)'s 25 ms
+        return aut
+    bw = start.relation(budget)
     cls, reps = mutual_classes(bw)
     if len(reps) == n and (
         not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)

@@ -222,15 +222,56 @@ def direct_simulation(
         return []
     if budget is not None:
         budget.check("direct simulation")
-    marks = _marked(aut)
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
-    method = _method(aut, marks, len(letters))
-    if method == "plain":
-        return _small_simulation(aut, marks, letters, within)
-    if method == "cover":
-        return _cover_simulation(aut, marks, letters, within, budget)
-    return _sparse_simulation(aut, marks, letters, within, budget)
+    return _Start(aut, exclusive, within).relation(budget)
+
+
+class _Start:
+    """What the refinements of :func:`direct_simulation` start from: the marks, the
+    letter classes, the edge groups and the first refinement step
+    (:func:`_readable_first`), the last two computed when first asked for. The reductions
+    ask for the first step before the refinement: when it already shows that a
+    reduction finds nothing, the refinement is skipped (:func:`_nothing_to_reduce`)."""
+
+    def __init__(
+        self,
+        aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+        exclusive: bool,
+        within: Sequence[int] | None,
+    ) -> None:
+        self.aut, self.within = aut, within
+        self.marks = _marked(aut)
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        self.letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+        self._groups: tuple[Groups, Groups, list[int]] | None = None
+        self._first: list[int] | None = None
+
+    def groups(self) -> tuple[Groups, Groups, list[int]]:
+        """:func:`_edge_groups` of the automaton."""
+        if self._groups is None:
+            self._groups = _edge_groups(self.aut, self.marks, self.letters)
+        return self._groups
+
+    def first(self) -> list[int]:
+        """The relation after the first refinement step (within ``within``): it contains
+        the direct simulation."""
+        if self._first is None:
+            self._first = _readable_first(
+                self.groups()[0], _initial_relation(self.aut, self.within)
+            )
+        return self._first
+
+    def relation(self, budget: Budget | None) -> list[int]:
+        """The direct simulation (within ``within``), by the refinement :func:`_method`
+        picks; from the first step when it is known (the same relation: the largest
+        simulation within a relation that contains the direct simulation)."""
+        aut, marks, letters = self.aut, self.marks, self.letters
+        method = _method(aut, marks, len(letters))
+        if method == "plain":  # the tests' oracle: from ``within`` itself
+            return _small_simulation(aut, marks, letters, self.within)
+        if method == "cover":
+            return _cover_simulation(aut, marks, letters, self.within, budget, start=self)
+        start = self.within if self._first is None else self._first
+        return _sparse_simulation(aut, marks, letters, start, budget)
 
 
 def _method(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], nl: int) -> str:
@@ -611,6 +652,7 @@ def _cover_simulation(
     letters: list[int],
     within: Sequence[int] | None,
     budget: Budget | None,
+    start: _Start | None = None,
 ) -> list[int]:
     """The greatest fixpoint with letter sets as bitsets. For a target ``q2`` and marks
     ``m``, the *cover* of a state ``r`` is the set of letters on which ``r`` has an edge
@@ -621,9 +663,14 @@ def _cover_simulation(
     predecessors of the states that left are computed again (:class:`_Covers`). The
     refinement goes in rounds that read the relation as it was at their start; a round
     checks the rows that may have to shrink (the predecessors of the rows the last
-    round shrank)."""
-    out, ins, preds = _edge_groups(aut, marks, letters)
-    sim = _readable_first(out, _initial_relation(aut, within))
+    round shrank). ``start`` (for the same automaton, letters and ``within``) gives the
+    edge groups and the first step, when already computed."""
+    if start is None:
+        out, ins, preds = _edge_groups(aut, marks, letters)
+        sim = _readable_first(out, _initial_relation(aut, within))
+    else:
+        out, ins, preds = start.groups()
+        sim = list(start.first())  # refined in place
     covers = _Covers(out, ins, preds, sim)
     pending = (1 << aut.num_states) - 1  # states whose row is to be checked in this round
     checked = 0
@@ -770,7 +817,15 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         cls, reps = bisim
         up = [1 << c for c in range(len(reps))]
     else:
-        sim = direct_simulation(aut, exclusive=exclusive, budget=budget)
+        if budget is not None:
+            budget.check("direct simulation")
+        start = _Start(aut, exclusive, None)
+        if _nothing_to_reduce(aut, marks, start.first(), exclusive):
+            # the first refinement step already shows that nothing merges or is pruned:
+            # so on the generalized automata of Q(k) (the cover refinement's other rounds
+            # and the pruning were 1.5 ms of Q(4)'s 25 ms)
+            return aut
+        sim = start.relation(budget)
         cls, reps = mutual_classes(sim)
         # up[c]: the classes simulating c (with no two states merged, class q is state q)
         up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
@@ -827,6 +882,54 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _nothing_to_reduce(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    first: Sequence[int],
+    exclusive: bool,
+) -> bool:
+    """Whether :func:`reduce_simulation` returns ``aut`` itself, shown with a relation
+    ``first`` that contains the direct simulation (``first[q]`` the states that may
+    simulate ``q``): no two states may simulate each other (nothing merges), no initial
+    state may be simulated by another (none stops being initial), no edge has a possible
+    brother (an edge of the same state on a common letter, into a state that may simulate
+    its target, with at least its marks), and the edges come out unchanged: one per
+    (source, target, marks), each source's edges together, no guard false (and with
+    ``exclusive``, every guard restricted to exclusive letters already). False when any
+    of these fails (then the relation decides)."""
+    n = aut.num_states
+    for q in range(n):
+        later = first[q] >> (q + 1)  # the states r > q that may simulate q
+        while later:
+            low = later & -later
+            later ^= low
+            if first[q + low.bit_length()] >> q & 1:
+                return False
+    initial = sum(1 << q for q in aut.initial)
+    if any(first[q] & initial & ~(1 << q) for q in aut.initial):
+        return False
+    by_src: dict[int, list[tuple[int, int, Guard]]] = {}
+    last = -1
+    for e, m in zip(aut.edges, marks, strict=True):
+        if e.src != last:
+            if e.src in by_src:  # apart (the constructors sort the edges by source)
+                return False
+            by_src[e.src] = []
+            last = e.src
+        if e.guard.is_false or (exclusive and e.guard.restrict_exclusive() != e.guard):
+            return False
+        by_src[e.src].append((e.dst, m, e.guard))
+    for outs in by_src.values():
+        if len({(d, m) for d, m, _ in outs}) < len(outs):
+            return False  # two edges would merge
+        for d1, m1, g1 in outs:
+            may = first[d1]
+            for d2, m2, g2 in outs:
+                if may >> d2 & 1 and not m1 & ~m2 and (d1, m1) != (d2, m2) and _overlap(g1, g2):
+                    return False
+    return True
 
 
 def _deterministic_classes(

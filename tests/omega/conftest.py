@@ -212,3 +212,35 @@ def random_hoa():
     """``random_hoa(rng, n, k, trans=False, sets=1)``: random HOA text (see
     :func:`random_hoa_text`), for tests against Spot."""
     return random_hoa_text
+
+
+@pytest.fixture(scope="session")
+def shortcut_corpus() -> list[BuchiAutomaton | GeneralizedBuchiAutomaton]:
+    """326 automata on which the reductions' shortcuts can fire and fail: the tableau's
+    generalized automata of 120 random formulas and of Q(1..3), their degeneralizations,
+    and 80 random automata (two initial states, parallel edges, false guards)."""
+    from ltlcomm.omega.degeneralize import degeneralize
+    from ltlcomm.omega.tableau import tableau
+    from ltlcomm.omega.trim import trim
+
+    rng = np.random.default_rng(8)
+    formulas = [random_formula(rng, 1 + k % 14, ("a", "b", "c")) for k in range(120)]
+    formulas += [" & ".join(f"(F p{i} | G p{i + 1})" for i in range(1, k + 1)) for k in (1, 2, 3)]
+    out: list[BuchiAutomaton | GeneralizedBuchiAutomaton] = []
+    for f in formulas:
+        gba = trim(tableau(f))
+        out += [gba, degeneralize(gba)]
+    for seed in range(80):
+        acceptance = ("states", "edges")[seed % 2]
+        out.append(
+            random_automaton(
+                2 + seed % 6,
+                1 + seed % 3,
+                density=(0.1, 0.25, 0.5)[seed % 3],
+                acceptance=acceptance,
+                sets=1 + seed % 2 if acceptance == "edges" else 1,
+                initial=1 + seed % 2,
+                seed=seed,
+            )
+        )
+    return out

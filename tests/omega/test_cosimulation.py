@@ -319,3 +319,32 @@ def test_deterministic_automata_have_no_two_states_with_the_same_past():
     )
     assert not _deterministic_and_reachable(two, False)
     assert reduce_cosimulation(two).num_states == 1
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_shortcut_of_reduce_cosimulation_changes_nothing(exclusive, shortcut_corpus):
+    # with and without the shortcut (no two states entered alike, by the first
+    # refinement step of the backward simulation), the very same result; it fires often
+    from ltlcomm.omega import cosimulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    fired = 0
+    for k, aut in enumerate(shortcut_corpus):
+        calls: list[bool] = []
+        original = cosimulation._mutual_pair
+
+        def spy(rel, calls=calls, original=original):
+            calls.append(original(rel))
+            return calls[-1]
+
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(cosimulation, "_mutual_pair", spy)
+            fast = reduce_cosimulation(aut, exclusive=exclusive)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(cosimulation, "_mutual_pair", lambda rel: True)
+            slow = reduce_cosimulation(aut, exclusive=exclusive)
+        assert to_hoa(fast) == to_hoa(slow), k
+        if calls and not calls[0] and fast is aut:  # (exclusive: and the guards are)
+            fired += 1
+            assert slow is aut, k
+    assert fired >= (20 if exclusive else 100), fired  # of 326 (28 and 134 now)

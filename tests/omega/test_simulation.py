@@ -440,3 +440,34 @@ def test_mutual_classes_by_definition(n, data):
                     cls[r] = len(reps)
             reps.append(q)
     assert simulation.mutual_classes(rel) == (cls, reps)
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_shortcut_of_reduce_simulation_changes_nothing(exclusive, shortcut_corpus):
+    # with and without the shortcut (nothing to reduce, shown by the first refinement
+    # step), the very same result on every automaton; it fires on many of them, and
+    # exactly when the reduction returns the automaton itself
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    fired = 0
+    for k, aut in enumerate(shortcut_corpus):
+        calls: list[bool] = []
+        original = simulation._nothing_to_reduce
+
+        def spy(*args, calls=calls, original=original):
+            calls.append(original(*args))
+            return calls[-1]
+
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_nothing_to_reduce", spy)
+            fast = reduce_simulation(aut, exclusive=exclusive)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_nothing_to_reduce", lambda *args: False)
+            slow = reduce_simulation(aut, exclusive=exclusive)
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        if calls and calls[0]:
+            fired += 1
+            assert slow is aut, k  # it fires only where the reduction finds nothing
+    assert fired >= (4 if exclusive else 20), fired  # of 326 (6 and 28 now)
