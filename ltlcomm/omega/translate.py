@@ -49,6 +49,13 @@ def reduce(
     (:class:`~ltlcomm.omega.tableau.Budget`) is checked in every round.
     """
     aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    return _reduce_trimmed(aut, exclusive=exclusive, max_rounds=max_rounds, budget=budget)
+
+
+def _reduce_trimmed(aut: A, *, exclusive: bool, max_rounds: int, budget: Budget | None) -> A:
+    """:func:`reduce` on an automaton trimmed already (restricted to exclusive letters,
+    with ``exclusive``): the pipeline trims before it asks for the simulation's cost, and
+    trimming again found nothing (0.35 ms of Q(4)'s 19 ms)."""
     for _ in range(max_rounds):
         before = (aut.num_states, len(aut.edges))
         smaller = reduce_simulation(aut, exclusive=exclusive, budget=budget)
@@ -133,7 +140,7 @@ def _translate(
         # lists, the families up to k = 4); skipped when too costly
         gba = restrict_exclusive(gba) if exclusive else trim(gba)
         if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
-            gba = reduce(gba, exclusive=exclusive, budget=budget, max_rounds=1)
+            gba = _reduce_trimmed(gba, exclusive=exclusive, budget=budget, max_rounds=1)
     elif exclusive:
         gba = restrict_exclusive(gba)
     ba = degeneralize(gba, budget=budget)

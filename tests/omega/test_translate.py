@@ -236,13 +236,13 @@ def test_costly_gba_simulation_is_skipped(monkeypatch, small_corpus):
 
     translate_module = importlib.import_module("ltlcomm.omega.translate")
     calls = []
-    original = translate_module.reduce
+    original = translate_module._reduce_trimmed  # the round of reduce, on trimmed input
 
     def recorded(aut, **kwargs):
         calls.append(type(aut).__name__)
         return original(aut, **kwargs)
 
-    monkeypatch.setattr(translate_module, "reduce", recorded)
+    monkeypatch.setattr(translate_module, "_reduce_trimmed", recorded)
     r6 = " & ".join(f"(G F p{i} | F G p{i + 1})" for i in range(1, 7))
     assert simulation_cost(trim(tableau(r6))) > translate_module.GBA_SIMULATION_LIMIT
     translate_module.translate_tableau("G F p1 | F G p2")
