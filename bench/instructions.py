@@ -11,7 +11,8 @@ differ by a few million instructions (memory allocation, the garbage collector):
 differences under ~10 % of a count below 50M as noise.
 
 Selections are ``family`` (every formula of it), ``family:a-b`` (the formulas ``a`` to
-``b - 1``) or ``family:k1,k2`` (the parametrised families' k values, from 1); the families
+``b - 1``, counted from 0: ``Q:0-5`` is k = 1..5) or ``family:k1,k2`` (the parametrised
+families' k values, from 1); the families
 are those of ``bench/translate.py`` (``parametrised(5)``, ``pattern_lists()``,
 ``random_family(150, 2026)``). Prints millions of instructions per selection and tree and
 their ratio, and saves ``bench/results/instructions.json`` and ``.txt`` (or ``--out``).
@@ -38,9 +39,11 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 TREE = HERE.parent
 OUT = HERE / "results" / "instructions.json"
+# k = 1..5 (1..4 for R and fair, whose k = 5 takes minutes under valgrind); the first 50
+# random formulas
 DEFAULT = (
-    "E:1-5,S:1-5,U-left:1-5,U-right:1-5,Q:1-5,R:1-4,C1:1-5,C2:1-5,fair:1-4,"
-    "FG&GF-or:1-5,response:1-5,dwyer,eh,sb,p,random:0-50"
+    "E:0-5,S:0-5,U-left:0-5,U-right:0-5,Q:0-5,R:0-4,C1:0-5,C2:0-5,fair:0-4,"
+    "FG&GF-or:0-5,response:0-5,dwyer,eh,sb,p,random:0-50"
 )
 
 
