@@ -29,10 +29,13 @@ Usage: .venv/bin/python bench/translate.py [--timeout T] [--random N] [--kmax K]
        [--families f1,f2] [--repeat R] [--quick] [--out PATH]
 The table's times are CPU times of the worker processes (``time.process_time``; the JSON
 also has wall times); ratios are from the same run. Each formula runs ``--repeat`` times
-(default 3) in each worker, the two workers alternating, and the least time is kept; the
-tableau's caches (:func:`ltlcomm.omega.clear_caches`) are cleared before each run, so a
-repeat does not find its own results. On this project's 2-core machine, one run per
-formula moved a family's ratio by up to 1.9x between two runs of the same code.
+(default 3) in each worker, the two workers alternating, and the least time is kept. A
+repeat translates the formula with fresh atom names (``p1`` -> ``p1_r1``): neither
+translator finds its own results again (the tableau remembers rewritten formulas and
+guards; Spot's BDD caches are keyed by variables), while both run warm, as in a
+long-lived process (Spot's first run of a formula, renamed or not, took 1.2-3x its later
+ones here). On this project's 2-core machine, one run per formula moved a family's ratio
+by up to 1.9x between two runs of the same code.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ import gc
 import json
 import multiprocessing as mp
 import platform
+import re
 import statistics
 import time
 from pathlib import Path
@@ -159,8 +163,6 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
         if msg is None:
             return
         f, budget, check = msg
-        if backend != "spot":
-            _forget()  # a repeat measures the translation, not the remembered results
         t0, c0 = time.perf_counter(), time.process_time()
         if backend == "spot":
             aut = spot.translate(f, *args, xargs=xargs)
@@ -201,34 +203,6 @@ def _worker(conn, backend: str) -> None:  # type: ignore[no-untyped-def]
                 "bad_words": bad_words,
             }
         )
-
-
-def _forget() -> None:
-    """Clear the tableau pipeline's caches (``omega.clear_caches``; an older tree without
-    it: the caches it had, by name)."""
-    import functools
-
-    try:
-        from ltlcomm.omega import clear_caches
-    except ImportError:
-        import importlib
-
-        for mod, name in (
-            ("tableau", "rewritten"),
-            ("simulation", "minimized"),
-            ("simulation", "_pruned"),
-            ("simulation", "_LETTER_CLASSES"),
-            ("simulation", "_LETTER_BITS"),
-            ("guard", "_restricted"),
-            ("guard", "_prime_cover"),
-        ):
-            obj = getattr(importlib.import_module(f"ltlcomm.omega.{mod}"), name, None)
-            if isinstance(obj, functools._lru_cache_wrapper):
-                obj.cache_clear()
-            elif isinstance(obj, dict):
-                obj.clear()
-        return
-    clear_caches()
 
 
 class Worker:
@@ -278,6 +252,20 @@ def _commit() -> str | None:
     return out.stdout.strip() or None
 
 
+# an atom: lower-case letters, digits and _ (Spot glues operators to it: "GFp0")
+_ATOM = re.compile(r"(?<![a-z0-9_])(?!(?:true|false|xor)(?![a-z0-9_]))([a-z][a-z0-9_]*)")
+
+
+def renamed(f: str, suffix: str) -> str:
+    """``f`` with ``suffix`` appended to every atom (atoms are lower-case identifiers
+    here; ``true``, ``false`` and ``xor`` are words of the syntax).
+
+    >>> renamed("G(a1 -> F b) & p xor true | GFp0", "_r1")
+    'G(a1_r1 -> F b_r1) & p_r1 xor true | GFp0_r1'
+    """
+    return _ATOM.sub(lambda m: m.group(1) + suffix, f)
+
+
 def _fastest(first: dict[str, object], again: dict[str, object]) -> dict[str, object]:
     """``first`` (with its word checks) with the smaller times of the two runs; a repeat
     that timed out keeps ``first``'s times."""
@@ -306,7 +294,7 @@ def main() -> None:
         type=int,
         default=3,
         help="runs per formula and translator, alternating, the minimum time kept "
-        "(the tableau's caches cleared before each run)",
+        "(each repeat with fresh atom names)",
     )
     ap.add_argument("--out", default=str(OUT))
     ap.add_argument(
@@ -333,8 +321,8 @@ def main() -> None:
         f"budget; {WORDS} words per tableau automaton (bad = disagreements with holds);\n"
         "t/o, s/o = timeouts of the tableau, of Spot; states and ms over the formulas both "
         "finished;\nms = CPU milliseconds (time.process_time in the worker; wall times in the "
-        f"JSON), the least of {args.repeat} runs each, alternating the translators (the "
-        "tableau's caches cleared before each run); >2s = tableau runs over 2 s of CPU"
+        f"JSON), the least of {args.repeat} runs each (the repeats with fresh atom names), "
+        "alternating the translators; >2s = tableau runs over 2 s of CPU"
     )
     header = (
         f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
@@ -349,13 +337,14 @@ def main() -> None:
         for f in fs:
             s = spot_worker.run(f, args.timeout)
             t = tab.run(f, args.timeout)
-            # repeats, alternating the two workers; the minimum CPU and wall times are
-            # kept (each is a lower bound of the same work; noise only adds)
-            for _ in range(args.repeat - 1):
+            # repeats on the formula with fresh atom names, alternating the two workers;
+            # the minimum CPU and wall times are kept (noise only adds)
+            for r in range(1, args.repeat):
                 if t.get("timeout") or s.get("timeout"):
                     break
-                s = _fastest(s, spot_worker.run(f, args.timeout, check=False))
-                t = _fastest(t, tab.run(f, args.timeout, check=False))
+                g = renamed(f, f"_r{r}")
+                s = _fastest(s, spot_worker.run(g, args.timeout, check=False))
+                t = _fastest(t, tab.run(g, args.timeout, check=False))
             fam_rows.append({"formula": f, "tableau": t, "spot": s})
         rows[name] = fam_rows
         done = [r for r in fam_rows if not r["tableau"].get("timeout")]  # type: ignore[union-attr]
