@@ -272,6 +272,7 @@ def _fastest(first: dict[str, object], again: dict[str, object]) -> dict[str, ob
     if again.get("timeout"):
         return first
     out = dict(first)
+    out.setdefault("first_cpu_seconds", first["cpu_seconds"])
     for key in ("seconds", "cpu_seconds"):
         out[key] = min(first[key], again[key])  # type: ignore[type-var]
     out["runs"] = int(first.get("runs", 1)) + 1  # type: ignore[call-overload]
@@ -322,13 +323,14 @@ def main() -> None:
         "t/o, s/o = timeouts of the tableau, of Spot; states and ms over the formulas both "
         "finished;\nms = CPU milliseconds (time.process_time in the worker; wall times in the "
         f"JSON), the least of {args.repeat} runs each (the repeats with fresh atom names), "
-        "alternating the translators; >2s = tableau runs over 2 s of CPU"
+        "alternating the translators; >2s = tableau runs over 2 s of CPU;\n1st = the ratio "
+        "of the medians of the first runs alone (one run per formula, as before --repeat)"
     )
     header = (
         f"{'family':10} {'n':>3} {'t/o':>3} {'s/o':>3} {'bad':>3} | "
         f"{'st med':>6} {'spot':>5} {'max':>5} {'spot':>5} {'max/s':>6} | "
         f"{'ms med':>8} {'spot':>7} {'ratio':>6} {'ms max':>8} "
-        f"{'spot':>7} {'>2s':>3}"
+        f"{'spot':>7} {'>2s':>3} | {'1st':>6}"
     )
     print(header)
     print("-" * len(header))
@@ -354,6 +356,9 @@ def main() -> None:
         ss = [r["spot"]["states"] for r in ok]  # type: ignore[index]
         tt = [1000 * r["tableau"]["cpu_seconds"] for r in ok]  # type: ignore[index]
         ts = [1000 * r["spot"]["cpu_seconds"] for r in ok]  # type: ignore[index]
+        # the first runs alone (the protocol of one run per formula)
+        t1 = [1000 * r["tableau"].get("first_cpu_seconds", r["tableau"]["cpu_seconds"]) for r in ok]  # type: ignore[union-attr]
+        s1 = [1000 * r["spot"].get("first_cpu_seconds", r["spot"]["cpu_seconds"]) for r in ok]  # type: ignore[union-attr]
         wt = [1000 * r["tableau"]["seconds"] for r in ok]  # type: ignore[index]
         ws = [1000 * r["spot"]["seconds"] for r in ok]  # type: ignore[index]
         over = sum(1 for r in fam_rows if r["tableau"]["cpu_seconds"] > 2.0)  # type: ignore[index,operator]
@@ -386,6 +391,11 @@ def main() -> None:
         line["median_time_ratio"] = (
             line["median_ms"] / line["median_ms_spot"] if tt else None  # type: ignore[operator]
         )
+        line["median_ms_first"] = statistics.median(t1) if t1 else None
+        line["median_ms_spot_first"] = statistics.median(s1) if s1 else None
+        line["median_time_ratio_first"] = (
+            line["median_ms_first"] / line["median_ms_spot_first"] if t1 else None  # type: ignore[operator]
+        )
         summary.append(line)
         if not st:
             print(f"{name:10} {len(fs):3d} {line['timeouts']:3d} {spot_to:3d}   nothing to compare")
@@ -397,7 +407,8 @@ def main() -> None:
             f"{_fmt_ratio(line['max_state_ratio'])} | "  # type: ignore[arg-type]
             f"{line['median_ms']:8.1f} {line['median_ms_spot']:7.1f} "
             f"{_fmt_ratio(line['median_time_ratio'])} {line['max_ms']:8.1f} "  # type: ignore[arg-type]
-            f"{line['max_ms_spot']:7.1f} {over:3d}"
+            f"{line['max_ms_spot']:7.1f} {over:3d} | "
+            f"{_fmt_ratio(line['median_time_ratio_first'])}"  # type: ignore[arg-type]
         )
     # the paper's formula with exclusive letters (the pipeline's call)
     from ltlcomm.omega import translate
