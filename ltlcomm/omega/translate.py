@@ -121,8 +121,13 @@ def _with_wdba(
     if small is None:
         return ba
     if not is_syntactic_obligation(f):
-        if refuted_on_words(small, ba, exclusive=exclusive):
-            return ba  # cheaper than the negation's translation
+        # a cheap refutation before the negation's translation (which decides either
+        # way): 12 words for an automaton of up to 6 states, whose negation is cheap to
+        # translate too, else 60 (of 313 refutations on the benchmark formulas, 270 came
+        # within 12 words; dwyer 10 % and the random formulas 4 % faster, same automata)
+        samples = 12 if ba.num_states <= 6 else 60
+        if refuted_on_words(small, ba, exclusive=exclusive, samples=samples):
+            return ba
         negation = _translate(Not(f), exclusive=exclusive, budget=budget, wdba=False)
         if not disjoint(small, negation, exclusive=exclusive):
             return ba  # not an obligation: the powerset automaton accepts more
