@@ -24,13 +24,13 @@ __all__ = ["clear_caches"]
 
 def clear_caches() -> None:
     """Empty every cache of the translation pipeline (see the module docstring)."""
-    from ltlcomm.omega import guard, simulation
+    from ltlcomm.omega import guard, letters, simulation
     from ltlcomm.omega.tableau import rewritten
 
     rewritten.cache_clear()
     simulation.minimized.cache_clear()
     simulation._pruned.cache_clear()
-    simulation._LETTER_CLASSES.clear()
-    simulation._LETTER_BITS.clear()
+    letters._LETTER_CLASSES.clear()
+    letters._LETTER_BITS.clear()
     guard._restricted.cache_clear()
     guard._prime_cover.cache_clear()

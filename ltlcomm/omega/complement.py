@@ -132,7 +132,7 @@ def _letter_classes_by_bits(distinct: list[Guard], support: list[int]) -> list[l
     """The letters over the atoms ``support`` (local masks: bit j is atom support[j])
     that every guard treats alike, each class in increasing order, the classes by their
     least letter: the set of all letters split by each guard's set of letters."""
-    from ltlcomm.omega.simulation import letter_bits
+    from ltlcomm.omega.letters import letter_bits
 
     count = 1 << len(support)
     letters = [
@@ -179,7 +179,7 @@ def _bisimulation_quotient(aut: BuchiAutomaton) -> BuchiAutomaton:
     """The quotient by the coarsest bisimulation that respects acceptance: states with,
     letter class by letter class, the same blocks of successors are merged (the language
     is unchanged). Much cheaper than direct simulation, so it runs first."""
-    from ltlcomm.omega.simulation import letter_classes
+    from ltlcomm.omega.letters import letter_classes
 
     reps = letter_classes([e.guard for e in aut.edges], aut.atoms)
     sat: dict[Guard, list[int]] = {}

@@ -31,7 +31,7 @@ from __future__ import annotations
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton
-from ltlcomm.omega.simulation import letter_classes
+from ltlcomm.omega.letters import letter_classes
 from ltlcomm.omega.tableau import Budget
 
 __all__ = ["delayed_simulation", "reduce_delayed"]

@@ -1,6 +1,6 @@
 """Determinism: at most one initial state and at most one successor per letter.
 
-Decided on letter bitsets: the guards' letter classes (:func:`~ltlcomm.omega.simulation.
+Decided on letter bitsets: the guards' letter classes (:func:`~ltlcomm.omega.letters.
 letter_classes`) are such that two guards share a letter exactly when their sets of
 classes meet, so a state is deterministic when the sets of its edges are pairwise disjoint.
 
@@ -19,6 +19,7 @@ True
 from __future__ import annotations
 
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
+from ltlcomm.omega.letters import letter_bits, letter_classes
 
 __all__ = ["is_deterministic"]
 
@@ -29,8 +30,6 @@ def is_deterministic(
     """Whether ``aut`` has at most one initial state and, from every state, pairwise
     disjoint guards (at most one successor per letter; per exclusive letter, with
     ``exclusive``)."""
-    from ltlcomm.omega.simulation import letter_bits, letter_classes
-
     if len(aut.initial) > 1:
         return False
     guards = list(dict.fromkeys(e.guard for e in aut.edges))

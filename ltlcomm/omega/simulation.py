@@ -34,14 +34,13 @@ import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.determinism import is_deterministic
-from ltlcomm.omega.guard import Guard, exclusive_letters
+from ltlcomm.omega.guard import Guard
+from ltlcomm.omega.letters import _ENUMERATE_LIMIT, letter_bits, letter_classes
 from ltlcomm.omega.tableau import Budget
 
 __all__ = [
     "difference",
     "direct_simulation",
-    "letter_bits",
-    "letter_classes",
     "minimized",
     "mutual_classes",
     "quotient_automaton",
@@ -51,7 +50,6 @@ __all__ = [
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
-_ENUMERATE_LIMIT = 12
 _FORCE: str | None = None  # tests set "plain", "cover" or "sparse" to force a refinement
 # the cost model of _method, in steps of the cover refinement: the sparse refinement's
 # fixed cost, and how many of its dense entries cost one cover step (about 1 µs)
@@ -60,118 +58,6 @@ _SPARSE_SPEED = 33
 _COVER_CHECK = 256  # pairs of states checked between two looks at the budget
 _ENTRIES_CHECK = 1 << 16  # sparse-matrix entries built between two looks at the budget
 _CHUNK = 1 << 21  # entries of the stacked intermediate matrices of one product
-_SMALL = 512  # up to this many letters x guards, letter classes by plain loops
-
-
-def letter_classes(
-    guards: Sequence[Guard], atoms: Sequence[str], *, exclusive: bool = False
-) -> list[int]:
-    """One representative letter (bitmask) for each class of letters that every guard in
-    ``guards`` treats alike; with ``exclusive`` only exclusive letters are considered.
-
-    Examples
-    --------
-    >>> atoms = ("a", "b", "c")
-    >>> letter_classes([Guard.parse("a", atoms), Guard.parse("a & b", atoms)], atoms)
-    [0, 1, 3]
-    """
-    distinct = list(dict.fromkeys(guards))
-    # the classes depend on the set of guards only (any letter of a class represents it):
-    # the forward and backward simulations of one automaton share them
-    key = (frozenset(distinct), tuple(atoms), exclusive)
-    got = _LETTER_CLASSES.get(key)
-    if got is None:
-        if len(_LETTER_CLASSES) > 1_000:
-            _LETTER_CLASSES.clear()
-        got = _LETTER_CLASSES[key] = _letter_classes(distinct, atoms, exclusive)
-    return list(got)
-
-
-_LETTER_CLASSES: dict[tuple[frozenset[Guard], tuple[str, ...], bool], tuple[int, ...]] = {}
-
-
-def _letter_classes(
-    distinct: list[Guard], atoms: Sequence[str], exclusive: bool
-) -> tuple[int, ...]:
-    if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
-        letters = np.array(
-            exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
-        )
-        if not distinct:
-            return (int(letters[0]),)
-        if len(letters) * len(distinct) <= _SMALL:
-            seen: dict[tuple[bool, ...], int] = {}
-            for m in letters.tolist():
-                seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
-            return tuple(sorted(seen.values()))
-        # a letter's class is its column of the table, packed into bytes (np.unique(table,
-        # axis=0), which sorted rows of 1024 fields, took 90 ms of response(5)'s 250)
-        packed = np.packbits(_satisfying_table(distinct, letters.tolist()), axis=0)
-        column: dict[bytes, int] = {}
-        for i, row in enumerate(np.ascontiguousarray(packed.T)):
-            column.setdefault(row.tobytes(), i)
-        return tuple(sorted(int(letters[i]) for i in column.values()))
-    # symbolic refinement of the alphabet into regions on which every guard is constant
-    regions = [Guard.true(tuple(atoms))]
-    for g in distinct:
-        nxt = []
-        for r in regions:
-            for part in (r & g, r & ~g):
-                if not part.is_false:
-                    nxt.append(part)
-        regions = nxt
-    picks = [r.pick() for r in regions]
-    return tuple(sorted(m for m in picks if m is not None))
-
-
-def _satisfying_table(guards: Sequence[Guard], letters: Sequence[int]) -> np.ndarray:
-    """The boolean matrix ``t[j, i]``: ``letters[i]`` (a bitmask) satisfies ``guards[j]``.
-
-    All cubes of all guards at once, in the narrowest unsigned integers that hold the
-    masks; each guard's cubes, consecutive rows, are OR-ed as packed bits.
-
-    Examples
-    --------
-    >>> atoms = ("a", "b")
-    >>> gs = [Guard.parse("a", atoms), Guard.parse("a & b | !a & !b", atoms), Guard.false(atoms)]
-    >>> _satisfying_table(gs, range(4)).astype(int).tolist()
-    [[0, 1, 0, 1], [1, 0, 0, 1], [0, 0, 0, 0]]
-    """
-    pos, neg, owner = [], [], []
-    for j, g in enumerate(guards):
-        for p, n in g.cubes:
-            pos.append(p)
-            neg.append(n)
-            owner.append(j)
-    nl = len(letters)
-    table = np.zeros((len(guards), nl), dtype=bool)
-    if not owner or not nl:
-        return table
-    width = max(max(letters), max(pos), max(neg)).bit_length()
-    dtype = next(
-        (t for t in (np.uint16, np.uint32, np.uint64) if width <= 8 * t().itemsize), object
-    )
-    letters_arr = np.array(list(letters), dtype=dtype)[None, :]
-    own = np.array(owner)
-    starts = np.flatnonzero(np.r_[True, own[1:] != own[:-1]])
-    step = max(1, _CHUNK // nl)  # cubes per chunk: at most _CHUNK entries at once
-    packed = []
-    for lo in range(0, len(owner), step):
-        p_arr = np.array(pos[lo : lo + step], dtype=dtype)[:, None]
-        n_arr = np.array(neg[lo : lo + step], dtype=dtype)[:, None]
-        hit = ((letters_arr & p_arr) == p_arr) & ((letters_arr & n_arr) == 0)
-        packed.append(np.packbits(hit, axis=1))
-    rows = np.bitwise_or.reduceat(np.concatenate(packed), starts, axis=0)
-    table[own[starts]] = np.unpackbits(rows, axis=1, count=nl).astype(bool)
-    return table
-
-
-def _satisfying(g: Guard, letters: np.ndarray) -> np.ndarray:
-    """The boolean vector: which of the letters (bitmasks) satisfy ``g``."""
-    out = np.zeros(len(letters), dtype=bool)
-    for p, n in g.cubes:
-        out |= ((letters & p) == p) & ((letters & n) == 0)
-    return out
 
 
 @functools.lru_cache(maxsize=100_000)
@@ -440,10 +326,10 @@ def _stacked_entries(
     ``index[m] * len(letters) + i``.
 
     The pairs (edge, letter class it reads) come from the guards' letter sets
-    (:func:`letter_bits`, remembered across the stages of a translation) unpacked into
-    a boolean table, in blocks of edges of about ``_CHUNK`` entries: on the automaton of
-    Q(4) (183 edges, 32 letters) 0.2 ms, where one array per edge built in Python took
-    1.7 ms, the larger part of the whole refinement."""
+    (:func:`~ltlcomm.omega.letters.letter_bits`, remembered across the stages of a
+    translation) unpacked into a boolean table, in blocks of edges of about ``_CHUNK``
+    entries: on the automaton of Q(4) (183 edges, 32 letters) 0.2 ms, where one array
+    per edge built in Python took 1.7 ms, the larger part of the whole refinement."""
     nl = len(letters)
     edges = aut.edges
     used = sorted(set(marks))
@@ -542,75 +428,6 @@ def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
     raw = b"".join(int(b).to_bytes((n + 7) // 8, "little") for b in bitsets)
     rows = np.frombuffer(raw, dtype=np.uint8).reshape(len(bitsets), (n + 7) // 8)
     return np.unpackbits(rows, axis=1, count=n, bitorder="little").astype(bool)
-
-
-def letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
-    """For each guard, the set of letter classes it reads, as a bitset over the indices
-    of ``letters``: a cube's set is the intersection of its literals' sets.
-
-    Examples
-    --------
-    >>> atoms = ("a", "b")
-    >>> a, b = Guard.parse("a", atoms), Guard.parse("b", atoms)
-    >>> letters = letter_classes([a, b], atoms)        # the four letters 0, a, b, ab
-    >>> {str(g): bin(x) for g, x in letter_bits([a, b], letters).items()}
-    {'a': '0b1010', 'b': '0b1100'}
-    """
-    key = tuple(letters)
-    known = _LETTER_BITS.get(key)
-    if known is None:
-        if len(_LETTER_BITS) >= 64:
-            _LETTER_BITS.clear()
-        known = _LETTER_BITS[key] = {}
-    elif len(known) > 100_000:
-        known.clear()
-    out: dict[Guard, int] = {}
-    missing = []
-    for g in guards:
-        got = known.get(g)
-        if got is None:
-            missing.append(g)
-        else:
-            out[g] = got
-    if missing:
-        for g, b in _letter_bits(missing, letters).items():
-            known[g] = out[g] = b
-    return out
-
-
-# per tuple of letter classes, the letter sets of the guards met so far: the stages of a
-# translation (determinism, simulation, pruning) ask again for the same guards
-_LETTER_BITS: dict[tuple[int, ...], dict[Guard, int]] = {}
-
-
-def _letter_bits(guards: Sequence[Guard], letters: Sequence[int]) -> dict[Guard, int]:
-    everything = (1 << len(letters)) - 1
-    per_atom: dict[int, int] = {}  # atom bit -> the letters holding it
-
-    def holding(bit: int) -> int:
-        got = per_atom.get(bit)
-        if got is None:
-            got = per_atom[bit] = sum(1 << i for i, m in enumerate(letters) if m & bit)
-        return got
-
-    out: dict[Guard, int] = {}
-    for g in guards:
-        if g in out:
-            continue
-        total = 0
-        for p, n in g.cubes:
-            cube = everything
-            while p and cube:
-                b = p & -p
-                p ^= b
-                cube &= holding(b)
-            while n and cube:
-                b = n & -n
-                n ^= b
-                cube &= ~holding(b)
-            total |= cube
-        out[g] = total
-    return out
 
 
 Groups = list[list[tuple[int, int, int]]]

@@ -42,9 +42,10 @@ from ltlcomm.omega.automaton import BuchiAutomaton, Edge
 from ltlcomm.omega.complement import letter_partition
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard, bit_indices, exclusive_letters, mask_letter
+from ltlcomm.omega.letters import letter_bits, letter_classes
 from ltlcomm.omega.product import intersection
 from ltlcomm.omega.scc import tarjan
-from ltlcomm.omega.simulation import letter_bits, letter_classes, minimized
+from ltlcomm.omega.simulation import minimized
 from ltlcomm.omega.tableau import Budget
 from ltlcomm.omega.trim import trim
 
@@ -250,7 +251,7 @@ def _alphabet(
     letters one by one.
 
     Over at most :data:`_FEW_ATOMS` atoms the letters are those of
-    :func:`~ltlcomm.omega.simulation.letter_classes`, remembered from the simulations
+    :func:`~ltlcomm.omega.letters.letter_classes`, remembered from the simulations
     of the same guards, and the guards are built only when the automaton is (after the
     size check against ``below``): the guards of the classes cost 1.7 ms of the 7 ms of
     Q(4)'s construction, which the size check then refuses."""

@@ -8,7 +8,7 @@ from hypothesis import strategies as st
 
 from ltlcomm.omega import BuchiAutomaton, Edge, Guard, direct_simulation, reduce_simulation
 from ltlcomm.omega.guard import exclusive_letters, mask_letter
-from ltlcomm.omega.simulation import letter_classes
+from ltlcomm.omega.letters import letter_classes
 
 A = ("a",)
 
@@ -341,15 +341,15 @@ def _guards(draw, n_atoms: int):  # type: ignore[no-untyped-def]
 def test_letter_classes_and_the_satisfying_table_against_evaluation(data):
     # the vectorised table (all cubes at once, chunked, packed ORs) and the classes built
     # on it, against evaluate_mask letter by letter and classes by the tuple of answers
-    from ltlcomm.omega import simulation
+    from ltlcomm.omega import letters as lettermod
 
     n_atoms = data.draw(st.integers(1, 9))
     atoms, guards = data.draw(_guards(n_atoms))
     letters = list(range(1 << n_atoms))
     chunk = data.draw(st.sampled_from([1, 5, 64, 1 << 21]))
     with pytest.MonkeyPatch.context() as mp:
-        mp.setattr(simulation, "_CHUNK", chunk)
-        table = simulation._satisfying_table(guards, letters)
+        mp.setattr(lettermod, "_CHUNK", chunk)
+        table = lettermod._satisfying_table(guards, letters)
     assert table.shape == (len(guards), len(letters))
     for j, g in enumerate(guards):
         assert table[j].tolist() == [g.evaluate_mask(m) for m in letters]

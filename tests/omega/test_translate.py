@@ -282,7 +282,7 @@ def test_clear_caches_empties_every_cache_of_the_pipeline():
     import pkgutil
 
     import ltlcomm.omega
-    from ltlcomm.omega import clear_caches, simulation
+    from ltlcomm.omega import clear_caches, letters
 
     translate("G(a -> F b) & (F G c | G F d)", "tableau", exclusive=True)
     translate("(a U b) & G(c -> F d) & F G e", "tableau")
@@ -296,4 +296,4 @@ def test_clear_caches_empties_every_cache_of_the_pipeline():
     assert any(obj.cache_info().currsize for _, obj in wrappers)
     clear_caches()
     assert [name for name, obj in wrappers if obj.cache_info().currsize] == []
-    assert not simulation._LETTER_CLASSES and not simulation._LETTER_BITS
+    assert not letters._LETTER_CLASSES and not letters._LETTER_BITS
