@@ -137,10 +137,11 @@ def translation_parts(f: Formula) -> list[Formula]:
     ['G(a & b & F c & F d)']
     """
     parts = independent_conjuncts(f)
-    simple = [p for p in parts if _one_state(p)]
-    if len(parts) - len(simple) < 2:
+    one = [_one_state(p) for p in parts]
+    simple = [p for p, o in zip(parts, one, strict=True) if o]
+    out = [p for p, o in zip(parts, one, strict=True) if not o]
+    if len(out) < 2:
         return [f]
-    out = [p for p in parts if not _one_state(p)]
     if simple:
         out.append(reduce(And, simple))
     return out
