@@ -379,19 +379,27 @@ def fold(formula: Formula, combine: Callable[[Formula, tuple[T, ...]], T]) -> T:
     4
     """
     results: dict[int, T] = {}
+    # a node waits on the stack under its children; ``ready`` holds the ids of the nodes
+    # whose children were pushed (their results are in when the node comes up again)
+    ready: set[int] = set()
     stack: list[Formula] = [formula]
+    pop, push = stack.pop, stack.append
     while stack:
-        node = stack[-1]
+        node = pop()
         key = id(node)
         if key in results:
-            stack.pop()
             continue
-        pending = [c for c in node.children if id(c) not in results]
-        if pending:
-            stack.extend(pending)
-            continue
-        stack.pop()
-        results[key] = combine(node, tuple(results[id(c)] for c in node.children))
+        children = node.children
+        if not children:
+            results[key] = combine(node, ())
+        elif key in ready:
+            results[key] = combine(node, tuple([results[id(c)] for c in children]))
+        else:
+            ready.add(key)
+            push(node)
+            for c in children:
+                if id(c) not in results:
+                    push(c)
     return results[id(formula)]
 
 

@@ -39,6 +39,7 @@ from ltlcomm.logic.ast import (
     Or,
     Release,
     StrongRelease,
+    UnaryOperator,
     Until,
     WeakUntil,
     Xor,
@@ -145,18 +146,18 @@ def nnf(formula: Formula | str) -> Formula:
             return [(node.left, neg), (node.right, neg)]
         return []
 
+    ready: set[tuple[int, bool]] = set()  # the entries whose operands were pushed
     while stack:
-        node, neg = stack[-1]
+        node, neg = stack.pop()
         key = (id(node), neg)
         if key in done:
-            stack.pop()
             continue
         deps = needs(node, neg)
-        pending = [d for d in deps if (id(d[0]), d[1]) not in done]
-        if pending:
-            stack.extend(pending)
+        if deps and key not in ready:
+            ready.add(key)
+            stack.append((node, neg))
+            stack.extend(d for d in deps if (id(d[0]), d[1]) not in done)
             continue
-        stack.pop()
         r = [done[(id(d[0]), d[1])] for d in deps]
         result: Formula
         if isinstance(node, Atom):
@@ -164,11 +165,13 @@ def nnf(formula: Formula | str) -> Formula:
         elif isinstance(node, Constant):
             result = (FALSE if node.value else TRUE) if neg else node
         elif isinstance(node, Not):
-            result = r[0]
-        elif isinstance(node, Finally):
-            result = Globally(r[0]) if neg else Finally(r[0])
-        elif isinstance(node, Globally):
-            result = Finally(r[0]) if neg else Globally(r[0])
+            result = node if not neg and isinstance(node.operand, Atom) else r[0]
+        elif isinstance(node, Finally | Globally):
+            if not neg and r[0] is node.operand:
+                result = node  # unchanged below: the same object
+            else:
+                dual = Globally if isinstance(node, Finally) else Finally
+                result = dual(r[0]) if neg else type(node)(r[0])
         elif isinstance(node, Implies):  # a -> b == !a | b;  !(a -> b) == a & !b
             result = And(r[0], r[1]) if neg else Or(r[0], r[1])
         elif isinstance(node, (Equiv, Xor)):
@@ -179,8 +182,11 @@ def nnf(formula: Formula | str) -> Formula:
             result = equal if positive != neg else differ
         else:
             assert isinstance(node, BinaryOperator)
-            cls = _DUAL[type(node)] if neg else type(node)
-            result = cls(r[0], r[1])
+            if not neg and r[0] is node.left and r[1] is node.right:
+                result = node
+            else:
+                cls = _DUAL[type(node)] if neg else type(node)
+                result = cls(r[0], r[1])
         done[key] = result
     return done[(id(root), False)]
 
@@ -292,70 +298,122 @@ RULES: tuple[Rule, ...] = _rules(
 _METAVARIABLES = frozenset({"a", "b"})
 
 
-def _match(pattern: Formula, node: Formula, binding: dict[str, Formula]) -> bool:
-    # patterns are at most four levels deep, so this recursion is bounded
-    if isinstance(pattern, Atom) and pattern.name in _METAVARIABLES:
-        bound = binding.get(pattern.name)
-        if bound is None:
-            binding[pattern.name] = node
-            return True
-        return bound == node
-    if type(pattern) is not type(node):
-        return False
-    if isinstance(pattern, (Atom, Constant)):
-        return pattern == node
-    return all(_match(p, c, binding) for p, c in zip(pattern.children, node.children, strict=True))
+Binding = dict[str, Formula]
+Matcher = Callable[[Formula, Binding], bool]
+Builder = Callable[[Binding, Callable[[Formula], Formula]], Formula]
 
 
-def _instantiate(
-    pattern: Formula, binding: dict[str, Formula], normalize: Callable[[Formula], Formula]
-) -> Formula:
+def _matcher(pattern: Formula) -> Matcher:
+    """A function ``m(node, binding)`` that tells whether ``node`` has the shape of
+    ``pattern``, binding its metavariables in ``binding`` (the same metavariable twice
+    matches equal subformulas only); made once per rule, it tests the node's classes
+    directly instead of walking the pattern again at every node."""
     if isinstance(pattern, Atom) and pattern.name in _METAVARIABLES:
-        return binding[pattern.name]
-    if isinstance(pattern, (Atom, Constant)):
-        return pattern
-    kids = [_instantiate(p, binding, normalize) for p in pattern.children]
-    return normalize(type(pattern)(*kids))
+        name = pattern.name
+
+        def variable(node: Formula, binding: Binding) -> bool:
+            bound = binding.get(name)
+            if bound is None:
+                binding[name] = node
+                return True
+            return bound is node or bound == node
+
+        return variable
+    if isinstance(pattern, Atom | Constant):
+        leaf = pattern
+
+        def constant(node: Formula, binding: Binding) -> bool:
+            return node == leaf
+
+        return constant
+    cls = type(pattern)
+    if isinstance(pattern, UnaryOperator):
+        inside = _matcher(pattern.operand)
+
+        def unary(node: Formula, binding: Binding) -> bool:
+            return type(node) is cls and inside(node.operand, binding)  # type: ignore[attr-defined]
+
+        return unary
+    assert isinstance(pattern, BinaryOperator)
+    left, right = _matcher(pattern.left), _matcher(pattern.right)
+
+    def binary(node: Formula, binding: Binding) -> bool:
+        return (
+            type(node) is cls
+            and left(node.left, binding)  # type: ignore[attr-defined]
+            and right(node.right, binding)  # type: ignore[attr-defined]
+        )
+
+    return binary
+
+
+def _builder(pattern: Formula) -> Builder:
+    """A function ``b(binding, normalize)`` that builds ``pattern`` with its metavariables
+    replaced by their bindings, ``normalize`` applied to every node it builds."""
+    if isinstance(pattern, Atom) and pattern.name in _METAVARIABLES:
+        name = pattern.name
+        return lambda binding, normalize: binding[name]
+    if isinstance(pattern, Atom | Constant):
+        leaf = pattern
+        return lambda binding, normalize: leaf
+    cls = type(pattern)
+    parts = [_builder(p) for p in pattern.children]
+    if len(parts) == 1:
+        inside = parts[0]
+        return lambda binding, normalize: normalize(cls(inside(binding, normalize)))  # type: ignore[call-arg]
+    left, right = parts
+    return lambda binding, normalize: normalize(
+        cls(left(binding, normalize), right(binding, normalize))  # type: ignore[call-arg]
+    )
 
 
 _Shape = tuple[type[Formula] | None, ...]
+_Compiled = tuple[Matcher, Builder]
 
 
 class _Simplifier:
     def __init__(self, rules: tuple[Rule, ...]):
-        # per root class: (lhs, rhs, the classes its children must have, None for "any")
-        self.by_class: dict[type[Formula], list[tuple[Formula, Formula, _Shape]]] = {}
+        # per root class: (matcher, builder, the classes its children must have, None for
+        # "any")
+        self.by_class: dict[type[Formula], list[tuple[Matcher, Builder, _Shape]]] = {}
         for rule in rules:
             lhs, rhs = rule.patterns
             shape = tuple(
                 None if isinstance(c, Atom) and c.name in _METAVARIABLES else type(c)
                 for c in lhs.children
             )
-            self.by_class.setdefault(type(lhs), []).append((lhs, rhs, shape))
+            entry = (_matcher(lhs), _builder(rhs), shape)
+            self.by_class.setdefault(type(lhs), []).append(entry)
         # per (root class, children's classes): the rules whose shape fits, in order
-        self.fitting: dict[_Shape, list[tuple[Formula, Formula]]] = {}
+        self.fitting: dict[_Shape, list[_Compiled]] = {}
 
-    def _fitting(self, key: _Shape) -> list[tuple[Formula, Formula]]:
+    def _fitting(self, key: _Shape) -> list[_Compiled]:
         cls, kinds = key[0], key[1:]
         assert cls is not None
         got = self.fitting[key] = [
-            (lhs, rhs)
-            for lhs, rhs, shape in self.by_class.get(cls, ())
+            (match, build)
+            for match, build, shape in self.by_class.get(cls, ())
             if all(t is None or t is k for t, k in zip(shape, kinds, strict=True))
         ]
         return got
 
     def node(self, node: Formula) -> Formula:
         """Rewrite at the root of ``node``, whose children are already simplified."""
+        fitting = self.fitting
         while True:
-            key = (type(node), *(type(c) for c in node.children))
-            rules = self.fitting.get(key)
+            if isinstance(node, BinaryOperator):
+                key: _Shape = (type(node), type(node.left), type(node.right))
+            elif isinstance(node, UnaryOperator):
+                key = (type(node), type(node.operand))
+            else:
+                key = (type(node),)
+            rules = fitting.get(key)
             if rules is None:
                 rules = self._fitting(key)
-            for lhs, rhs in rules:
-                binding: dict[str, Formula] = {}
-                if _match(lhs, node, binding):
-                    node = _instantiate(rhs, binding, self.node)
+            for match, build in rules:
+                binding: Binding = {}
+                if match(node, binding):
+                    node = build(binding, self.node)
                     break
             else:
                 return node
@@ -415,6 +473,15 @@ def _flatten(node: Formula, cls: type[BinaryOperator]) -> list[Formula]:
         else:
             out.append(g)
     return out
+
+
+def _left_nested(node: Formula, cls: type[BinaryOperator]) -> bool:
+    """True when ``node`` is the chain :func:`_chain` builds of its operands."""
+    while isinstance(node, cls):
+        if isinstance(node.right, cls):
+            return False
+        node = node.left
+    return True
 
 
 def _chain(cls: type[BinaryOperator], parts: list[Formula]) -> Formula:
@@ -746,20 +813,26 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         if len(parts) < 2:
             return parts
 
-        def covers(q: Formula, p: Formula) -> bool:  # q makes p redundant
+        atoms = [p.atoms for p in parts]
+
+        def covers(j: int, i: int) -> bool:  # parts[j] makes parts[i] redundant
+            if atoms[i] and atoms[j] and atoms[i].isdisjoint(atoms[j]):
+                return False  # what Implication answers at once (no proof without a common atom)
+            p, q = parts[i], parts[j]
             return implies(q, p) if outer is And else implies(p, q)
 
         dropped: set[int] = set()
-        for i, p in enumerate(parts):
-            for j, q in enumerate(parts):
-                if j != i and j not in dropped and covers(q, p) and (j < i or not covers(p, q)):
+        for i in range(len(parts)):
+            for j in range(len(parts)):
+                if j != i and j not in dropped and covers(j, i) and (j < i or not covers(i, j)):
                     dropped.add(i)
                     break
         return [p for k, p in enumerate(parts) if k not in dropped]
 
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
-        parts = first(list(dict.fromkeys(_flatten(node, outer))), outer)
+        operands = _flatten(node, outer)
+        parts = first(list(dict.fromkeys(operands)), outer)
         if len(parts) == 1:
             return parts[0]
         merged: Formula
@@ -776,12 +849,27 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         parts = _absorb(parts, inner)
         parts = implied(parts, outer)
         parts = factor(parts, outer)
+        if (
+            len(parts) == len(operands)
+            and all(p is q for p, q in zip(parts, operands, strict=True))
+            and _left_nested(node, outer)
+        ):
+            return node  # nothing changed (checked before building the chain again)
         result = _chain(outer, parts)
         return node if result == node else result  # unchanged: keep the object
 
+    root = as_formula(formula)
+    inner = _chain_interior(root)
+
     def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
+        within = id(node) in inner
         if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
             node = type(node)(*kids)
+        if within:
+            # an operand of an operand of the same kind: its chain is rewritten once,
+            # whole, at the top (rewriting each prefix of a k-operand chain again made
+            # the rewriting quadratic in k)
+            return node
         if isinstance(node, Finally | Globally):
             return pull(node)
         if isinstance(node, Until) and classes.eventual(node.right):
@@ -803,7 +891,28 @@ def temporal_simplify(formula: Formula | str) -> Formula:
             return node.right
         return node
 
-    return fold(as_formula(formula), combine)
+    return fold(root, combine)
+
+
+def _chain_interior(formula: Formula) -> set[int]:
+    """The ids of the ``&`` (``|``) nodes of ``formula`` whose every parent is a ``&``
+    (``|``) node: the interior of the n-ary chains, which :func:`temporal_simplify`
+    rewrites as one chain, from the top."""
+    below: set[int] = set()
+    top: set[int] = {id(formula)}
+    seen: set[int] = set()
+    stack = [formula]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        kind = type(node)
+        for child in node.children:
+            if type(child) is And or type(child) is Or:
+                (below if type(child) is kind else top).add(id(child))
+            stack.append(child)
+    return below - top
 
 
 def is_syntactic_obligation(formula: Formula | str) -> bool:

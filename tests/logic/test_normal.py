@@ -8,10 +8,12 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlcomm.logic import (
+    And,
     Atom,
     Finally,
     Formula,
     Globally,
+    Or,
     fold,
     holds,
     nnf,
@@ -448,3 +450,46 @@ def test_classes_are_sound_on_random_words():
             found[1] += 1
             equivalent_on_random_words(f, Globally(f), rng, 10)
     assert min(found) >= 50, found
+
+
+def test_chain_interior_is_the_operands_of_same_kind_chains():
+    from ltlcomm.logic.normal import _chain_interior
+
+    f = parse("((a & b) & (c | (d | e))) | ((a & b) & c)")
+    inner = _chain_interior(f)
+    left_and = f.left.left  # (a & b), under an & in the first disjunct
+    d_or_e = f.left.right.right  # (d | e), under an |
+    assert id(left_and) in inner and id(d_or_e) in inner
+    assert id(f) not in inner  # the root
+    assert id(f.left) not in inner and id(f.right) not in inner  # & under |
+    assert id(f.left.right) not in inner  # | under &
+    shared = And(Atom("a"), Atom("b"))
+    g = Or(And(shared, Atom("c")), shared)  # the same object inside a chain and at a top
+    assert id(shared) not in _chain_interior(g)
+
+
+@settings(max_examples=200)
+@given(seeds, st.integers(2, 9))
+def test_temporal_simplify_of_a_chain_is_its_rewriting_as_one_chain(seed, k):
+    # every shape of the same operands (left-nested, right-nested, balanced) gives one
+    # result: the chain is rewritten once, whole, from its top
+    rng = np.random.default_rng(seed)
+    cls = And if rng.random() < 0.5 else Or
+    ops = [nnf(random_formula(rng, int(rng.integers(1, 6)), ATOMS[:3])) for _ in range(k)]
+
+    def build(lo: int, hi: int, how: str) -> Formula:
+        if hi - lo == 1:
+            return ops[lo]
+        mid = {"left": hi - 1, "right": lo + 1, "mid": (lo + hi) // 2}[how]
+        return cls(build(lo, mid, how), build(mid, hi, how))
+
+    results = {str(temporal_simplify(build(0, k, how))) for how in ("left", "right", "mid")}
+    assert len(results) == 1
+
+
+@settings(max_examples=200)
+@given(seeds, st.integers(1, 25))
+def test_nnf_of_a_negation_normal_form_is_the_same_object(seed, size):
+    # nothing to rewrite: no node is built again (later stages compare by identity)
+    f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS))
+    assert nnf(f) is f
