@@ -300,23 +300,28 @@ class _Table:
     def _intern(self, root: Formula) -> int:
         keys: dict[object, int] = {}
         by_obj: dict[int, int] = {}
-        stack: list[tuple[Formula, bool]] = [(root, False)]
+        ready: set[int] = set()  # the nodes whose children were pushed
+        stack: list[Formula] = [root]
+        nodes, kids = self.nodes, self.kids
         while stack:
-            node, ready = stack.pop()
-            if id(node) in by_obj:
+            node = stack.pop()
+            k = id(node)
+            if k in by_obj:
                 continue
-            if not ready:
-                stack.append((node, True))
-                stack.extend((c, False) for c in node.children if id(c) not in by_obj)
+            children = node.children
+            if children and k not in ready:
+                ready.add(k)
+                stack.append(node)
+                stack.extend(c for c in children if id(c) not in by_obj)
                 continue
-            ch = tuple(by_obj[id(c)] for c in node.children)
+            ch = tuple([by_obj[id(c)] for c in children])
             key: object = (type(node), ch) if ch else node
             got = keys.get(key)
             if got is None:
-                got = keys[key] = len(self.nodes)
-                self.nodes.append(node)
-                self.kids.append(ch)
-            by_obj[id(node)] = got
+                got = keys[key] = len(nodes)
+                nodes.append(node)
+                kids.append(ch)
+            by_obj[k] = got
         return by_obj[id(root)]
 
     def _expand(self, i: int) -> list[Term]:
