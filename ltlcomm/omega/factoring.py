@@ -26,6 +26,8 @@ Examples
 
 from __future__ import annotations
 
+import itertools
+from collections import deque
 from collections.abc import Sequence
 from functools import reduce
 
@@ -42,41 +44,48 @@ from ltlcomm.logic import (
     Or,
     Xor,
 )
-from ltlcomm.omega.automaton import GeneralizedBuchiAutomaton
-from ltlcomm.omega.product import product
+from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
+from ltlcomm.omega.guard import Guard
+from ltlcomm.omega.tableau import Budget
 
 __all__ = ["independent_conjuncts", "product_of_parts", "translation_parts"]
 
 
-def _conjuncts(f: Formula) -> list[Formula]:
+# a conjunct: (g, under), the formula ``G g`` when ``under``, else ``g`` (the ``G`` is built
+# only for the parts returned: most formulas have nothing to split)
+_Conjunct = tuple[Formula, bool]
+
+
+def _conjuncts(f: Formula) -> list[_Conjunct]:
     """The conjuncts of ``f`` through ``&`` and ``G`` (``G(x & y)`` gives ``G x`` and
     ``G y``), left to right."""
-    out: list[Formula] = []
-    stack = [f]
+    out: list[_Conjunct] = []
+    stack: list[_Conjunct] = [(f, False)]
     while stack:
-        g = stack.pop()
+        g, under = stack.pop()
         if isinstance(g, And):
-            stack += [g.right, g.left]
-        elif isinstance(g, Globally) and isinstance(g.operand, And):
-            stack += [Globally(g.operand.right), Globally(g.operand.left)]
+            stack += [(g.right, under), (g.left, under)]
+        elif not under and isinstance(g, Globally) and isinstance(g.operand, And):
+            stack += [(g.operand.right, True), (g.operand.left, True)]
         else:
-            out.append(g)
+            out.append((g, under))
     return out
 
 
-def independent_conjuncts(f: Formula) -> list[Formula]:
-    """``f`` as a conjunction of parts that pairwise share no atom, as many as possible
-    by this syntactic splitting (one part, ``f`` itself, when there is nothing to split).
+def _formula(c: _Conjunct) -> Formula:
+    g, under = c
+    return Globally(g) if under else g
 
-    The parts keep the order of their first conjunct in ``f``; within a part the
-    conjuncts keep their order. The conjunction of the parts is equivalent to ``f``.
-    """
+
+def _groups(f: Formula) -> list[list[_Conjunct]]:
+    """The conjuncts of ``f`` grouped by shared atoms (groups in the order of their
+    first conjunct, conjuncts in their order); one group when nothing splits."""
     parts = _conjuncts(f)
     if len(parts) < 2:
-        return [f]
-    groups: list[tuple[set[str], list[Formula]]] = []
+        return [parts]
+    groups: list[tuple[set[str], list[_Conjunct]]] = []
     for p in parts:
-        atoms = set(p.atoms)
+        atoms = set(p[0].atoms)  # the atoms of G g are g's
         touching = [g for g in groups if g[0] & atoms] if atoms else []
         if not touching:
             groups.append((atoms, [p]))
@@ -89,9 +98,26 @@ def independent_conjuncts(f: Formula) -> list[Formula]:
         first[0].update(atoms)
         first[1].append(p)
     if len(groups) < 2:
-        return [f]
+        return [parts]
     order = {id(p): k for k, p in enumerate(parts)}
-    return [reduce(And, sorted(ps, key=lambda p: order[id(p)])) for _, ps in groups]
+    return [sorted(ps, key=lambda p: order[id(p)]) for _, ps in groups]
+
+
+def _conjunction(group: list[_Conjunct]) -> Formula:
+    return reduce(And, [_formula(c) for c in group])
+
+
+def independent_conjuncts(f: Formula) -> list[Formula]:
+    """``f`` as a conjunction of parts that pairwise share no atom, as many as possible
+    by this syntactic splitting (one part, ``f`` itself, when there is nothing to split).
+
+    The parts keep the order of their first conjunct in ``f``; within a part the
+    conjuncts keep their order. The conjunction of the parts is equivalent to ``f``.
+    """
+    groups = _groups(f)
+    if len(groups) < 2:
+        return [f]
+    return [_conjunction(g) for g in groups]
 
 
 _BOOLEAN = (Constant, Atom, Not, And, Or, Implies, Equiv, Xor)
@@ -136,21 +162,112 @@ def translation_parts(f: Formula) -> list[Formula]:
     >>> [str(g) for g in translation_parts(parse("G(a & b & F c & F d)"))]
     ['G(a & b & F c & F d)']
     """
-    parts = independent_conjuncts(f)
-    one = [_one_state(p) for p in parts]
-    simple = [p for p, o in zip(parts, one, strict=True) if o]
-    out = [p for p, o in zip(parts, one, strict=True) if not o]
-    if len(out) < 2:
+    groups = _groups(f)
+    if len(groups) < 2:
         return [f]
+    one = [_one_state_group(g) for g in groups]
+    if sum(not o for o in one) < 2:
+        return [f]
+    out = [_conjunction(g) for g, o in zip(groups, one, strict=True) if not o]
+    simple = [_conjunction(g) for g, o in zip(groups, one, strict=True) if o]
     if simple:
         out.append(reduce(And, simple))
     return out
 
 
+def _one_state_group(group: list[_Conjunct]) -> bool:
+    """:func:`_one_state` of the group's conjunction, without building it."""
+    if len(group) == 1:
+        g, under = group[0]
+        if not under:
+            return _one_state(g)
+        return _propositional(g) or (isinstance(g, Finally) and _propositional(g.operand))
+    # a conjunction is of one state when it is propositional: no G in it
+    return all(not under and _propositional(g) for g, under in group)
+
+
 def product_of_parts(
-    parts: Sequence[GeneralizedBuchiAutomaton], budget: object = None
+    parts: Sequence[GeneralizedBuchiAutomaton], budget: Budget | None = None
 ) -> GeneralizedBuchiAutomaton:
-    """The synchronous product of the parts' automata (the acceptance sets of all parts,
-    side by side), left to right; ``budget`` (a :class:`~ltlcomm.omega.tableau.Budget`)
-    is checked between two products and inside each."""
-    return reduce(lambda a, b: product(a, b, budget=budget, names=False), parts)
+    """The synchronous product of the parts' automata, all at once: a state is a tuple of
+    the parts' states, the acceptance sets of the parts lie side by side (the sets of
+    part ``i`` shifted by the numbers of sets before it). ``budget`` (a
+    :class:`~ltlcomm.omega.tableau.Budget`) is checked every 64 states.
+
+    The same automaton as the products two at a time, left to right
+    (``product(product(a, b), c)``: same numbering of the states, same edges in the same
+    order), without their intermediate automata (response(5) built four of them, of
+    2 to 16 states, for a product of 32).
+    """
+    if len(parts) == 1:
+        return parts[0]
+    atoms = parts[0].atoms
+    for p in parts[1:]:
+        atoms = atoms + tuple(x for x in p.atoms if x not in atoms)
+    # per part, per state: its edges (guard over all atoms, target, shifted marks)
+    outs: list[dict[int, list[tuple[Guard, int, frozenset[int]]]]] = []
+    shift = 0
+    for p in parts:
+        out: dict[int, list[tuple[Guard, int, frozenset[int]]]] = {}
+        for e, m in zip(p.edges, p.marks, strict=True):
+            marks = frozenset(x + shift for x in m) if shift and m else m
+            out.setdefault(e.src, []).append((e.guard.with_atoms(atoms), e.dst, marks))
+        outs.append(out)
+        shift += p.num_sets
+    ids: dict[tuple[int, ...], int] = {}
+    queue: deque[tuple[int, ...]] = deque()
+
+    def state(t: tuple[int, ...]) -> int:
+        v = ids.get(t)
+        if v is None:
+            v = ids[t] = len(ids)
+            queue.append(t)
+        return v
+
+    initial = [state(t) for t in itertools.product(*(sorted(p.initial) for p in parts))]
+    edges: list[Edge] = []
+    marks: list[frozenset[int]] = []
+    none: frozenset[int] = frozenset()
+    # the conjunctions of guards, by the guards' ids: the guards of the parts and these
+    # conjunctions stay alive until the end, so an id is not reused (E(5): 585 of them
+    # for 32 states, 75 distinct)
+    conjunction: dict[tuple[int, int], Guard] = {}
+    done = 0
+    while queue:
+        t = queue.popleft()
+        src = ids[t]
+        done += 1
+        if budget is not None and done & 63 == 0:
+            budget.check("the product")
+        # the moves of the first parts, extended part by part (a false guard drops the
+        # move as soon as it appears): the order of the products two at a time
+        moves: list[tuple[Guard | None, tuple[int, ...], frozenset[int]]] = [(None, (), none)]
+        for out, q in zip(outs, t, strict=True):
+            here = out.get(q, ())
+            longer = []
+            for g, dsts, m in moves:
+                for g2, d2, m2 in here:
+                    if g is None:
+                        both = g2
+                    else:
+                        key = (id(g), id(g2))
+                        got = conjunction.get(key)
+                        if got is None:
+                            got = conjunction[key] = g & g2
+                        both = got
+                    if not both.is_false:
+                        longer.append((both, (*dsts, d2), m | m2))
+            moves = longer
+        for g, dsts, m in moves:
+            assert g is not None
+            edges.append(Edge(src, g, state(dsts)))
+            marks.append(m)
+    return GeneralizedBuchiAutomaton(
+        num_states=len(ids),
+        initial=initial,
+        edges=edges,
+        marks=marks,
+        num_sets=shift,
+        atoms=atoms,
+        metadata={"backend": "product", "formula": ""},
+    )

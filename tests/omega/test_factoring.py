@@ -179,3 +179,53 @@ def test_the_product_honours_the_budget():
         product_of_parts(big, spent)
     with pytest.raises(BackendTimeout):
         translate(" & ".join(f"(G F a{i} | F G b{i})" for i in range(7)), "tableau", timeout=0.05)
+
+
+def _pairwise(parts):
+    from functools import reduce
+
+    from ltlcomm.omega.product import product
+
+    return reduce(lambda a, b: product(a, b, names=False), parts)
+
+
+def _letters(atoms):
+    return [{a for i, a in enumerate(atoms) if bits >> i & 1} for bits in range(1 << len(atoms))]
+
+
+@pytest.mark.parametrize("same_atoms", [True, False])
+def test_product_of_parts_is_the_products_two_at_a_time(same_atoms):
+    # one pass over tuples of states builds the automaton the pairwise products build:
+    # same states in the same order, same edges (same guards when all parts have the
+    # same atoms, as in the pipeline; the same letters otherwise), same marks
+    rng = np.random.default_rng(11)
+    for seed in range(40):
+        k = int(rng.integers(2, 5))
+        parts = []
+        for j in range(k):
+            atoms = ("a", "b", "c") if same_atoms else (("a", "b"), ("c",), ("b", "d"), ("e",))[j]
+            parts.append(
+                random_automaton(
+                    int(rng.integers(1, 5)),
+                    atoms,
+                    density=float(rng.uniform(0.2, 0.8)),
+                    acceptance="edges",
+                    sets=int(rng.integers(0, 3)),
+                    seed=1000 * seed + j,
+                )
+            )
+        got, want = product_of_parts(parts), _pairwise(parts)
+        assert (got.num_states, got.initial, got.num_sets, got.atoms) == (
+            want.num_states,
+            want.initial,
+            want.num_sets,
+            want.atoms,
+        )
+        assert got.marks == want.marks
+        assert [(e.src, e.dst) for e in got.edges] == [(e.src, e.dst) for e in want.edges]
+        if same_atoms:
+            assert [e.guard for e in got.edges] == [e.guard for e in want.edges]
+        for e, f in zip(got.edges, want.edges, strict=True):
+            assert [e.guard.evaluate(x) for x in _letters(got.atoms)] == [
+                f.guard.evaluate(x) for x in _letters(got.atoms)
+            ]
