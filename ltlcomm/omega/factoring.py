@@ -210,8 +210,8 @@ def product_of_parts(
     for p in parts:
         out: dict[int, list[tuple[Guard, int, frozenset[int]]]] = {}
         for e, m in zip(p.edges, p.marks, strict=True):
-            marks = frozenset(x + shift for x in m) if shift and m else m
-            out.setdefault(e.src, []).append((e.guard.with_atoms(atoms), e.dst, marks))
+            moved = frozenset(x + shift for x in m) if shift and m else m
+            out.setdefault(e.src, []).append((e.guard.with_atoms(atoms), e.dst, moved))
         outs.append(out)
         shift += p.num_sets
     ids: dict[tuple[int, ...], int] = {}
@@ -244,7 +244,7 @@ def product_of_parts(
         moves: list[tuple[Guard | None, tuple[int, ...], frozenset[int]]] = [(None, (), none)]
         for out, q in zip(outs, t, strict=True):
             here = out.get(q, ())
-            longer = []
+            longer: list[tuple[Guard | None, tuple[int, ...], frozenset[int]]] = []
             for g, dsts, m in moves:
                 for g2, d2, m2 in here:
                     if g is None:
