@@ -221,3 +221,134 @@ def test_the_alphabet_pairs_each_letter_with_its_class(exclusive):
             rep = letters[holding[0]]
             assert all(e.guard.evaluate_mask(x) == e.guard.evaluate_mask(rep) for e in aut.edges)
         assert all(g.evaluate_mask(m) for g, m in zip(classes, letters, strict=True)), k
+
+
+def test_lasso_runs_by_hand():
+    # states: 0 --a--> 1, 1 --true--> 1 (accepting), 0 --!a--> 0; and a nondeterministic
+    # variant where 0 also guesses on any letter into 2, a rejecting state looping on b
+    from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    from ltlcomm.omega.wdba import _LassoRuns
+
+    atoms = ("a", "b")
+    a, na, t, b = (Guard.parse(x, atoms) for x in ("a", "!a", "true", "b"))
+    det = BuchiAutomaton(
+        num_states=2,
+        initial={0},
+        accepting={1},
+        atoms=atoms,
+        edges=[Edge(0, a, 1), Edge(0, na, 0), Edge(1, t, 1)],
+    )
+    letters = [0, 1, 2, 3]  # {}, {a}, {b}, {a, b}
+    runs = _LassoRuns(det, letters)
+    assert runs.deterministic
+    assert runs.accepts([], [1]) and runs.accepts([0, 2], [1]) and runs.accepts([], [0, 3])
+    assert runs.accepts([1], [0])  # the a leads into 1 for good
+    assert not runs.accepts([], [0]) and not runs.accepts([2], [2, 0])
+    nondet = BuchiAutomaton(
+        num_states=3,
+        initial={0},
+        accepting={1},
+        atoms=atoms,
+        edges=[Edge(0, a, 1), Edge(0, na, 0), Edge(1, t, 1), Edge(0, t, 2), Edge(2, b, 2)],
+    )
+    runs = _LassoRuns(nondet, letters)
+    assert not runs.deterministic
+    assert runs.accepts([], [0, 1])  # the a of the cycle leads into 1
+    assert not runs.accepts([0], [2])  # 2 reads b forever but rejects
+    assert not runs.accepts([], [2, 2, 0])  # never an a: stuck in 0 or 2, both rejecting
+    assert runs.accepts([3], [2])  # the first a goes to 1
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(0, 10**6), st.integers(1, 7), st.floats(0.1, 0.7), st.integers(1, 3))
+def test_lasso_runs_agree_with_accepts(seed, states, density, initial):
+    # the tables' verdicts against emptiness.accepts (the product of the automaton with
+    # the word's positions), on random automata (and their powerset WDBAs, deterministic)
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.guard import mask_letter
+    from ltlcomm.omega.letters import letter_classes
+    from ltlcomm.omega.wdba import _LassoRuns
+
+    rng = np.random.default_rng(seed)
+    aut = random_automaton(states, 2, density=density, initial=min(initial, states), seed=rng)
+    candidates = [aut]
+    wdba = powerset_wdba(aut)
+    if wdba is not None:
+        candidates.append(wdba)
+    for x in candidates:
+        letters = letter_classes([e.guard for e in x.edges], x.atoms)
+        runs = _LassoRuns(x, letters)
+        for _ in range(25):
+            u = rng.integers(0, len(letters), int(rng.integers(0, 4))).tolist()
+            v = rng.integers(0, len(letters), int(rng.integers(1, 4))).tolist()
+            expected = x.accepts(
+                [mask_letter(letters[i], x.atoms) for i in u],
+                [mask_letter(letters[i], x.atoms) for i in v],
+            )
+            assert runs.accepts(u, v) == expected, (seed, u, v)
+
+
+def _refuted_slowly(w, aut, *, exclusive=False, samples=60, seed=0):
+    # refuted_on_words's words, checked by emptiness.accepts
+    from ltlcomm.omega.guard import mask_letter
+    from ltlcomm.omega.letters import letter_classes
+
+    guards = [e.guard for e in (*w.edges, *aut.edges)]
+    masks = letter_classes(guards, aut.atoms, exclusive=exclusive)
+    rng = np.random.default_rng(seed)
+    starts = rng.integers(0, 4, samples).tolist()
+    turns = rng.integers(1, 4, samples).tolist()
+    picks = rng.integers(0, len(masks), (samples, 6)).tolist()
+    for i, j, word in zip(starts, turns, picks, strict=True):
+        u = [mask_letter(masks[k], aut.atoms) for k in word[:i]]
+        v = [mask_letter(masks[k], aut.atoms) for k in word[i : i + j]]
+        if w.accepts(u, v) and not aut.accepts(u, v):
+            return True
+    return False
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_refuted_on_words_against_accepts_and_inclusion(exclusive):
+    # the same verdict as the words checked by emptiness.accepts; a refutation is right
+    # (the WDBA is not contained: inclusion.contains), and an automaton never refutes
+    # itself; the WDBAs of non-obligations (F G, G F) get refuted
+    from ltlcomm.omega.inclusion import contains
+    from ltlcomm.omega.wdba import refuted_on_words
+
+    rng = np.random.default_rng(23)
+    refuted = kept = 0
+    for k in range(60):
+        text = ("F G a & ", "G F b | ", "")[k % 3] + str(
+            random_formula(rng, int(rng.integers(2, 10)), ATOMS)
+        )
+        aut = translate(text, "tableau", exclusive=exclusive)
+        w = powerset_wdba(aut, exclusive=exclusive)
+        if w is None:
+            continue
+        for samples in (12, 60):
+            got = refuted_on_words(w, aut, exclusive=exclusive, samples=samples, seed=k)
+            assert got == _refuted_slowly(w, aut, exclusive=exclusive, samples=samples, seed=k)
+            if got and not exclusive:
+                assert not contains(aut, w), text
+        assert not refuted_on_words(aut, aut, exclusive=exclusive, seed=k)
+        refuted += got
+        kept += not got
+    assert refuted >= 5 and kept >= 5
+
+
+@settings(max_examples=80, deadline=None)
+@given(st.integers(0, 10**6), st.integers(1, 6))
+def test_class_guards_united_at_once(seed, count):
+    # powerset_wdba unites the classes' cubes of one target in one normalisation: the
+    # same guard as uniting them one by one (normalisation keeps the cubes no other
+    # cube absorbs, whatever the grouping)
+    import functools
+
+    from ltlcomm.omega import Guard
+    from ltlcomm.omega.generate import _guard
+
+    rng = np.random.default_rng(seed)
+    guards = [_guard(rng, ATOMS) for _ in range(count)]
+    at_once = Guard(tuple(c for g in guards for c in g.cubes), ATOMS)
+    one_by_one = functools.reduce(lambda x, y: x | y, guards)
+    assert at_once == one_by_one and at_once.cubes == one_by_one.cubes
