@@ -24,7 +24,7 @@ __all__ = ["clear_caches"]
 
 def clear_caches() -> None:
     """Empty every cache of the translation pipeline (see the module docstring)."""
-    from ltlcomm.omega import guard, letters, simulation
+    from ltlcomm.omega import determinism, guard, letters, simulation
     from ltlcomm.omega.tableau import rewritten
 
     rewritten.cache_clear()
@@ -34,3 +34,4 @@ def clear_caches() -> None:
     letters._LETTER_BITS.clear()
     guard._restricted.cache_clear()
     guard._prime_cover.cache_clear()
+    determinism._KNOWN.clear()

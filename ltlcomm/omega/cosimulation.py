@@ -246,6 +246,12 @@ def reduce_iterated(
     clean = 0  # how many stages in a row removed no state and no edge
     for k in range(2 * max_rounds):
         smaller = stages[k % 2](aut, exclusive=exclusive, budget=budget)
+        if smaller is aut and k % 2 == 1:
+            # the backward stage kept its input, the forward stage's output, trimmed (or
+            # its trimmed input, kept too): the forward stage would keep it again
+            # (:func:`~ltlcomm.omega.simulation.reduce_simulation` is idempotent after
+            # trimming), and the loop would end there with this automaton
+            break
         if smaller is not aut:
             smaller = trim(smaller)
         if (smaller.num_states, len(smaller.edges)) == (aut.num_states, len(aut.edges)):

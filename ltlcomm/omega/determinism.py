@@ -29,7 +29,27 @@ def is_deterministic(
 ) -> bool:
     """Whether ``aut`` has at most one initial state and, from every state, pairwise
     disjoint guards (at most one successor per letter; per exclusive letter, with
-    ``exclusive``)."""
+    ``exclusive``).
+
+    The answers for the last few automata are remembered by identity (automata are
+    immutable): the stages of a translation ask up to six times about the same few."""
+    key = (id(aut), exclusive)
+    known = _KNOWN.get(key)
+    if known is not None and known[0] is aut:
+        return known[1]
+    answer = _is_deterministic(aut, exclusive)
+    if len(_KNOWN) >= _REMEMBERED:
+        _KNOWN.clear()
+    # the automaton is kept with its answer, so that its id is not reused meanwhile
+    _KNOWN[key] = (aut, answer)
+    return answer
+
+
+_REMEMBERED = 16
+_KNOWN: dict[tuple[int, bool], tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, bool]] = {}
+
+
+def _is_deterministic(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
     if len(aut.initial) > 1:
         return False
     guards = list(dict.fromkeys(e.guard for e in aut.edges))

@@ -668,7 +668,24 @@ def _small_simulation(
 def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None = None) -> A:
     """Quotient by direct-simulation equivalence, then prune little brothers (see the
     module docstring). With ``exclusive`` only the exclusive letters matter, and the
-    guards of the result are restricted to them."""
+    guards of the result are restricted to them.
+
+    Idempotent after trimming: for a trimmed ``aut`` (restricted to exclusive letters,
+    with ``exclusive``), ``reduce_simulation(trim(reduce_simulation(aut)))`` returns its
+    input itself, so the callers do not ask again (tested on random automata):
+
+    - the quotient's simulation is the order ``aut``'s induces on the classes;
+    - pruning keeps that relation: a pruned move is answered by the kept move into a
+      maximal bigger brother (with at least its marks), and conversely "simulated in
+      ``aut`` then simulated after pruning" is a simulation of ``aut``. The same
+      argument keeps every state's language, so every state stays live, and trimming
+      only removes states no longer reachable, which changes no other state's moves;
+    - so on the result no two states simulate each other, no initial state is
+      simulated by another, there is one edge per (source, target, marks), and no edge
+      shares a letter with an edge into a strictly bigger brother (those letters were
+      removed from it; restricting to exclusive letters again changes nothing): nothing
+      merges, nothing is pruned, and the guards come out as they went in.
+    """
     n = aut.num_states
     if n == 0:
         return aut

@@ -56,16 +56,17 @@ def reduce(
 def _reduce_trimmed(aut: A, *, exclusive: bool, max_rounds: int, budget: Budget | None) -> A:
     """:func:`reduce` on an automaton trimmed already (restricted to exclusive letters,
     with ``exclusive``): the pipeline trims before it asks for the simulation's cost, and
-    trimming again found nothing (0.35 ms of Q(4)'s 19 ms)."""
-    for _ in range(max_rounds):
-        before = (aut.num_states, len(aut.edges))
-        smaller = reduce_simulation(aut, exclusive=exclusive, budget=budget)
-        if smaller is aut:  # nothing to merge or prune
-            break
-        aut = trim(smaller)
-        if (aut.num_states, len(aut.edges)) == before:
-            break
-    return aut
+    trimming again found nothing (0.35 ms of Q(4)'s 19 ms).
+
+    One round is all the rounds: on a trimmed automaton, the simulation's reduction
+    trimmed is a fixpoint of the reduction
+    (:func:`~ltlcomm.omega.simulation.reduce_simulation` is idempotent after trimming),
+    so a second round would return its input, and the loop over ``max_rounds`` rounds
+    ended there."""
+    if max_rounds < 1:
+        return aut
+    smaller = reduce_simulation(aut, exclusive=exclusive, budget=budget)
+    return aut if smaller is aut else trim(smaller)
 
 
 def _nonempty_shape(aut: BuchiAutomaton) -> BuchiAutomaton:

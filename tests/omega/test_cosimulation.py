@@ -348,3 +348,54 @@ def test_the_shortcut_of_reduce_cosimulation_changes_nothing(exclusive, shortcut
             fired += 1
             assert slow is aut, k
     assert fired >= (20 if exclusive else 100), fired  # of 326 (28 and 134 now)
+
+
+def _iterated_to_the_end(aut, *, exclusive=False, max_rounds=6):
+    # reduce_iterated without its early stop: the stages alternate until two in a row
+    # remove nothing; and the number of forward stages run
+    from ltlcomm.omega.exclusive import restrict_exclusive
+    from ltlcomm.omega.simulation import reduce_simulation
+    from ltlcomm.omega.trim import trim
+
+    aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    stages = (reduce_simulation, reduce_cosimulation)
+    clean = forward = 0
+    for k in range(2 * max_rounds):
+        forward += k % 2 == 0
+        smaller = stages[k % 2](aut, exclusive=exclusive)
+        if smaller is not aut:
+            smaller = trim(smaller)
+        same = (smaller.num_states, len(smaller.edges)) == (aut.num_states, len(aut.edges))
+        clean = clean + 1 if same else 0
+        aut = smaller
+        if clean == 2:
+            break
+    return aut, forward
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_early_stop_of_reduce_iterated_changes_nothing(exclusive, shortcut_corpus):
+    # reduce_iterated stops when the backward stage keeps its input (the forward stage
+    # would keep it too): the very same automaton as alternating to the end, on the
+    # automata of the shortcuts' corpus and the waiting states (where the forward stage
+    # finds nothing, the backward one merges); the stop saves a forward stage on many
+    from ltlcomm.omega import cosimulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    saved = 0
+    for k, aut in enumerate([_waiting_states(), *shortcut_corpus]):
+        calls: list[int] = []
+        original = cosimulation.reduce_simulation
+
+        def spy(x, original=original, calls=calls, **kw):
+            calls.append(1)
+            return original(x, **kw)
+
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(cosimulation, "reduce_simulation", spy)
+            fast = reduce_iterated(aut, exclusive=exclusive)
+        slow, forward = _iterated_to_the_end(aut, exclusive=exclusive)
+        assert to_hoa(fast) == to_hoa(slow), k
+        assert len(calls) <= forward, k
+        saved += len(calls) < forward
+    assert saved >= (20 if exclusive else 40), saved

@@ -54,3 +54,22 @@ def test_against_letter_enumeration_on_random_automata():
             assert got == _by_letters(aut, exclusive), (seed, exclusive)
             seen[got] += 1
     assert min(seen.values()) >= 50
+
+
+def test_remembered_answers_follow_the_automaton():
+    # the answers are remembered by identity: automata made and dropped one after the
+    # other (their ids are reused) and each asked several times, exclusive or not, get
+    # the oracle's answer every time
+    from ltlcomm.omega import determinism
+
+    seen = {True: 0, False: 0}
+    for seed in range(300):
+        aut = random_automaton(
+            2 + seed % 4, 2, density=(0.15, 0.3, 0.5)[seed % 3], seed=seed, initial=1
+        )
+        for exclusive in (False, True, False, True):
+            got = is_deterministic(aut, exclusive=exclusive)
+            assert got == _by_letters(aut, exclusive), (seed, exclusive)
+            seen[got] += 1
+        assert len(determinism._KNOWN) <= determinism._REMEMBERED
+    assert min(seen.values()) >= 100

@@ -510,3 +510,42 @@ def test_the_shortcut_of_reduce_simulation_changes_nothing(exclusive, shortcut_c
             fired += 1
             assert slow is aut, k  # it fires only where the reduction finds nothing
     assert fired >= (4 if exclusive else 20), fired  # of 326 (6 and 28 now)
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_reduce_simulation_is_idempotent_after_trimming(exclusive, shortcut_corpus):
+    # the callers (reduce_iterated, the GBA round) do not ask again after a reduction
+    # that changed something: trimmed, its result is returned itself by the reduction
+    # (Büchi and generalized automata, random ones and the tableau's; more random
+    # automata here, with two initial states and denser edges)
+    import numpy as np
+
+    from ltlcomm.omega.exclusive import restrict_exclusive
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.trim import trim
+
+    corpus = list(shortcut_corpus)
+    rng = np.random.default_rng(41)
+    for k in range(300):
+        acceptance = ("states", "edges")[k % 2]
+        corpus.append(
+            random_automaton(
+                int(rng.integers(2, 9)),
+                1 + k % 3,
+                density=float(rng.uniform(0.1, 0.6)),
+                acceptance=acceptance,
+                sets=1 + k % 3 if acceptance == "edges" else 1,
+                initial=1 + k % 2,
+                seed=rng,
+            )
+        )
+    changed = 0
+    for k, aut in enumerate(corpus):
+        x = restrict_exclusive(aut) if exclusive else trim(aut)
+        once = reduce_simulation(x, exclusive=exclusive)
+        if once is x:
+            continue
+        changed += 1
+        y = trim(once)
+        assert reduce_simulation(y, exclusive=exclusive) is y, k
+    assert changed >= (60 if exclusive else 150), changed

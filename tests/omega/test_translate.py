@@ -297,3 +297,38 @@ def test_clear_caches_empties_every_cache_of_the_pipeline():
     clear_caches()
     assert [name for name, obj in wrappers if obj.cache_info().currsize] == []
     assert not letters._LETTER_CLASSES and not letters._LETTER_BITS
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_one_round_of_reduce_is_all_its_rounds(exclusive, shortcut_corpus):
+    # _reduce_trimmed runs one simulation round: the same automaton as rounds until one
+    # changes nothing (the loop it replaces), on the automata of the shortcuts' corpus
+    import importlib
+
+    from ltlcomm.omega.hoa import to_hoa
+    from ltlcomm.omega.simulation import reduce_simulation
+    from ltlcomm.omega.trim import trim
+
+    translate_module = importlib.import_module("ltlcomm.omega.translate")
+
+    def rounds(aut, max_rounds):
+        for _ in range(max_rounds):
+            before = (aut.num_states, len(aut.edges))
+            smaller = reduce_simulation(aut, exclusive=exclusive)
+            if smaller is aut:
+                break
+            aut = trim(smaller)
+            if (aut.num_states, len(aut.edges)) == before:
+                break
+        return aut
+
+    changed = 0
+    for k, aut in enumerate(shortcut_corpus):
+        x = restrict_exclusive(aut) if exclusive else trim(aut)
+        for max_rounds in (1, 4):
+            got = translate_module._reduce_trimmed(
+                x, exclusive=exclusive, max_rounds=max_rounds, budget=None
+            )
+            assert to_hoa(got) == to_hoa(rounds(x, max_rounds)), (k, max_rounds)
+        changed += got is not x
+    assert changed >= 60, changed  # 100 and 101 of 326
