@@ -32,6 +32,7 @@ def clear_caches() -> None:
     simulation._pruned.cache_clear()
     letters._LETTER_CLASSES.clear()
     letters._LETTER_BITS.clear()
+    letters._holding.cache_clear()
     guard._restricted.cache_clear()
     guard._prime_cover.cache_clear()
     determinism._KNOWN.clear()

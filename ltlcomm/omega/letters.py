@@ -21,6 +21,7 @@ Examples
 
 from __future__ import annotations
 
+import functools
 from collections.abc import Sequence
 
 import numpy as np
@@ -65,16 +66,14 @@ def _letter_classes(
     distinct: list[Guard], atoms: Sequence[str], exclusive: bool
 ) -> tuple[int, ...]:
     if exclusive or len(atoms) <= _ENUMERATE_LIMIT:
+        if not distinct:
+            return (0,)
+        count = len(atoms) + 1 if exclusive else 1 << len(atoms)
+        if count * len(distinct) <= _SMALL:
+            return _refined_classes(distinct, len(atoms), exclusive)
         letters = np.array(
             exclusive_letters(atoms) if exclusive else range(1 << len(atoms)), dtype=np.int64
         )
-        if not distinct:
-            return (int(letters[0]),)
-        if len(letters) * len(distinct) <= _SMALL:
-            seen: dict[tuple[bool, ...], int] = {}
-            for m in letters.tolist():
-                seen.setdefault(tuple(g.evaluate_mask(m) for g in distinct), m)
-            return tuple(sorted(seen.values()))
         # a letter's class is its column of the table, packed into bytes (np.unique(table,
         # axis=0), which sorted rows of 1024 fields, took 90 ms of response(5)'s 250)
         packed = np.packbits(_satisfying_table(distinct, letters.tolist()), axis=0)
@@ -93,6 +92,48 @@ def _letter_classes(
         regions = nxt
     picks = [r.pick() for r in regions]
     return tuple(sorted(m for m in picks if m is not None))
+
+
+def _refined_classes(distinct: Sequence[Guard], k: int, exclusive: bool) -> tuple[int, ...]:
+    """:func:`_letter_classes` for few letters: the letters (all ``2^k``, or the
+    exclusive ones) as the bits of one integer, each guard's letters computed cube by
+    cube from each atom's letters, and the partition refined guard by guard; each
+    class is represented by its first letter (the least: the letters are in increasing
+    order), the representatives sorted. The same classes as comparing the letters'
+    columns of truth values, and cheaper (a few integer operations per cube)."""
+    letters = _letters(k, exclusive)
+    holding = _holding(k, exclusive)  # holding[i]: the letters holding atom i
+    everything = (1 << len(letters)) - 1
+    blocks = [everything]
+    for g in distinct:
+        read = 0
+        for p, n in g.cubes:
+            cube = everything
+            while p:
+                b = p & -p
+                p ^= b
+                cube &= holding[b.bit_length() - 1]
+            while n:
+                b = n & -n
+                n ^= b
+                cube &= ~holding[b.bit_length() - 1]
+            read |= cube
+        if read and read != everything:
+            blocks = [part for x in blocks for part in (x & read, x & ~read) if part]
+    return tuple(sorted(letters[(x & -x).bit_length() - 1] for x in blocks))
+
+
+def _letters(k: int, exclusive: bool) -> Sequence[int]:
+    # the letters over k atoms, or the exclusive ones (as exclusive_letters orders them)
+    return (0, *(1 << i for i in range(k))) if exclusive else range(1 << k)
+
+
+@functools.lru_cache(maxsize=64)
+def _holding(k: int, exclusive: bool) -> tuple[int, ...]:
+    """Per atom ``i < k``: the letters that hold it, as bits over the indices of the
+    letters (all ``2^k``, or the exclusive ones)."""
+    letters = _letters(k, exclusive)
+    return tuple(sum(1 << j for j, m in enumerate(letters) if m >> i & 1) for i in range(k))
 
 
 def _satisfying_table(guards: Sequence[Guard], letters: Sequence[int]) -> np.ndarray:

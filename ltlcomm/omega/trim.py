@@ -22,7 +22,7 @@ from __future__ import annotations
 from typing import Any, TypeVar, cast
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.scc import strongly_connected_components
+from ltlcomm.omega.scc import tarjan
 
 __all__ = ["renumber", "trim", "useful_states"]
 
@@ -31,24 +31,55 @@ A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
 
 def useful_states(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> frozenset[int]:
     """The states that are reachable and can reach an accepting SCC."""
-    sccs = strongly_connected_components(aut, reachable_only=True)
-    reach = set().union(*(c.states for c in sccs)) if sccs else set()
-    good: set[int] = set()
-    for c in sccs:  # reverse topological order: successors come first
-        if c.accepting:
-            good |= c.states
-    pred: dict[int, list[int]] = {}
-    for e in aut.edges:
+    # the SCCs of strongly_connected_components(aut, reachable_only=True), decided here
+    # without building them (a trim is asked for after every reduction stage)
+    n = aut.num_states
+    adj: list[list[int]] = [[] for _ in range(n)]
+    pred: list[list[int]] = [[] for _ in range(n)]
+    live = []  # the indices of the edges with a satisfiable guard
+    for k, e in enumerate(aut.edges):
         if e.guard.cubes:
-            pred.setdefault(e.dst, []).append(e.src)
+            adj[e.src].append(e.dst)
+            pred[e.dst].append(e.src)
+            live.append(k)
+    comps = tarjan(adj, sorted(aut.initial))
+    comp_of = [-1] * n
+    for c, members in enumerate(comps):
+        for v in members:
+            comp_of[v] = c
+    # accepting SCCs: an internal edge, and an accepting state (Büchi) or every mark on
+    # the internal edges (generalized)
+    good: set[int] = set()
+    if isinstance(aut, GeneralizedBuchiAutomaton):
+        full = (1 << aut.num_sets) - 1
+        got = [-1] * len(comps)  # -1: no internal edge
+        for k in live:
+            e = aut.edges[k]
+            c = comp_of[e.src]
+            if c >= 0 and comp_of[e.dst] == c:
+                got[c] = max(got[c], 0) | sum(1 << x for x in aut.marks[k])
+        for c, members in enumerate(comps):
+            if got[c] >= 0 and got[c] & full == full:
+                good.update(members)
+    else:
+        internal = [False] * len(comps)
+        for k in live:
+            e = aut.edges[k]
+            c = comp_of[e.src]
+            if c >= 0 and comp_of[e.dst] == c:
+                internal[c] = True
+        accepting = aut.accepting
+        for c, members in enumerate(comps):
+            if internal[c] and any(v in accepting for v in members):
+                good.update(members)
     stack = list(good)
     while stack:
         q = stack.pop()
-        for p in pred.get(q, ()):
-            if p not in good and p in reach:
+        for p in pred[q]:
+            if p not in good and comp_of[p] >= 0:
                 good.add(p)
                 stack.append(p)
-    return frozenset(good & reach)
+    return frozenset(good)
 
 
 def renumber(aut: A, keep: frozenset[int] | set[int]) -> A:

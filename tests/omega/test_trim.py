@@ -3,7 +3,7 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlcomm.omega import BuchiAutomaton, Edge, Guard, trim
+from ltlcomm.omega import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton, Guard, trim
 from ltlcomm.omega.trim import useful_states
 
 
@@ -38,3 +38,53 @@ def test_trim_keeps_the_language(data, automaton_strategy, word_strategy):
         u, v = data.draw(word_strategy(("a",)))
         assert small.accepts(u, v) == aut.accepts(u, v)
     assert small.is_empty() == aut.is_empty() == (small.num_states == 0)
+
+
+def _started_at(aut, q):
+    if isinstance(aut, BuchiAutomaton):
+        return aut.replace(initial={q})
+    return GeneralizedBuchiAutomaton(
+        num_states=aut.num_states,
+        initial={q},
+        edges=aut.edges,
+        marks=aut.marks,
+        num_sets=aut.num_sets,
+        atoms=aut.atoms,
+    )
+
+
+def test_useful_states_by_their_definition():
+    # useful: reachable from an initial state (satisfiable edges) and with a nonempty
+    # language from there (emptiness.is_empty from that state); Büchi and generalized
+    # random automata, false guards and several initial states included
+    import numpy as np
+
+    from ltlcomm.omega.generate import random_automaton
+
+    rng = np.random.default_rng(12)
+    kept = dropped = 0
+    for k in range(400):
+        acceptance = ("states", "edges")[k % 2]
+        states = int(rng.integers(2, 9))
+        aut = random_automaton(
+            states,
+            2,
+            density=float(rng.uniform(0.05, 0.5)),
+            acceptance=acceptance,
+            sets=k % 4 if acceptance == "edges" else 1,
+            marks=float(rng.uniform(0.1, 0.9)),
+            initial=1 + k % 2 if k % 9 else 1,
+            seed=rng,
+        )
+        reached, stack = set(aut.initial), list(aut.initial)
+        while stack:
+            q = stack.pop()
+            for e in aut.edges:
+                if e.src == q and e.guard.cubes and e.dst not in reached:
+                    reached.add(e.dst)
+                    stack.append(e.dst)
+        expected = {q for q in reached if not _started_at(aut, q).is_empty()}
+        assert useful_states(aut) == expected, k
+        kept += len(expected)
+        dropped += aut.num_states - len(expected)
+    assert kept >= 300 and dropped >= 300, (kept, dropped)
