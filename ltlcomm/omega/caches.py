@@ -24,7 +24,7 @@ __all__ = ["clear_caches"]
 
 def clear_caches() -> None:
     """Empty every cache of the translation pipeline (see the module docstring)."""
-    from ltlcomm.omega import guard, letters, simulation
+    from ltlcomm.omega import determinism, guard, letters, simulation
     from ltlcomm.omega.tableau import rewritten
 
     rewritten.cache_clear()
@@ -32,5 +32,7 @@ def clear_caches() -> None:
     simulation._pruned.cache_clear()
     letters._LETTER_CLASSES.clear()
     letters._LETTER_BITS.clear()
+    letters._holding.cache_clear()
     guard._restricted.cache_clear()
     guard._prime_cover.cache_clear()
+    determinism._KNOWN.clear()
