@@ -43,12 +43,13 @@ from ltlcomm.logic import (
     Not,
     Or,
     Xor,
+    fold,
 )
 from ltlcomm.omega.automaton import Edge, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.tableau import Budget
 
-__all__ = ["independent_conjuncts", "product_of_parts", "translation_parts"]
+__all__ = ["independent_conjuncts", "product_of_parts", "shape", "translation_parts"]
 
 
 # a conjunct: (g, under), the formula ``G g`` when ``under``, else ``g`` (the ``G`` is built
@@ -184,6 +185,39 @@ def _one_state_group(group: list[_Conjunct]) -> bool:
         return _propositional(g) or (isinstance(g, Finally) and _propositional(g.operand))
     # a conjunction is of one state when it is propositional: no G in it
     return all(not under and _propositional(g) for g, under in group)
+
+
+def shape(f: Formula) -> tuple[object, tuple[str, ...]]:
+    """The formula up to the names of its atoms, and its atoms in order of first
+    occurrence (left to right): two formulas of the same shape are renamings of each
+    other, by the atoms matched in that order.
+
+    Examples
+    --------
+    >>> from ltlcomm.logic import parse
+    >>> a, b = shape(parse("G(a -> F b)")), shape(parse("G(c -> F d)"))
+    >>> a[0] == b[0], a[1], b[1]
+    (True, ('a', 'b'), ('c', 'd'))
+    >>> shape(parse("F a & F b"))[0] == shape(parse("F a & F a"))[0]
+    False
+    """
+    order: dict[str, int] = {}
+    stack = [f]
+    while stack:  # preorder, left to right
+        g = stack.pop()
+        if isinstance(g, Atom):
+            order.setdefault(g.name, len(order))
+        else:
+            stack.extend(reversed(g.children))
+
+    def combine(node: Formula, kids: tuple[object, ...]) -> object:
+        if isinstance(node, Atom):
+            return order[node.name]
+        if isinstance(node, Constant):
+            return ("constant", node.value)
+        return (type(node).__name__, *kids)
+
+    return fold(f, combine), tuple(order)
 
 
 def product_of_parts(

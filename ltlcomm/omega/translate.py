@@ -19,7 +19,8 @@ from ltlcomm.omega.cosimulation import reduce_iterated
 from ltlcomm.omega.degeneralize import degeneralize
 from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
-from ltlcomm.omega.factoring import product_of_parts, translation_parts
+from ltlcomm.omega.factoring import product_of_parts, shape, translation_parts
+from ltlcomm.omega.relabel import relabel, with_atoms
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
@@ -168,16 +169,38 @@ def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedB
             tableau(f, budget=budget, names=False), exclusive=exclusive, budget=budget
         )
     atoms = tuple(sorted(f.atoms))
-    reduced = [
-        _gba_round(
+    # parts of one shape (G(a1 -> F b1), G(a2 -> F b2), ...) are translated once: the
+    # others are renamings of the first one's automaton
+    done: dict[object, tuple[GeneralizedBuchiAutomaton, tuple[str, ...]]] = {}
+    reduced = []
+    for p in parts:
+        key, order = shape(p)
+        seen = done.get(key)
+        if seen is not None:
+            reduced.append(_renamed(seen[0], seen[1], order, atoms))
+            continue
+        gba = _gba_round(
             tableau(p, atoms=atoms, budget=budget, names=False),
             exclusive=False,
             budget=budget,
             rounds=4,
         )
-        for p in parts
-    ]
+        done[key] = (gba, order)
+        reduced.append(gba)
     return trim(product_of_parts(reduced, budget))
+
+
+def _renamed(
+    gba: GeneralizedBuchiAutomaton,
+    old: tuple[str, ...],
+    new: tuple[str, ...],
+    atoms: tuple[str, ...],
+) -> GeneralizedBuchiAutomaton:
+    """The automaton of a part (over ``atoms``, its guards on the atoms ``old`` only)
+    for the part with ``old[i]`` renamed ``new[i]``: the atoms of the two parts swapped
+    (both lie in ``atoms`` and share none), then put back in the order of ``atoms``."""
+    swap = {**dict(zip(old, new, strict=True)), **dict(zip(new, old, strict=True))}
+    return with_atoms(relabel(gba, swap), atoms)
 
 
 def _translate(
@@ -288,7 +311,6 @@ def translate(
         return translate_tableau(f, exclusive=exclusive, timeout=budget.timeout)
     aut = backends.run_backend(backend, f, timeout=timeout)
     atoms = tuple(sorted(f.atoms))
-    from ltlcomm.omega.relabel import with_atoms
 
     aut = with_atoms(aut, atoms)
     aut = restrict_exclusive(aut) if exclusive else trim(aut)

@@ -229,3 +229,71 @@ def test_product_of_parts_is_the_products_two_at_a_time(same_atoms):
             assert [e.guard.evaluate(x) for x in _letters(got.atoms)] == [
                 f.guard.evaluate(x) for x in _letters(got.atoms)
             ]
+
+
+def test_shape_is_the_formula_up_to_its_atom_names():
+    from ltlcomm.omega.factoring import shape
+
+    k1, o1 = shape(parse("G(a -> F b) & (b U c)"))
+    k2, o2 = shape(parse("G(x -> F y) & (y U z)"))
+    assert k1 == k2 and o1 == ("a", "b", "c") and o2 == ("x", "y", "z")
+    assert shape(parse("G(a -> F b)"))[0] != shape(parse("G(a -> F a)"))[0]
+    assert shape(parse("a U b"))[0] != shape(parse("a R b"))[0]
+    assert shape(parse("a & true"))[0] != shape(parse("a & b"))[0]
+    assert shape(parse("G a"))[0] != shape(parse("G !a"))[0]
+
+
+def _copies(rng: np.random.Generator) -> tuple:
+    """A conjunction of renamed copies of one random part (each copy over its own atoms,
+    matched in a random order), with perhaps an unrelated part; the number of copies."""
+    base = random_formula(rng, int(rng.integers(2, 7)), ("a", "b", "c"))
+    names = sorted(base.atoms)
+    copies = int(rng.integers(2, 4))
+    parts = []
+    for i in range(copies):
+        target = [f"{x}{i}" for x in rng.permutation(["x", "y", "z"])[: len(names)]]
+        text = str(base)
+        for a, t in zip(names, target, strict=True):
+            text = text.replace(a, "#" + t)  # atoms are single letters a, b, c
+        parts.append(parse(text.replace("#", "")))
+    if rng.random() < 0.5:
+        parts.append(random_formula(rng, int(rng.integers(2, 4)), ("u", "v")))
+    rng.shuffle(parts)
+    return functools.reduce(And, parts), copies
+
+
+def test_parts_of_one_shape_are_translated_once_and_renamed(whole, monkeypatch):
+    # the renamed automaton of the first copy stands for the other copies: the language
+    # is the translation without the split's, and that of the formula (holds)
+    from ltlcomm.omega.factoring import shape
+
+    rng = np.random.default_rng(31)
+    shared = 0
+    module = importlib.import_module(PIPELINE)
+    renamed = module._renamed
+    calls = []
+
+    def counting(*args):
+        calls.append(1)
+        return renamed(*args)
+
+    monkeypatch.setattr(module, "_renamed", counting)
+    for _ in range(40):
+        f, _ = _copies(rng)
+        parts = translation_parts(rewritten(f))
+        keys = [shape(p)[0] for p in parts]
+        before = len(calls)
+        aut = translate(f, "tableau")
+        assert len(calls) - before == len(keys) - len(set(keys))
+        shared += len(calls) > before
+        ref = whole(f)
+        assert difference_word(aut, ref) is None, f
+        assert difference_word(ref, aut) is None, f
+        assert (aut.num_states, len(aut.edges)) == (ref.num_states, len(ref.edges)) or (
+            aut.num_states <= ref.num_states + 1
+        ), f
+        atoms = sorted(f.atoms)
+        for _ in range(10):
+            u, v = random_word(rng, atoms, int(rng.integers(0, 3)), int(rng.integers(1, 4)))
+            assert aut.accepts(u, v) == holds(f, u, v), (f, u, v)
+    assert shared >= 15  # most of these conjunctions have parts of one shape
