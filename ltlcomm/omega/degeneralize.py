@@ -53,9 +53,13 @@ class _Sccs:
     def __init__(self, gba: GeneralizedBuchiAutomaton):
         n, k = gba.num_states, gba.num_sets
         self.out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]  # (dst, marks, edge)
+        masks: dict[frozenset[int], int] = {}  # the edges share few distinct mark sets
         for idx, (e, mk) in enumerate(zip(gba.edges, gba.marks, strict=True)):
             if e.guard.cubes:
-                self.out[e.src].append((e.dst, sum(1 << x for x in mk), idx))
+                m = masks.get(mk)
+                if m is None:
+                    m = masks[mk] = sum(1 << x for x in mk)
+                self.out[e.src].append((e.dst, m, idx))
         comps = tarjan([[d for d, _, _ in o] for o in self.out])
         self.comp_of = [0] * n
         for c, states in enumerate(comps):
@@ -231,6 +235,8 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
 
     initial = [state(q, entry_level(q)) for q in sorted(gba.initial)]
     edges: list[Edge] = []
+    old_edges = gba.edges
+    comp_of, accepting_scc = sccs.comp_of, sccs.accepting
     built = 0
     while queue:
         built += 1
@@ -238,16 +244,17 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
             budget.check("degeneralization")
         q, level = queue.popleft()
         src = ids[(q, level)]
-        c = sccs.comp_of[q]
+        c = comp_of[q]
         for d, m, idx in sccs.out[q]:
-            guard = gba.edges[idx].guard
-            if sccs.comp_of[d] != c:
+            if comp_of[d] != c:
                 dst = state(d, entry_level(d))
-            elif not sccs.accepting[c]:
+            elif not accepting_scc[c]:
                 dst = state(d, -1)
             else:
                 dst = state(d, sccs.step(q, level, m))
-            edges.append(Edge(src, guard, dst))
+            e = old_edges[idx]
+            # the edge itself when its ends keep their numbers (most states have one copy)
+            edges.append(e if e.src == src and e.dst == dst else Edge(src, e.guard, dst))
     return BuchiAutomaton(
         num_states=len(names),
         initial=initial,
