@@ -196,22 +196,31 @@ def _sharpen(terms: list[Term], budget: Budget = _NO_BUDGET) -> list[Term]:
     if len(groups) < 2:
         return terms
     keys = list(groups)
-    # per (obligations, promises): the guards of the strictly better terms
+    # per (obligations, promises) that has some: the guards of the strictly better terms
     better: dict[tuple[int, int], list[tuple[int, int]]] = {}
-    for o, r in keys:
-        better[(o, r)] = [
-            g
-            for uo, ur in keys
-            if uo & o == uo and ur & r == ur and (uo, ur) != (o, r)
-            for g in groups[(uo, ur)]
-        ]
+    for key in keys:
+        o, r = key
+        found: list[tuple[int, int]] | None = None
+        for other in keys:
+            uo, ur = other
+            if uo & o == uo and ur & r == ur and other != key:
+                if found is None:
+                    found = better[key] = []
+                found += groups[other]
+    if not better:
+        return terms  # no term has a better one: nothing to sharpen
     out: list[Term] = []
     changed = False
-    for k, (p, n, o, r) in enumerate(terms):
+    for k, t in enumerate(terms):
         if k & 63 == 63:
             budget.check("the tableau's expansion")
+        p, n, o, r = t
+        candidates = better.get((o, r))
+        if candidates is None:
+            out.append(t)
+            continue
         neg = pos = 0  # literals to add to the guard
-        for up, un in better[(o, r)]:
+        for up, un in candidates:
             if up & n or un & p:
                 continue  # never on the same letter
             ep, en = up & ~p, un & ~n
