@@ -235,7 +235,10 @@ class Atom(Formula):
             raise ParameterError(
                 f"an atom name cannot contain line breaks or control characters: {self.name!r}"
             )
-        self._finish(())
+        # _finish(()) inlined (parsing builds an atom per occurrence)
+        _slot(self, "_size", 1)
+        _slot(self, "_depth", 1)
+        _slot(self, "_text", None)
         # the name is part of the hash: otherwise every formula of one shape collides
         # (dictionaries and caches of formulas over other atoms compare whole trees)
         _slot(self, "_hash", hash(("Atom", self.name)))

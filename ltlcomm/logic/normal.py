@@ -102,6 +102,28 @@ def is_nnf(formula: Formula) -> bool:
     return fold(formula, ok)
 
 
+def _already_nnf(formula: Formula) -> bool:
+    """:func:`is_nnf`, without a fold (each shared subtree visited once)."""
+    stack = [formula]
+    seen: set[int] = set()
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        if isinstance(node, Not):
+            if not isinstance(node.operand, Atom):
+                return False
+        elif not isinstance(node, _NNF_CLASSES):
+            return False
+        elif isinstance(node, BinaryOperator):
+            stack.append(node.left)
+            stack.append(node.right)
+        elif isinstance(node, UnaryOperator):
+            stack.append(node.operand)
+    return True
+
+
 def nnf(formula: Formula | str) -> Formula:
     """The negation normal form of a formula.
 
@@ -129,6 +151,8 @@ def nnf(formula: Formula | str) -> Formula:
     '!a M !b'
     """
     root = as_formula(formula)
+    if _already_nnf(root):
+        return root  # the common case after simplify: nothing to rewrite
     # (node, negated) -> result; iterative depth-first evaluation with an explicit stack
     done: dict[tuple[int, bool], Formula] = {}
     stack: list[tuple[Formula, bool]] = [(root, False)]

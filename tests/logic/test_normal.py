@@ -493,3 +493,15 @@ def test_nnf_of_a_negation_normal_form_is_the_same_object(seed, size):
     # nothing to rewrite: no node is built again (later stages compare by identity)
     f = nnf(random_formula(np.random.default_rng(seed), size, ATOMS))
     assert nnf(f) is f
+
+
+@settings(max_examples=300)
+@given(seeds, st.integers(1, 25))
+def test_the_fast_nnf_check_agrees_with_is_nnf(seed, size):
+    from ltlcomm.logic.normal import _already_nnf
+
+    rng = np.random.default_rng(seed)
+    f = random_formula(rng, size, ATOMS, constant_probability=0.1)
+    assert _already_nnf(f) == is_nnf(f)
+    g = nnf(f)  # shares subtrees (the two copies of each side of <->)
+    assert _already_nnf(g) and nnf(g) is g
