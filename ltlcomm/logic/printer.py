@@ -101,39 +101,6 @@ def _quote(name: str) -> str:
     return '"' + name.replace("\\", "\\\\").replace('"', '\\"') + '"'
 
 
-def _level(f: Formula) -> int:
-    return _LEVEL.get(type(f), _ATOMIC_LEVEL)
-
-
-def _spot(node: Formula) -> Sequence[Piece]:
-    if isinstance(node, Atom):
-        return (node.name if is_bare_atom(node.name) else _quote(node.name),)
-    if isinstance(node, Constant):
-        return ("true" if node.value else "false",)
-    symbol = _SPOT_SYMBOL[type(node)]
-    if isinstance(node, BinaryOperator):
-        level = _LEVEL[type(node)]
-        right_assoc = level in _RIGHT_ASSOCIATIVE
-        pieces: list[Piece] = []
-        left_level, right_level = _level(node.left), _level(node.right)
-        if left_level < level or (right_assoc and left_level == level):
-            pieces += ["(", node.left, ")"]
-        else:
-            pieces.append(node.left)
-        pieces.append(symbol)
-        if right_level < level or (not right_assoc and right_level == level):
-            pieces += ["(", node.right, ")"]
-        else:
-            pieces.append(node.right)
-        return pieces
-    (operand,) = node.children
-    if _level(operand) < _LEVEL[type(node)]:
-        return (symbol, "(", operand, ")")
-    if isinstance(node, Not):
-        return (symbol, operand)
-    return (symbol, " ", operand)
-
-
 def to_str(formula: Formula | str) -> str:
     """The formula in Spot's syntax with as few parentheses as Spot's precedence allows.
 
@@ -157,7 +124,45 @@ def to_str(formula: Formula | str) -> str:
     >>> to_str(parse('F "my region" & !(a -> b)'))
     'F "my region" & !(a -> b)'
     """
-    return _emit(as_formula(formula), _spot)
+    # as _emit, with the pieces pushed straight onto the stack (every translation
+    # prints its formula once, for the automaton's metadata)
+    out: list[str] = []
+    stack: list[Piece] = [as_formula(formula)]
+    pop, push, level = stack.pop, stack.append, _LEVEL.get
+    while stack:
+        item = pop()
+        if type(item) is str:
+            out.append(item)
+        elif isinstance(item, Atom):
+            out.append(item.name if is_bare_atom(item.name) else _quote(item.name))
+        elif isinstance(item, Constant):
+            out.append("true" if item.value else "false")
+        elif isinstance(item, BinaryOperator):
+            cls = type(item)
+            lv = _LEVEL[cls]
+            right_assoc = lv in _RIGHT_ASSOCIATIVE
+            left, right = item.left, item.right
+            ll, rl = level(type(left), _ATOMIC_LEVEL), level(type(right), _ATOMIC_LEVEL)
+            if rl < lv or (not right_assoc and rl == lv):
+                stack += (")", right, "(")
+            else:
+                push(right)
+            push(_SPOT_SYMBOL[cls])
+            if ll < lv or (right_assoc and ll == lv):
+                stack += (")", left, "(")
+            else:
+                push(left)
+        else:
+            assert isinstance(item, Not | Finally | Globally)
+            operand = item.operand
+            if level(type(operand), _ATOMIC_LEVEL) < _LEVEL[type(item)]:
+                stack += (")", operand, "(")
+            else:
+                push(operand)
+                if not isinstance(item, Not):
+                    push(" ")
+            push(_SPOT_SYMBOL[type(item)])
+    return "".join(out)
 
 
 # --- Spin ------------------------------------------------------------------------------
