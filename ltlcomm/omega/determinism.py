@@ -19,9 +19,10 @@ True
 from __future__ import annotations
 
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
+from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import letter_bits, letter_classes
 
-__all__ = ["is_deterministic"]
+__all__ = ["deterministic_letter_sets", "is_deterministic"]
 
 
 def is_deterministic(
@@ -33,11 +34,21 @@ def is_deterministic(
 
     The answers for the last few automata are remembered by identity (automata are
     immutable): the stages of a translation ask up to six times about the same few."""
+    return deterministic_letter_sets(aut, exclusive=exclusive) is not None
+
+
+def deterministic_letter_sets(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, *, exclusive: bool = False
+) -> dict[Guard, int] | None:
+    """For a deterministic ``aut`` (see :func:`is_deterministic`), each guard's set of
+    letter classes (:func:`~ltlcomm.omega.letters.letter_bits` over
+    :func:`~ltlcomm.omega.letters.letter_classes` of the guards); None when ``aut`` is
+    not deterministic. Remembered as :func:`is_deterministic`'s answers are."""
     key = (id(aut), exclusive)
     known = _KNOWN.get(key)
     if known is not None and known[0] is aut:
         return known[1]
-    answer = _is_deterministic(aut, exclusive)
+    answer = _letter_sets(aut, exclusive)
     if len(_KNOWN) >= _REMEMBERED:
         _KNOWN.clear()
     # the automaton is kept with its answer, so that its id is not reused meanwhile
@@ -46,12 +57,17 @@ def is_deterministic(
 
 
 _REMEMBERED = 16
-_KNOWN: dict[tuple[int, bool], tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, bool]] = {}
+_KNOWN: dict[
+    tuple[int, bool],
+    tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, dict[Guard, int] | None],
+] = {}
 
 
-def _is_deterministic(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+def _letter_sets(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool
+) -> dict[Guard, int] | None:
     if len(aut.initial) > 1:
-        return False
+        return None
     guards = list(dict.fromkeys(e.guard for e in aut.edges))
     bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
     read: dict[int, int] = {}
@@ -59,6 +75,6 @@ def _is_deterministic(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive
         b = bits[e.guard]
         seen = read.get(e.src, 0)
         if seen & b:
-            return False
+            return None
         read[e.src] = seen | b
-    return True
+    return bits

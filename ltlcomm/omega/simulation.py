@@ -33,7 +33,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.determinism import is_deterministic
+from ltlcomm.omega.determinism import deterministic_letter_sets
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import _ENUMERATE_LIMIT, letter_bits, letter_classes
 from ltlcomm.omega.tableau import Budget
@@ -695,6 +695,10 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         # deterministic: mutual simulation is bisimulation, and no two edges of a state
         # share a letter, so no edge has a brother to lose letters to
         cls, reps = bisim
+        if len(reps) == n and _edges_kept(aut, marks, exclusive):
+            # no two states merge, and then the loops below keep every edge as it is:
+            # the very automaton (the check at the end, without building it)
+            return aut
         up = [1 << c for c in range(len(reps))]
     else:
         if budget is not None:
@@ -764,6 +768,23 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     )
 
 
+def _edges_kept(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], exclusive: bool
+) -> bool:
+    """Whether the quotient by the identity keeps every edge of ``aut`` unchanged: one
+    edge per (source, target, marks) (nothing to unite), no guard false (nothing to
+    drop), and with ``exclusive`` every guard restricted to exclusive letters already."""
+    seen: set[tuple[int, int, int]] = set()
+    for e, m in zip(aut.edges, marks, strict=True):
+        key = (e.src, e.dst, m)
+        if key in seen or not e.guard.cubes:
+            return False
+        if exclusive and e.guard.restrict_exclusive() != e.guard:
+            return False
+        seen.add(key)
+    return True
+
+
 def _nothing_to_reduce(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
     marks: list[int],
@@ -828,11 +849,9 @@ def _deterministic_classes(
     bisimulation, computed by Moore's refinement of the signatures "letters read, per
     (marks, class of the target)".
     """
-    if not is_deterministic(aut, exclusive=exclusive):
+    bits = deterministic_letter_sets(aut, exclusive=exclusive)
+    if bits is None:
         return None
-    # the letter sets were just computed (and remembered) by is_deterministic
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
     n = aut.num_states
     out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
     for k, e in enumerate(aut.edges):

@@ -23,7 +23,7 @@ from ltlcomm.omega.factoring import product_of_parts, translation_parts
 from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
-from ltlcomm.omega.waiting import loops_everywhere, waits_already, with_waiting_state
+from ltlcomm.omega.waiting import loops_everywhere, with_waiting_state
 from ltlcomm.omega.wdba import disjoint, powerset_wdba, refuted_on_words
 
 __all__ = ["BACKENDS", "reduce", "translate"]
@@ -95,9 +95,12 @@ def _with_waiting(
     """For a pure eventuality ``f``, the reduced automaton again with a waiting initial
     state (:func:`~ltlcomm.omega.waiting.with_waiting_state`: same language) when that
     reduces to fewer states or edges; else ``ba`` unchanged."""
-    if not ba.num_states or waits_already(ba, exclusive=exclusive) or not is_eventual(f):
+    if not ba.num_states or not is_eventual(f):
         return ba
-    waiting = loops_everywhere(ba, exclusive=exclusive) - ba.initial - ba.accepting
+    loops = loops_everywhere(ba, exclusive=exclusive)
+    if loops & ba.initial:  # waits already (waiting.waits_already): nothing to gain
+        return ba
+    waiting = loops - ba.initial - ba.accepting
     if not waiting:
         # a cheap filter: on the benchmark formulas every gain came from a non-accepting
         # state that loops on every letter (it skips E(k), twice the reduction time)

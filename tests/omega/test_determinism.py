@@ -6,6 +6,7 @@ from ltlcomm.omega import BuchiAutomaton, Edge, Guard
 from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.generate import random_automaton
 from ltlcomm.omega.guard import exclusive_letters
+from ltlcomm.omega.letters import letter_bits, letter_classes
 
 
 def _by_letters(aut, exclusive: bool = False) -> bool:
@@ -71,5 +72,12 @@ def test_remembered_answers_follow_the_automaton():
             got = is_deterministic(aut, exclusive=exclusive)
             assert got == _by_letters(aut, exclusive), (seed, exclusive)
             seen[got] += 1
+            # and the letter sets, for a deterministic automaton: those of its guards
+            sets = determinism.deterministic_letter_sets(aut, exclusive=exclusive)
+            assert (sets is not None) == got
+            if sets is not None:
+                guards = list(dict.fromkeys(e.guard for e in aut.edges))
+                letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+                assert sets == letter_bits(guards, letters), (seed, exclusive)
         assert len(determinism._KNOWN) <= determinism._REMEMBERED
     assert min(seen.values()) >= 100

@@ -549,3 +549,47 @@ def test_reduce_simulation_is_idempotent_after_trimming(exclusive, shortcut_corp
         y = trim(once)
         assert reduce_simulation(y, exclusive=exclusive) is y, k
     assert changed >= (60 if exclusive else 150), changed
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_deterministic_exit_of_reduce_simulation_changes_nothing(exclusive, shortcut_corpus):
+    # a deterministic automaton with no two states merged and edges the quotient keeps
+    # (_edges_kept) is returned at once: the very same result as through the quotient's
+    # loops, on the shortcuts' corpus and on deterministic automata with parallel edges,
+    # false guards and unrestricted guards; the exit fires on many of them
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    atoms = ("a", "b")
+    a, b, t = Guard.parse("a", atoms), Guard.parse("b", atoms), Guard.true(atoms)
+    parallel = BuchiAutomaton(
+        num_states=2,
+        initial={0},
+        accepting={1},
+        atoms=atoms,
+        edges=[Edge(0, a, 1), Edge(0, ~a & b, 1), Edge(1, t, 1), Edge(0, ~a & ~b, 0)],
+    )
+    dead = parallel.replace(
+        edges=[Edge(0, a, 1), Edge(0, ~a, 0), Edge(1, t, 1), Edge(1, Guard.false(atoms), 0)]
+    )
+    unrestricted = parallel.replace(edges=[Edge(0, a & b, 1), Edge(0, ~a, 0), Edge(1, t, 1)])
+    fired = 0
+    for k, aut in enumerate([parallel, dead, unrestricted, *shortcut_corpus]):
+        calls: list[bool] = []
+        original = simulation._edges_kept
+
+        def spy(*args, calls=calls, original=original):
+            calls.append(original(*args))
+            return calls[-1]
+
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_edges_kept", spy)
+            fast = reduce_simulation(aut, exclusive=exclusive)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(simulation, "_edges_kept", lambda *args: False)
+            slow = reduce_simulation(aut, exclusive=exclusive)
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        if calls and calls[0]:
+            fired += 1
+    assert fired >= 40, fired
