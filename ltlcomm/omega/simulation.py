@@ -822,14 +822,21 @@ def _nothing_to_reduce(
         if e.guard.is_false or (exclusive and e.guard.restrict_exclusive() != e.guard):
             return False
         by_src[e.src].append((e.dst, m, e.guard))
+    bits: dict[Guard, int] | None = None  # the pruning's letter sets, when first needed
     for outs in by_src.values():
         if len({(d, m) for d, m, _ in outs}) < len(outs):
             return False  # two edges would merge
         for d1, m1, g1 in outs:
             may = first[d1]
             for d2, m2, g2 in outs:
-                if may >> d2 & 1 and not m1 & ~m2 and (d1, m1) != (d2, m2) and _overlap(g1, g2):
-                    return False
+                if may >> d2 & 1 and not m1 & ~m2 and (d1, m1) != (d2, m2):
+                    # a common letter, decided as the pruning decides it (on the whole
+                    # alphabet): by letter sets, cube-wise without them (on Q(5)'s
+                    # generalized automaton, 22000 pairs: 2.4 -> 2.1 ms)
+                    if bits is None:
+                        bits = _pruning_bits(aut, exclusive)
+                    if bits[g1] & bits[g2] if bits else _overlap(g1, g2):
+                        return False
     return True
 
 
