@@ -43,7 +43,8 @@ def deterministic_letter_sets(
     """For a deterministic ``aut`` (see :func:`is_deterministic`), each guard's set of
     letter classes (:func:`~ltlcomm.omega.letters.letter_bits` over
     :func:`~ltlcomm.omega.letters.letter_classes` of the guards); None when ``aut`` is
-    not deterministic. Remembered as :func:`is_deterministic`'s answers are."""
+    not deterministic. Remembered as :func:`is_deterministic`'s answers are: the
+    dictionary is shared, not to be modified."""
     key = (id(aut), exclusive)
     known = _KNOWN.get(key)
     if known is not None and known[0] is aut:

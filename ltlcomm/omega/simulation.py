@@ -870,15 +870,17 @@ def _deterministic_classes(
     while True:
         if budget is not None:
             budget.check("direct simulation")
-        sig: dict[frozenset[tuple[int, int, int]], int] = {}
+        sig: dict[frozenset[tuple[tuple[int, int], int]], int] = {}
         new = []
         for q in range(n):
             per: dict[tuple[int, int], int] = {}
             for mk, d, b in out[q]:
                 key = (mk, block[d])
                 per[key] = per.get(key, 0) | b
-            new.append(sig.setdefault(frozenset((*k, b) for k, b in per.items()), len(sig)))
-        if len(sig) == count:
+            new.append(sig.setdefault(frozenset(per.items()), len(sig)))
+        if len(sig) == count or len(sig) == n:
+            # stable, or every state apart: a round refines the last one (finer targets'
+            # classes give finer signatures), so a partition into singletons stays one
             break
         block, count = new, len(sig)
     # number the classes by their least member, as mutual_classes does
