@@ -212,7 +212,9 @@ def _moore(ps: _Powerset, parity: list[int]) -> list[int]:
             sig.setdefault((b, *map(of, row)), len(sig))
             for b, row in zip(block, ps.delta, strict=True)
         ]
-        if len(sig) == count:
+        if len(sig) == count or len(sig) == len(block):
+            # stable, or every subset apart (numbered in order, as the next round would
+            # number them): each round refines the last one
             return new
         block, count = new, len(sig)
 
