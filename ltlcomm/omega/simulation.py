@@ -388,11 +388,13 @@ def _violations(
     The matrices are boolean: scipy's products of boolean matrices add by OR, so no
     count is built (with 32-bit counts, Q(5)'s refinement took 15.5 ms, now 11.5)."""
     k = piece.size
-    cols = (np.arange(width)[:, None] * n + piece[None, :]).ravel()
     # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[piece[c]]
-    can = np.asarray(pm @ rel_t) > 0
+    can = np.asarray(pm @ rel_t)
     # reorder to [(j, c), r]
     cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
+    if k == n and (piece == np.arange(n)).all():
+        return np.asarray(dm @ cant)  # every row: all the columns, in order
+    cols = (np.arange(width)[:, None] * n + piece[None, :]).ravel()
     return np.asarray(dm[:, cols] @ cant)
 
 
