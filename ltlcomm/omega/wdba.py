@@ -510,6 +510,11 @@ class _LassoRuns:
             hits[q] = good
             turn[q] = bit_indices(plain)
             todo.extend(turn[q])
+        # the answers without the SCCs: no accepting turn at all, or one back to its start
+        if not any(hits):
+            return False
+        if any(h >> q & 1 for q, h in enumerate(hits)):
+            return True
         for comp in tarjan(turn, bit_indices(now)):
             inside = sum(1 << q for q in comp)
             if any(hits[q] & inside for q in comp):
