@@ -405,9 +405,9 @@ def refuted_on_words(
     ``aut``: a cheap refutation of ``L(w) ⊆ L(aut)`` before the complement's product.
 
     The words are run on tables of successors per letter class (:class:`_LassoRuns`),
-    not through :func:`~ltlcomm.omega.emptiness.accepts`: the same verdicts on the
-    same words, 4-6x faster (the checks were 16 % of the time of translating the dwyer,
-    sb and p pattern lists).
+    not through :func:`~ltlcomm.omega.emptiness.accepts`: the same verdict on every
+    word (tested), 4-6x faster (the checks were 16 % of the time of translating the
+    dwyer, sb and p pattern lists).
 
     Examples
     --------
