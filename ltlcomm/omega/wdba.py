@@ -43,7 +43,7 @@ from ltlcomm.omega.complement import letter_partition
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard, bit_indices, exclusive_letters, letter_mask, mask_letter
 from ltlcomm.omega.letters import letter_bits, letter_classes
-from ltlcomm.omega.product import intersection
+from ltlcomm.omega.product import product
 from ltlcomm.omega.scc import tarjan
 from ltlcomm.omega.simulation import minimized
 from ltlcomm.omega.tableau import Budget
@@ -533,6 +533,9 @@ def _post(row: Sequence[int], states: int) -> int:
 
 
 def disjoint(a: BuchiAutomaton, b: BuchiAutomaton, *, exclusive: bool = False) -> bool:
-    """Whether no word (no exclusive word, with ``exclusive``) is accepted by both."""
-    both = intersection(a, b)
+    """Whether no word (no exclusive word, with ``exclusive``) is accepted by both.
+
+    Decided on the generalized product itself (emptiness needs no degeneralization,
+    nor state names)."""
+    both = product(a, b, names=False)
     return (restrict_exclusive(both) if exclusive else both).is_empty()

@@ -352,3 +352,38 @@ def test_class_guards_united_at_once(seed, count):
     at_once = Guard(tuple(c for g in guards for c in g.cubes), ATOMS)
     one_by_one = functools.reduce(lambda x, y: x | y, guards)
     assert at_once == one_by_one and at_once.cubes == one_by_one.cubes
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_disjoint_against_the_degeneralized_intersection(exclusive):
+    # disjoint decides on the generalized product: the same answer as the emptiness of
+    # the state-based intersection, and when not disjoint, a word of the intersection
+    # (exclusive with ``exclusive``) is accepted by both automata
+    from ltlcomm.omega.exclusive import restrict_exclusive
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.product import intersection
+    from ltlcomm.omega.wdba import disjoint
+
+    rng = np.random.default_rng(31)
+    apart = met = 0
+    for _ in range(150):
+        a, b = (
+            random_automaton(
+                int(rng.integers(1, 5)), ("a", "b"), density=float(rng.uniform(0.3, 1.0)), seed=rng
+            )
+            for _ in range(2)
+        )
+        both = intersection(a, b)
+        both = restrict_exclusive(both) if exclusive else both
+        got = disjoint(a, b, exclusive=exclusive)
+        assert got == both.is_empty()
+        if got:
+            apart += 1
+        else:
+            met += 1
+            lasso = both.accepting_lasso()
+            assert lasso is not None
+            assert a.accepts(*lasso) and b.accepts(*lasso)
+            if exclusive:
+                assert all(len(x) <= 1 for x in (*lasso[0], *lasso[1]))
+    assert apart >= 20 and met >= 20, (apart, met)
