@@ -387,3 +387,18 @@ def test_disjoint_against_the_degeneralized_intersection(exclusive):
             if exclusive:
                 assert all(len(x) <= 1 for x in (*lasso[0], *lasso[1]))
     assert apart >= 20 and met >= 20, (apart, met)
+
+
+def test_refuted_on_words_over_other_atoms():
+    # the first automaton over the atoms in another order (and one more): its words are
+    # the same letters, by name; the verdicts match those over the same atoms
+    from ltlcomm.omega.relabel import with_atoms
+    from ltlcomm.omega.wdba import refuted_on_words
+
+    fg = translate("F G a & G F b", "tableau")
+    w = powerset_wdba(fg)
+    assert w is not None and refuted_on_words(w, fg)
+    moved = with_atoms(w, ("c", "b", "a"))
+    assert moved.atoms != fg.atoms
+    assert refuted_on_words(moved, fg)
+    assert not refuted_on_words(with_atoms(fg, ("b", "a")), fg)
