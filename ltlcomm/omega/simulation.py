@@ -33,7 +33,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.determinism import is_deterministic
+from ltlcomm.omega.determinism import deterministic_letter_sets
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import _ENUMERATE_LIMIT, letter_bits, letter_classes
 from ltlcomm.omega.tableau import Budget
@@ -253,7 +253,7 @@ def _sparse_simulation(
     changed: np.ndarray = np.arange(n)
     while changed.size:
         old = rel.copy()
-        rel_t = rel[changed].T.astype(np.int32)  # rel_t[r2, c] = rel[changed[c], r2]
+        rel_t = np.ascontiguousarray(rel[changed].T)  # rel_t[r2, c] = rel[changed[c], r2]
         for width, pm, dm in parts:
             step = max(1, _CHUNK // (width * n))  # columns of rel_t per step
             for start in range(0, changed.size, step):
@@ -299,11 +299,11 @@ def _stacked_parts(
             continue  # no edge of q reads these letters: nothing to violate
         p0, p1 = p_at[b], p_at[b + 1]
         pm = sparse.csr_matrix(
-            (np.ones(p1 - p0, dtype=np.int32), ((pl[p0:p1] - start) * n + ps[p0:p1], pd[p0:p1])),
+            (np.ones(p1 - p0, dtype=bool), ((pl[p0:p1] - start) * n + ps[p0:p1], pd[p0:p1])),
             shape=(w * n, n),
         )
         dm = sparse.csc_matrix(
-            (np.ones(d1 - d0, dtype=np.int32), (ds[d0:d1], (dl[d0:d1] - start) * n + dd[d0:d1])),
+            (np.ones(d1 - d0, dtype=bool), (ds[d0:d1], (dl[d0:d1] - start) * n + dd[d0:d1])),
             shape=(n, w * n),
         )
         parts.append((w, pm, dm))
@@ -381,17 +381,21 @@ def _violations(
 ) -> np.ndarray:
     """One step of a refinement round, on one block of stacked letters and the relation
     rows ``piece``: ``rel_t[r2, c]`` is the relation's row ``piece[c]`` (the states
-    simulating it); the result ``bad[q, r]`` counts the edges ``q -> piece[c]`` on a
-    letter of the block (with its marks) that ``r`` cannot answer, on that letter with
-    at least those marks, into a state simulating ``piece[c]``.
-    """
+    simulating it); the result ``bad[q, r]`` tells whether some edge ``q -> piece[c]``
+    on a letter of the block (with its marks) is one that ``r`` cannot answer, on that
+    letter with at least those marks, into a state simulating ``piece[c]``.
+
+    The matrices are boolean: scipy's products of boolean matrices add by OR, so no
+    count is built (with 32-bit counts, Q(5)'s refinement took 15.5 ms, now 11.5)."""
     k = piece.size
-    cols = (np.arange(width)[:, None] * n + piece[None, :]).ravel()
     # can[(j, r), c]: r has an edge on letter j carrying >= m into sim[piece[c]]
-    can = np.asarray(pm @ rel_t) > 0
+    can = np.asarray(pm @ rel_t)
     # reorder to [(j, c), r]
     cant = ~can.reshape(width, n, k).transpose(0, 2, 1).reshape(width * k, n)
-    return np.asarray(dm[:, cols] @ cant.astype(np.int32))
+    if k == n and (piece == np.arange(n)).all():
+        return np.asarray(dm @ cant)  # every row: all the columns, in order
+    cols = (np.arange(width)[:, None] * n + piece[None, :]).ravel()
+    return np.asarray(dm[:, cols] @ cant)
 
 
 def simulation_cost(
@@ -695,6 +699,10 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         # deterministic: mutual simulation is bisimulation, and no two edges of a state
         # share a letter, so no edge has a brother to lose letters to
         cls, reps = bisim
+        if len(reps) == n and _edges_kept(aut, marks, exclusive):
+            # no two states merge, and then the loops below keep every edge as it is:
+            # the very automaton (the check at the end, without building it)
+            return aut
         up = [1 << c for c in range(len(reps))]
     else:
         if budget is not None:
@@ -764,6 +772,23 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     )
 
 
+def _edges_kept(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int], exclusive: bool
+) -> bool:
+    """Whether the quotient by the identity keeps every edge of ``aut`` unchanged: one
+    edge per (source, target, marks) (nothing to unite), no guard false (nothing to
+    drop), and with ``exclusive`` every guard restricted to exclusive letters already."""
+    seen: set[tuple[int, int, int]] = set()
+    for e, m in zip(aut.edges, marks, strict=True):
+        key = (e.src, e.dst, m)
+        if key in seen or not e.guard.cubes:
+            return False
+        if exclusive and e.guard.restrict_exclusive() != e.guard:
+            return False
+        seen.add(key)
+    return True
+
+
 def _nothing_to_reduce(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
     marks: list[int],
@@ -801,14 +826,21 @@ def _nothing_to_reduce(
         if e.guard.is_false or (exclusive and e.guard.restrict_exclusive() != e.guard):
             return False
         by_src[e.src].append((e.dst, m, e.guard))
+    bits: dict[Guard, int] | None = None  # the pruning's letter sets, when first needed
     for outs in by_src.values():
         if len({(d, m) for d, m, _ in outs}) < len(outs):
             return False  # two edges would merge
         for d1, m1, g1 in outs:
             may = first[d1]
             for d2, m2, g2 in outs:
-                if may >> d2 & 1 and not m1 & ~m2 and (d1, m1) != (d2, m2) and _overlap(g1, g2):
-                    return False
+                if may >> d2 & 1 and not m1 & ~m2 and (d1, m1) != (d2, m2):
+                    # a common letter, decided as the pruning decides it (on the whole
+                    # alphabet): by letter sets, cube-wise without them (on Q(5)'s
+                    # generalized automaton, 22000 pairs: 2.4 -> 2.1 ms)
+                    if bits is None:
+                        bits = _pruning_bits(aut, exclusive)
+                    if bits[g1] & bits[g2] if bits else _overlap(g1, g2):
+                        return False
     return True
 
 
@@ -828,11 +860,9 @@ def _deterministic_classes(
     bisimulation, computed by Moore's refinement of the signatures "letters read, per
     (marks, class of the target)".
     """
-    if not is_deterministic(aut, exclusive=exclusive):
+    bits = deterministic_letter_sets(aut, exclusive=exclusive)
+    if bits is None:
         return None
-    # the letter sets were just computed (and remembered) by is_deterministic
-    guards = list(dict.fromkeys(e.guard for e in aut.edges))
-    bits = letter_bits(guards, letter_classes(guards, aut.atoms, exclusive=exclusive))
     n = aut.num_states
     out: list[list[tuple[int, int, int]]] = [[] for _ in range(n)]
     for k, e in enumerate(aut.edges):
@@ -844,15 +874,17 @@ def _deterministic_classes(
     while True:
         if budget is not None:
             budget.check("direct simulation")
-        sig: dict[frozenset[tuple[int, int, int]], int] = {}
+        sig: dict[frozenset[tuple[tuple[int, int], int]], int] = {}
         new = []
         for q in range(n):
             per: dict[tuple[int, int], int] = {}
             for mk, d, b in out[q]:
                 key = (mk, block[d])
                 per[key] = per.get(key, 0) | b
-            new.append(sig.setdefault(frozenset((*k, b) for k, b in per.items()), len(sig)))
-        if len(sig) == count:
+            new.append(sig.setdefault(frozenset(per.items()), len(sig)))
+        if len(sig) == count or len(sig) == n:
+            # stable, or every state apart: a round refines the last one (finer targets'
+            # classes give finer signatures), so a partition into singletons stays one
             break
         block, count = new, len(sig)
     # number the classes by their least member, as mutual_classes does

@@ -43,7 +43,7 @@ from ltlcomm.omega.complement import letter_partition
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.guard import Guard, bit_indices, exclusive_letters, letter_mask, mask_letter
 from ltlcomm.omega.letters import letter_bits, letter_classes
-from ltlcomm.omega.product import intersection
+from ltlcomm.omega.product import product
 from ltlcomm.omega.scc import tarjan
 from ltlcomm.omega.simulation import minimized
 from ltlcomm.omega.tableau import Budget
@@ -212,7 +212,9 @@ def _moore(ps: _Powerset, parity: list[int]) -> list[int]:
             sig.setdefault((b, *map(of, row)), len(sig))
             for b, row in zip(block, ps.delta, strict=True)
         ]
-        if len(sig) == count:
+        if len(sig) == count or len(sig) == len(block):
+            # stable, or every subset apart (numbered in order, as the next round would
+            # number them): each round refines the last one
             return new
         block, count = new, len(sig)
 
@@ -403,9 +405,9 @@ def refuted_on_words(
     ``aut``: a cheap refutation of ``L(w) ⊆ L(aut)`` before the complement's product.
 
     The words are run on tables of successors per letter class (:class:`_LassoRuns`),
-    not through :func:`~ltlcomm.omega.emptiness.accepts`: the same verdicts on the
-    same words, 4-6x faster (the checks were 16 % of the time of translating the dwyer,
-    sb and p pattern lists).
+    not through :func:`~ltlcomm.omega.emptiness.accepts`: the same verdict on every
+    word (tested), 4-6x faster (the checks were 16 % of the time of translating the
+    dwyer, sb and p pattern lists).
 
     Examples
     --------
@@ -508,6 +510,11 @@ class _LassoRuns:
             hits[q] = good
             turn[q] = bit_indices(plain)
             todo.extend(turn[q])
+        # the answers without the SCCs: no accepting turn at all, or one back to its start
+        if not any(hits):
+            return False
+        if any(h >> q & 1 for q, h in enumerate(hits)):
+            return True
         for comp in tarjan(turn, bit_indices(now)):
             inside = sum(1 << q for q in comp)
             if any(hits[q] & inside for q in comp):
@@ -526,6 +533,9 @@ def _post(row: Sequence[int], states: int) -> int:
 
 
 def disjoint(a: BuchiAutomaton, b: BuchiAutomaton, *, exclusive: bool = False) -> bool:
-    """Whether no word (no exclusive word, with ``exclusive``) is accepted by both."""
-    both = intersection(a, b)
+    """Whether no word (no exclusive word, with ``exclusive``) is accepted by both.
+
+    Decided on the generalized product itself (emptiness needs no degeneralization,
+    nor state names)."""
+    both = product(a, b, names=False)
     return (restrict_exclusive(both) if exclusive else both).is_empty()
