@@ -214,6 +214,32 @@ def random_hoa():
     return random_hoa_text
 
 
+def _with_and_without(module, name, off, run):
+    """``run()`` twice: with ``module.name`` spied on, then replaced by ``off``; the two
+    results and the answers the spied function gave (first call first)."""
+    answers: list[object] = []
+    original = getattr(module, name)
+
+    def spy(*args):
+        answers.append(original(*args))
+        return answers[-1]
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(module, name, spy)
+        fast = run()
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(module, name, off)
+        slow = run()
+    return fast, slow, answers
+
+
+@pytest.fixture(scope="session")
+def with_and_without():
+    """``with_and_without(module, name, off, run)``: a shortcut's result and the result
+    without it (see :func:`_with_and_without`), for tests that it changes nothing."""
+    return _with_and_without
+
+
 @pytest.fixture(scope="session")
 def shortcut_corpus() -> list[BuchiAutomaton | GeneralizedBuchiAutomaton]:
     """326 automata on which the reductions' shortcuts can fire and fail: the tableau's

@@ -322,7 +322,9 @@ def test_deterministic_automata_have_no_two_states_with_the_same_past():
 
 
 @pytest.mark.parametrize("exclusive", [False, True])
-def test_the_shortcut_of_reduce_cosimulation_changes_nothing(exclusive, shortcut_corpus):
+def test_the_shortcut_of_reduce_cosimulation_changes_nothing(
+    exclusive, shortcut_corpus, with_and_without
+):
     # with and without the shortcut (no two states entered alike, by the first
     # refinement step of the backward simulation), the very same result; it fires often
     from ltlcomm.omega import cosimulation
@@ -330,19 +332,12 @@ def test_the_shortcut_of_reduce_cosimulation_changes_nothing(exclusive, shortcut
 
     fired = 0
     for k, aut in enumerate(shortcut_corpus):
-        calls: list[bool] = []
-        original = cosimulation._mutual_pair
-
-        def spy(rel, calls=calls, original=original):
-            calls.append(original(rel))
-            return calls[-1]
-
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(cosimulation, "_mutual_pair", spy)
-            fast = reduce_cosimulation(aut, exclusive=exclusive)
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(cosimulation, "_mutual_pair", lambda rel: True)
-            slow = reduce_cosimulation(aut, exclusive=exclusive)
+        fast, slow, calls = with_and_without(
+            cosimulation,
+            "_mutual_pair",
+            lambda rel: True,
+            lambda aut=aut: reduce_cosimulation(aut, exclusive=exclusive),
+        )
         assert to_hoa(fast) == to_hoa(slow), k
         if calls and not calls[0] and fast is aut:  # (exclusive: and the guards are)
             fired += 1

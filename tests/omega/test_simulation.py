@@ -482,7 +482,9 @@ def test_mutual_classes_by_definition(n, data):
 
 
 @pytest.mark.parametrize("exclusive", [False, True])
-def test_the_shortcut_of_reduce_simulation_changes_nothing(exclusive, shortcut_corpus):
+def test_the_shortcut_of_reduce_simulation_changes_nothing(
+    exclusive, shortcut_corpus, with_and_without
+):
     # with and without the shortcut (nothing to reduce, shown by the first refinement
     # step), the very same result on every automaton; it fires on many of them, and
     # exactly when the reduction returns the automaton itself
@@ -491,19 +493,12 @@ def test_the_shortcut_of_reduce_simulation_changes_nothing(exclusive, shortcut_c
 
     fired = 0
     for k, aut in enumerate(shortcut_corpus):
-        calls: list[bool] = []
-        original = simulation._nothing_to_reduce
-
-        def spy(*args, calls=calls, original=original):
-            calls.append(original(*args))
-            return calls[-1]
-
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(simulation, "_nothing_to_reduce", spy)
-            fast = reduce_simulation(aut, exclusive=exclusive)
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(simulation, "_nothing_to_reduce", lambda *args: False)
-            slow = reduce_simulation(aut, exclusive=exclusive)
+        fast, slow, calls = with_and_without(
+            simulation,
+            "_nothing_to_reduce",
+            lambda *args: False,
+            lambda aut=aut: reduce_simulation(aut, exclusive=exclusive),
+        )
         assert (fast is aut) == (slow is aut), k
         assert to_hoa(fast) == to_hoa(slow), k
         if calls and calls[0]:
@@ -552,7 +547,9 @@ def test_reduce_simulation_is_idempotent_after_trimming(exclusive, shortcut_corp
 
 
 @pytest.mark.parametrize("exclusive", [False, True])
-def test_the_deterministic_exit_of_reduce_simulation_changes_nothing(exclusive, shortcut_corpus):
+def test_the_deterministic_exit_of_reduce_simulation_changes_nothing(
+    exclusive, shortcut_corpus, with_and_without
+):
     # a deterministic automaton with no two states merged and edges the quotient keeps
     # (_edges_kept) is returned at once: the very same result as through the quotient's
     # loops, on the shortcuts' corpus and on deterministic automata with parallel edges,
@@ -575,19 +572,12 @@ def test_the_deterministic_exit_of_reduce_simulation_changes_nothing(exclusive, 
     unrestricted = parallel.replace(edges=[Edge(0, a & b, 1), Edge(0, ~a, 0), Edge(1, t, 1)])
     fired = 0
     for k, aut in enumerate([parallel, dead, unrestricted, *shortcut_corpus]):
-        calls: list[bool] = []
-        original = simulation._edges_kept
-
-        def spy(*args, calls=calls, original=original):
-            calls.append(original(*args))
-            return calls[-1]
-
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(simulation, "_edges_kept", spy)
-            fast = reduce_simulation(aut, exclusive=exclusive)
-        with pytest.MonkeyPatch.context() as mp:
-            mp.setattr(simulation, "_edges_kept", lambda *args: False)
-            slow = reduce_simulation(aut, exclusive=exclusive)
+        fast, slow, calls = with_and_without(
+            simulation,
+            "_edges_kept",
+            lambda *args: False,
+            lambda aut=aut: reduce_simulation(aut, exclusive=exclusive),
+        )
         assert (fast is aut) == (slow is aut), k
         assert to_hoa(fast) == to_hoa(slow), k
         if calls and calls[0]:
