@@ -111,20 +111,15 @@ def letter_partition(
                 f"max_letters={max_letters}; raise max_letters or use backend='spot'"
             )
         return [Guard.from_masks(ms, local_atoms).with_atoms(atoms_t) for ms in classes]
-    regions = [Guard.true(atoms_t)]
-    for g in distinct:
-        nxt = []
-        for r in regions:
-            for part in (r & g, r & ~g):
-                if not part.is_false:
-                    nxt.append(part)
-        regions = nxt
-        if len(regions) > max_letters:
-            raise NotSupportedError(
-                f"complement: the guards over {len(atoms_t)} atoms split the alphabet into "
-                f"more than max_letters={max_letters} classes; raise max_letters or use "
-                "backend='spot'"
-            )
+    from ltlcomm.omega.letters import letter_regions
+
+    regions = letter_regions(distinct, atoms_t, limit=max_letters)
+    if regions is None:
+        raise NotSupportedError(
+            f"complement: the guards over {len(atoms_t)} atoms split the alphabet into "
+            f"more than max_letters={max_letters} classes; raise max_letters or use "
+            "backend='spot'"
+        )
     return regions
 
 

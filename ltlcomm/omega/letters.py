@@ -28,7 +28,30 @@ import numpy as np
 
 from ltlcomm.omega.guard import Guard, exclusive_letters
 
-__all__ = ["letter_bits", "letter_classes"]
+__all__ = ["letter_bits", "letter_classes", "letter_regions"]
+
+
+def letter_regions(
+    guards: Sequence[Guard], atoms: Sequence[str], limit: int | None = None
+) -> list[Guard] | None:
+    """The alphabet over ``atoms`` split by each guard in turn (a region and the guard,
+    the region and its complement; empty parts dropped): regions on which every guard
+    is constant, as guards. None as soon as there are more than ``limit``.
+
+    Examples
+    --------
+    >>> atoms = ("a", "b")
+    >>> [str(r) for r in letter_regions([Guard.parse("a", atoms)], atoms)]
+    ['a', '!a']
+    >>> letter_regions([Guard.parse("a", atoms), Guard.parse("b", atoms)], atoms, limit=3)
+    """
+    regions = [Guard.true(tuple(atoms))]
+    for g in guards:
+        regions = [part for r in regions for part in (r & g, r & ~g) if not part.is_false]
+        if limit is not None and len(regions) > limit:
+            return None
+    return regions
+
 
 _ENUMERATE_LIMIT = 12  # up to this many atoms, letter classes by enumerating the letters
 _SMALL = 512  # up to this many letters x guards, letter classes by plain loops
@@ -82,14 +105,8 @@ def _letter_classes(
             column.setdefault(row.tobytes(), i)
         return tuple(sorted(int(letters[i]) for i in column.values()))
     # symbolic refinement of the alphabet into regions on which every guard is constant
-    regions = [Guard.true(tuple(atoms))]
-    for g in distinct:
-        nxt = []
-        for r in regions:
-            for part in (r & g, r & ~g):
-                if not part.is_false:
-                    nxt.append(part)
-        regions = nxt
+    regions = letter_regions(distinct, atoms)
+    assert regions is not None  # no limit
     picks = [r.pick() for r in regions]
     return tuple(sorted(m for m in picks if m is not None))
 
