@@ -410,6 +410,9 @@ class _Simplifier:
             self.by_class.setdefault(type(lhs), []).append(entry)
         # per (root class, children's classes): the rules whose shape fits, in order
         self.fitting: dict[_Shape, list[_Compiled]] = {}
+        # whether some rule is rooted at an atom or a constant (none of RULES is: leaves
+        # are then returned as they are)
+        self.at_leaves = any(not rule.patterns[0].children for rule in rules)
 
     def _fitting(self, key: _Shape) -> list[_Compiled]:
         cls, kinds = key[0], key[1:]
@@ -475,9 +478,12 @@ def simplify(formula: Formula | str) -> Formula:
     if _SIMPLIFIER is None:
         _SIMPLIFIER = _Simplifier(RULES)
     simplifier = _SIMPLIFIER
+    at_leaves = simplifier.at_leaves
 
     def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
-        if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
+        if not kids:
+            return simplifier.node(node) if at_leaves else node
+        if any(k is not c for k, c in zip(kids, node.children, strict=True)):
             node = type(node)(*kids)
         return simplifier.node(node)
 
@@ -497,6 +503,19 @@ def _flatten(node: Formula, cls: type[BinaryOperator]) -> list[Formula]:
         else:
             out.append(g)
     return out
+
+
+def _distinct_literals(parts: list[Formula]) -> bool:
+    """True when every one of ``parts`` is an atom or a negated atom, no two equal."""
+    names: set[tuple[str, bool]] = set()
+    for p in parts:
+        if type(p) is Atom:
+            names.add((p.name, True))
+        elif type(p) is Not and type(p.operand) is Atom:
+            names.add((p.operand.name, False))
+        else:
+            return False
+    return len(names) == len(parts)
 
 
 def _left_nested(node: Formula, cls: type[BinaryOperator]) -> bool:
@@ -856,6 +875,12 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     def chain(node: Formula) -> Formula:
         outer: type[BinaryOperator] = type(node)  # type: ignore[assignment]
         operands = _flatten(node, outer)
+        if _distinct_literals(operands):
+            # no rule below changes a chain of distinct literals (first occurrences and
+            # the merges need F or G operands; absorption, implication and factoring
+            # need an operand that is, implies or shares an operand of another, and a
+            # literal implies no other literal): only its shape is normalised
+            return node if _left_nested(node, outer) else _chain(outer, operands)
         parts = first(list(dict.fromkeys(operands)), outer)
         if len(parts) == 1:
             return parts[0]
@@ -886,13 +911,15 @@ def temporal_simplify(formula: Formula | str) -> Formula:
     inner = _chain_interior(root)
 
     def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
+        if not kids:
+            return node  # atoms and constants: no rule has them at its root
         within = id(node) in inner
-        if kids and any(k is not c for k, c in zip(kids, node.children, strict=True)):
+        if any(k is not c for k, c in zip(kids, node.children, strict=True)):
             node = type(node)(*kids)
-        if within:
+        if within or type(node) is Not:
             # an operand of an operand of the same kind: its chain is rewritten once,
             # whole, at the top (rewriting each prefix of a k-operand chain again made
-            # the rewriting quadratic in k)
+            # the rewriting quadratic in k); no rule has a negation at its root
             return node
         if isinstance(node, Finally | Globally):
             return pull(node)

@@ -13,7 +13,9 @@ from ltlcomm.logic import (
     Finally,
     Formula,
     Globally,
+    Not,
     Or,
+    Until,
     fold,
     holds,
     nnf,
@@ -485,6 +487,46 @@ def test_temporal_simplify_of_a_chain_is_its_rewriting_as_one_chain(seed, k):
 
     results = {str(temporal_simplify(build(0, k, how))) for how in ("left", "right", "mid")}
     assert len(results) == 1
+
+
+def test_distinct_literals_by_hand():
+    from ltlcomm.logic.normal import _distinct_literals
+
+    a, b = Atom("a"), Atom("b")
+    assert _distinct_literals([a, b, Not(a), Not(b)])
+    assert not _distinct_literals([a, b, Atom("a")])  # equal, not the same object
+    assert not _distinct_literals([Not(a), Not(Atom("a"))])
+    assert not _distinct_literals([a, Not(Finally(b))])
+    assert not _distinct_literals([a, parse("true")])
+    assert not _distinct_literals([a, Finally(b)])
+
+
+@settings(max_examples=300)
+@given(seeds, st.integers(2, 9))
+def test_chains_of_literals_rewrite_as_with_every_chain_rule(seed, k):
+    # the shortcut for chains of distinct literals gives what the chain's rules give:
+    # chains of literals (repeated or not, any nesting, maybe a constant or a temporal
+    # operand among them), alone and under F, G and U
+    import ltlcomm.logic.normal as normal
+
+    rng = np.random.default_rng(seed)
+    cls = And if rng.random() < 0.5 else Or
+    pool = [Atom("a"), Atom("b"), Atom("c"), Atom("d"), Not(Atom("a")), Not(Atom("b"))]
+    extra = [parse("true"), parse("F a"), parse("G !b"), parse("a | c")]
+    ops = [pool[int(i)] for i in rng.integers(0, len(pool), k)]
+    if rng.random() < 0.3:
+        ops[int(rng.integers(0, k))] = extra[int(rng.integers(0, len(extra)))]
+    shape = ops[0]
+    for g in ops[1:]:
+        shape = cls(shape, g) if rng.random() < 0.7 else cls(g, shape)
+    for f in (shape, Finally(shape), Globally(shape), Until(Atom("e"), shape)):
+        fast = temporal_simplify(f)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(normal, "_distinct_literals", lambda parts: False)
+            slow = temporal_simplify(f)
+        assert fast == slow, str(f)
+        if slow is f:
+            assert fast is f  # unchanged: the same object
 
 
 @settings(max_examples=200)
