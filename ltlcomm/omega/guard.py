@@ -509,8 +509,17 @@ class Guard:
         if len(self.cubes) <= 1:
             return self
         used = 0
+        apart = True  # no two cubes share an atom
         for p, n in self.cubes:
+            if used & (p | n):
+                apart = False
             used |= p | n
+        if apart:
+            # cubes over disjoint atoms (``a | b | c & d``) are the only prime implicants,
+            # each essential, so they are the one minimal cover: an implicant must contain
+            # one of them whole, else an assignment of each cube's own atoms falsifies
+            # every cube without contradicting the implicant
+            return self
         vars_ = [i for i in range(len(self.atoms)) if used >> i & 1]
         k = len(vars_)
         if k > 8:

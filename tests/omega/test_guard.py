@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import itertools
+
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
@@ -183,3 +185,61 @@ def test_conjunction_is_the_normal_form_of_the_cross_product(data):
     assert both.cubes == want.cubes and both == want and hash(both) == hash(want)
     for m in range(64):
         assert both.evaluate_mask(m) == (g.evaluate_mask(m) and h.evaluate_mask(m))
+
+
+ATOMS4 = ("a", "b", "c", "d")
+
+
+def _minterms(cubes, k: int) -> frozenset[int]:
+    return frozenset(m for m in range(1 << k) if any(m & p == p and not m & n for p, n in cubes))
+
+
+def _primes_and_least_cover(cubes, k: int) -> tuple[set[tuple[int, int]], int]:
+    # every cube over k atoms; the implicants; the prime ones (no implicant strictly
+    # more general); the least number of primes whose union is the function
+    f = _minterms(cubes, k)
+    all_cubes = [(p, n) for p in range(1 << k) for n in range(1 << k) if not p & n]
+    implicants = [c for c in all_cubes if _minterms([c], k) <= f]
+    primes = {
+        (p, n)
+        for p, n in implicants
+        if not any((q, m) != (p, n) and q & p == q and m & n == m for q, m in implicants)
+    }
+    order = sorted(primes)
+    for size in range(len(order) + 1):
+        for choice in itertools.combinations(order, size):
+            if _minterms(choice, k) == f:
+                return primes, size
+    raise AssertionError("the primes cover the function")  # pragma: no cover
+
+
+disjoint_cubes = st.lists(st.integers(0, 3), min_size=1, max_size=4).flatmap(
+    # a random partition of some atoms into cubes, each literal's sign drawn
+    lambda owners: st.lists(st.booleans(), min_size=len(owners), max_size=len(owners)).map(
+        lambda signs: [
+            (
+                sum(1 << i for i, o in enumerate(owners) if o == c and signs[i]),
+                sum(1 << i for i, o in enumerate(owners) if o == c and not signs[i]),
+            )
+            for c in set(owners)
+        ]
+    )
+)
+
+
+@settings(max_examples=300)
+@given(
+    st.one_of(
+        disjoint_cubes, st.lists(st.tuples(st.integers(0, 15), st.integers(0, 15)), max_size=5)
+    )
+)
+def test_minimize_gives_a_least_cover_by_prime_implicants(cubes):
+    # against brute force over the 4 atoms: the same function, prime cubes only, as few
+    # as a least cover has (guards whose cubes share no atom are returned as they are:
+    # they are that cover)
+    g = Guard(tuple(cubes), ATOMS4)
+    m = g.minimize()
+    assert _minterms(m.cubes, 4) == _minterms(g.cubes, 4)
+    primes, least = _primes_and_least_cover(g.cubes, 4)
+    assert set(m.cubes) <= primes
+    assert len(m.cubes) == least
