@@ -163,6 +163,41 @@ def translation_parts(f: Formula) -> list[Formula]:
     >>> [str(g) for g in translation_parts(parse("G(a & b & F c & F d)"))]
     ['G(a & b & F c & F d)']
     """
+    if _one_state_parts(f):
+        return [f]  # S(k): 16 -> 4 us
+    return _split(f)
+
+
+def _one_state_parts(f: Formula) -> bool:
+    """True when every group of :func:`_groups` is of one state (:func:`_one_state_group`),
+    decided without grouping, for a propositional ``f`` (its conjuncts are), ``G F p`` (one
+    conjunct) and ``G p`` with the conjuncts of ``p`` over pairwise disjoint atoms (groups
+    of one conjunct each, propositional under ``G``); False says nothing."""
+    if _propositional(f):
+        return True
+    if not isinstance(f, Globally):
+        return False
+    x = f.operand
+    if isinstance(x, Finally):
+        return _propositional(x.operand)
+    if not _propositional(x):
+        return False
+    seen: set[str] = set()
+    stack = [x]
+    while stack:
+        g = stack.pop()
+        if isinstance(g, And):
+            stack += [g.right, g.left]
+            continue
+        atoms = g.atoms
+        if not seen.isdisjoint(atoms):
+            return False
+        seen |= atoms
+    return True
+
+
+def _split(f: Formula) -> list[Formula]:
+    """:func:`translation_parts` from the groups of conjuncts."""
     groups = _groups(f)
     if len(groups) < 2:
         return [f]

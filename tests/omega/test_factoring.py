@@ -13,7 +13,21 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from ltlcomm.errors import BackendTimeout
-from ltlcomm.logic import And, Globally, holds, parse, random_formula, random_word
+from ltlcomm.logic import (
+    And,
+    Atom,
+    Equiv,
+    Finally,
+    Globally,
+    Implies,
+    Not,
+    Or,
+    Xor,
+    holds,
+    parse,
+    random_formula,
+    random_word,
+)
 from ltlcomm.omega import translate
 from ltlcomm.omega.factoring import independent_conjuncts, product_of_parts, translation_parts
 from ltlcomm.omega.generate import random_automaton
@@ -80,6 +94,33 @@ def test_parts_of_one_state_are_translated_together():
     assert parts("F p1 & G p2") == ["F p1 & G p2"]  # one part with states: no split
     assert parts("F p1 & G p2 & G(p3 | p4) & F p5") == ["F p1", "F p5", "G p2 & G(p3 | p4)"]
     assert parts("G(!a | F b) & G(!c | F d)") == ["G(!a | F b)", "G(!c | F d)"]
+
+
+@settings(max_examples=300)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 14))
+def test_formulas_of_one_state_are_not_split(seed, size):
+    # the shortcut for one-state formulas gives what the grouping gives: random formulas,
+    # and G p, G F p and G(p) & G(q) with p, q propositional over the same and other atoms
+    from ltlcomm.omega.factoring import _split
+
+    rng = np.random.default_rng(seed)
+    boolean = {"unary": (Not,), "binary": (And, Or, Implies, Equiv, Xor)}
+    p = random_formula(rng, size, ("a", "b", "c"), **boolean)
+    q = random_formula(rng, size, ("d", "e"), **boolean)
+    other = random_formula(rng, size, ("a", "b", "d"))
+    lits = [Atom(a) if rng.random() < 0.7 else Not(Atom(a)) for a in rng.choice(list("abcdef"), 4)]
+    chain = functools.reduce(And, lits)  # S(k) with repeated atoms or not
+    for f in (
+        p,
+        Globally(p),
+        Globally(Finally(p)),
+        Globally(And(p, q)),
+        And(p, q),
+        other,
+        Globally(chain),
+    ):
+        g = rewritten(f)
+        assert translation_parts(g) == _split(g), g
 
 
 def test_the_split_is_as_fine_as_the_atoms_allow():
