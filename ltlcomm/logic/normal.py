@@ -539,14 +539,19 @@ class _Classes:
     recognised syntactically and remembered; both at once is *suffix independent*."""
 
     def __init__(self) -> None:
-        self.memo: dict[Formula, tuple[bool, bool]] = {}
+        # keyed by the objects' ids (a formula's hash is a Python-level call); ``kept``
+        # keeps the objects alive, so that an id is not reused while its entry exists
+        self.memo: dict[int, tuple[bool, bool]] = {}
+        self.kept: list[Formula] = []
 
     def of(self, f: Formula) -> tuple[bool, bool]:
-        got = self.memo.get(f)
+        got = self.memo.get(id(f))
         if got is not None:
             return got
         ev = un = False
-        if isinstance(f, Constant):
+        if isinstance(f, Atom | Not):
+            pass  # a literal (in negation normal form) is neither
+        elif isinstance(f, Constant):
             ev = un = True
         elif isinstance(f, Finally):
             ev, un = True, self.of(f.operand)[1]
@@ -567,7 +572,8 @@ class _Classes:
             ev = self.of(f.right)[0]
         # e1 W e2 is eventual and u1 M u2 universal too, but not recognised: then e M x
         # -> e & x fired on them and cost states (one random formula 49 -> 58)
-        self.memo[f] = (ev, un)
+        self.memo[id(f)] = (ev, un)
+        self.kept.append(f)
         return ev, un
 
     def eventual(self, f: Formula) -> bool:

@@ -114,11 +114,10 @@ def split_word(word: str) -> tuple[str, str]:
 
 def is_bare_atom(name: str) -> bool:
     """True when ``name`` reads back as that atom without quotes."""
-    return (
-        _IDENT.fullmatch(name) is not None
-        and classify_word(name) is None
-        and split_word(name)[0] == ""
-    )
+    if _IDENT.fullmatch(name) is None or classify_word(name) is not None:
+        return False
+    # only a word that starts with F, G or X can be read as prefix operators
+    return name[0] not in "FGX" or split_word(name)[0] == ""
 
 
 class _Problem(Exception):

@@ -471,3 +471,19 @@ def test_any_input_parses_or_raises_a_located_syntax_error(pieces):
         assert "^" in str(err)
     else:
         assert parse(str(f)) == f
+
+
+@given(st.text(alphabet="FGXURWMVxortuefalsp1_. ", min_size=1, max_size=6))
+def test_bare_atoms_are_the_words_read_back_as_one_atom(name):
+    # the definition: an identifier that is no operator and no run of prefix operators
+    # followed by an atom
+    from ltlcomm.logic.parser import _IDENT, classify_word, is_bare_atom, split_word
+
+    expected = (
+        _IDENT.fullmatch(name) is not None
+        and classify_word(name) is None
+        and split_word(name)[0] == ""
+    )
+    assert is_bare_atom(name) == expected
+    if expected:
+        assert parse(name) == Atom(name)
