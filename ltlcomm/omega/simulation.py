@@ -46,6 +46,7 @@ __all__ = [
     "quotient_automaton",
     "reduce_simulation",
     "simulation_cost",
+    "simulation_cost_at_most",
 ]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
@@ -424,6 +425,36 @@ def simulation_cost(
         groups = len({(e.src, e.dst, m) for e, m in zip(aut.edges, marks, strict=True)})
         return groups * n * _SPARSE_SPEED
     return n * n * len(letters) * max(1, len(set(marks)))
+
+
+def simulation_cost_at_most(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, limit: int, *, exclusive: bool = False
+) -> bool:
+    """Whether ``simulation_cost(aut, exclusive=exclusive) <= limit``, from the sizes
+    alone when they show it (no letter classes: 20 µs of the 0.6 ms of ``G p1 & ... &
+    G p4``), else by :func:`simulation_cost`.
+
+    The cost is at most ``_SPARSE_SPEED x edges x states``: by the cover refinement it
+    is ``_SPARSE_SPEED x groups x states`` with at most one group per edge; the sparse
+    refinement is chosen (:func:`_method`) only when ``groups x states`` exceeds
+    ``_SPARSE_OVERHEAD + stacked x states^2 / _SPARSE_SPEED``, with ``stacked`` the
+    letter classes times the distinct mark values (at least one of each: with no edge the
+    cover refinement is chosen), so its cost ``states^2 x stacked`` is below
+    ``_SPARSE_SPEED x groups x states`` too. Not when the tests force a refinement
+    (``_FORCE``), which the bound does not follow.
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    >>> p = Guard.parse("p", ("p",))
+    >>> aut = BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+    ...     atoms=("p",), edges=[Edge(0, p, 1), Edge(1, ~p, 1)])
+    >>> simulation_cost_at_most(aut, 132), simulation_cost_at_most(aut, 131)
+    (True, False)
+    """
+    if _FORCE is None and _SPARSE_SPEED * len(aut.edges) * aut.num_states <= limit:
+        return True
+    return simulation_cost(aut, exclusive=exclusive) <= limit
 
 
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:

@@ -21,7 +21,7 @@ from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.factoring import product_of_parts, shape, translation_parts
 from ltlcomm.omega.relabel import relabel, with_atoms
-from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
+from ltlcomm.omega.simulation import reduce_simulation, simulation_cost_at_most
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
 from ltlcomm.omega.waiting import loops_everywhere, with_waiting_state
@@ -146,7 +146,7 @@ def _gba_round(
     # final state count of none of 280 benchmark formulas (150 random, the pattern
     # lists, the families up to k = 4); skipped when too costly
     gba = restrict_exclusive(gba) if exclusive else trim(gba)
-    if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
+    if simulation_cost_at_most(gba, GBA_SIMULATION_LIMIT, exclusive=exclusive):
         gba = _reduce_trimmed(gba, exclusive=exclusive, budget=budget, max_rounds=rounds)
     return gba
 

@@ -583,3 +583,46 @@ def test_the_deterministic_exit_of_reduce_simulation_changes_nothing(
         if calls and calls[0]:
             fired += 1
     assert fired >= 40, fired
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+@pytest.mark.parametrize("force", [None, "sparse"])
+def test_simulation_cost_at_most_agrees_with_the_cost(exclusive, force, monkeypatch):
+    # the cheap bound (_SPARSE_SPEED x edges x states, no letter classes) decides as the
+    # cost itself decides, for limits around the cost and around the bound, on small
+    # automata (the cover refinement's cost) and larger ones (the sparse refinement's);
+    # also when the tests force a refinement (then the bound does not hold)
+    import numpy as np
+
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.simulation import simulation_cost, simulation_cost_at_most
+
+    monkeypatch.setattr(simulation, "_FORCE", force)
+    rng = np.random.default_rng(23)
+    methods = set()
+    above = 0  # forced: costs above the bound
+    for k in range(120):
+        n = int(rng.integers(1, 8)) if k % 2 else int(rng.integers(20, 90))
+        acceptance = ("states", "edges")[k % 3 == 0]
+        aut = random_automaton(
+            n,
+            1 + k % 4,
+            density=float(rng.uniform(0.5, 4.0)) / n,
+            acceptance=acceptance,
+            sets=1 + k % 3 if acceptance == "edges" else 1,
+            seed=rng,
+        )
+        cost = simulation_cost(aut, exclusive=exclusive)
+        bound = simulation._SPARSE_SPEED * len(aut.edges) * aut.num_states
+        assert cost <= bound or force is not None, k
+        above += cost > bound
+        guards = list(dict.fromkeys(e.guard for e in aut.edges))
+        letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
+        methods.add(simulation._method(aut, simulation._marked(aut), len(letters)))
+        for limit in (cost - 1, cost, cost + 1, bound - 1, bound, 0, -1):
+            assert simulation_cost_at_most(aut, limit, exclusive=exclusive) == (cost <= limit)
+    if force is None:
+        assert methods == {"cover", "sparse"}  # both refinements' costs were bounded
+    else:
+        assert above >= 1, above  # (1 now: the forced refinement costs more)
