@@ -95,8 +95,13 @@ def _with_waiting(
 ) -> BuchiAutomaton:
     """For a pure eventuality ``f``, the reduced automaton again with a waiting initial
     state (:func:`~ltlcomm.omega.waiting.with_waiting_state`: same language) when that
-    reduces to fewer states or edges; else ``ba`` unchanged."""
-    if not ba.num_states or not is_eventual(f):
+    reduces to fewer states or edges; else ``ba`` unchanged.
+
+    The conditions under which ``ba`` is returned at once are tested cheapest first (the
+    order changes no answer: each alone returns ``ba``): the self-loops on every letter
+    before :func:`~ltlcomm.logic.normal.is_eventual` (10 µs of ``G p1 & ... & G p4``,
+    whose automaton has no such loop)."""
+    if not ba.num_states:
         return ba
     loops = loops_everywhere(ba, exclusive=exclusive)
     if loops & ba.initial:  # waits already (waiting.waits_already): nothing to gain
@@ -105,6 +110,8 @@ def _with_waiting(
     if not waiting:
         # a cheap filter: on the benchmark formulas every gain came from a non-accepting
         # state that loops on every letter (it skips E(k), twice the reduction time)
+        return ba
+    if not is_eventual(f):
         return ba
     variant = reduce_iterated(with_waiting_state(ba), exclusive=exclusive, budget=budget)
     return _smaller(ba, variant)

@@ -80,9 +80,15 @@ def loops_everywhere(aut: BuchiAutomaton, *, exclusive: bool = False) -> frozens
     [1]
     """
     letters = exclusive_letters(aut.atoms) if exclusive else None
+    full = (1 << len(aut.atoms)) - 1
 
     def everywhere(g: Guard) -> bool:
-        return g.is_true if letters is None else all(g.evaluate_mask(m) for m in letters)
+        if letters is not None:
+            return all(g.evaluate_mask(m) for m in letters)
+        # a letter the guard misses shows it is not true: the empty and the full letter
+        # first (is_true looks for a cube of the complement: 17 µs on p1 | p2 | p3 | p4,
+        # whose loop misses the empty letter)
+        return g.evaluate_mask(0) and g.evaluate_mask(full) and g.is_true
 
     return frozenset(e.src for e in aut.edges if e.src == e.dst and everywhere(e.guard))
 

@@ -137,3 +137,90 @@ def test_eventual_formulas_against_spot():
         ours = translate(f, "tableau")
         assert intersection(ours, translate(Not(f), "spot")).is_empty(), str(f)
         assert intersection(translate(f, "spot"), translate(Not(f), "tableau")).is_empty(), str(f)
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.data())
+def test_loops_everywhere_against_every_letter(data):
+    # brute force: the states with a self-loop that every letter (every exclusive
+    # letter) satisfies; the guards are unions of up to four random cubes over two or
+    # three atoms, so that tautologies, and guards missing only a middle letter, occur
+    from ltlcomm.omega.guard import exclusive_letters
+    from ltlcomm.omega.waiting import loops_everywhere
+
+    atoms = ATOMS[: data.draw(st.integers(2, 3))]
+    full = (1 << len(atoms)) - 1
+    n = data.draw(st.integers(1, 3))
+    cube = st.tuples(st.integers(0, full), st.integers(0, full))
+    guard = st.lists(cube, min_size=1, max_size=4).map(lambda cs: Guard(tuple(cs), atoms))
+    edges = data.draw(
+        st.lists(st.builds(Edge, st.integers(0, n - 1), guard, st.integers(0, n - 1)), max_size=6)
+    )
+    aut = BuchiAutomaton(num_states=n, initial={0}, accepting={0}, atoms=atoms, edges=edges)
+    for exclusive in (False, True):
+        letters = exclusive_letters(atoms) if exclusive else range(full + 1)
+        expected = {
+            e.src
+            for e in edges
+            if e.src == e.dst and all(e.guard.evaluate_mask(m) for m in letters)
+        }
+        assert loops_everywhere(aut, exclusive=exclusive) == expected, exclusive
+
+
+def _with_waiting_in_the_old_order(ba, f, *, exclusive, budget):
+    # translate._with_waiting as it was: is_eventual first, then the loops
+    from ltlcomm.omega.cosimulation import reduce_iterated
+    from ltlcomm.omega.waiting import loops_everywhere
+
+    if not ba.num_states or not is_eventual(f):
+        return ba
+    loops = loops_everywhere(ba, exclusive=exclusive)
+    if loops & ba.initial:
+        return ba
+    if not loops - ba.initial - ba.accepting:
+        return ba
+    variant = reduce_iterated(with_waiting_state(ba), exclusive=exclusive, budget=budget)
+    return (
+        variant
+        if (variant.num_states, len(variant.edges))
+        < (
+            ba.num_states,
+            len(ba.edges),
+        )
+        else ba
+    )
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_with_waiting_checks_in_any_order(exclusive):
+    # the loops are looked at before is_eventual: the very same automaton as in the old
+    # order, on formulas where every one of the conditions decides (the waiting
+    # automaton smaller; a loop but not an eventuality, which the check of is_eventual
+    # alone rejects)
+    import importlib
+
+    from ltlcomm.omega.hoa import to_hoa
+    from ltlcomm.omega.tableau import Budget
+    from ltlcomm.omega.waiting import loops_everywhere
+
+    tr = importlib.import_module("ltlcomm.omega.translate")
+    rng = np.random.default_rng(31)
+    formulas = [random_formula(rng, int(rng.integers(2, 12)), ATOMS) for _ in range(300)]
+    formulas += [*_eventual_formulas(5, 80), *R[:3], *FAIR[:3]]
+    gained = only_eventual = 0
+    for f in formulas:
+        g = rewritten(parse(str(f)))
+        budget = Budget(None)
+        # before the waiting state: the reduced automaton (_translate without it)
+        with pytest.MonkeyPatch.context() as mp:
+            mp.setattr(tr, "_with_waiting", lambda ba, f, **kw: ba)
+            ba = tr._translate(g, exclusive=exclusive, budget=budget, wdba=False)
+        new = tr._with_waiting(ba, g, exclusive=exclusive, budget=budget)
+        old = _with_waiting_in_the_old_order(ba, g, exclusive=exclusive, budget=budget)
+        assert (new is ba) == (old is ba), str(f)
+        assert to_hoa(new) == to_hoa(old), str(f)
+        gained += new is not ba
+        loops = loops_everywhere(ba, exclusive=exclusive) if ba.num_states else frozenset()
+        waiting = loops - ba.initial - ba.accepting
+        only_eventual += bool(waiting and not loops & ba.initial and not is_eventual(g))
+    assert gained >= 3 and only_eventual >= 5, (gained, only_eventual)
