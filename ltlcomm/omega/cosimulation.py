@@ -153,7 +153,10 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     (2, True, False)
     """
     n = aut.num_states
-    if n == 0:
+    if n == 0 or _one_state(aut, exclusive):
+        # one state: no two states to merge (the exits below would say so after a
+        # determinism check or a refinement step: 6 µs of G p1 & ... & G p4); with
+        # ``exclusive`` the guards may still need restricting (the quotient does it)
         return aut
     if _deterministic_and_reachable(aut, exclusive) and (
         not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
@@ -176,6 +179,12 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     ):
         return aut
     return _quotient(aut, cls, reps, exclusive=exclusive, budget=budget)
+
+
+def _one_state(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+    """Whether :func:`reduce_cosimulation` returns ``aut`` at once for having one state
+    (with ``exclusive`` the quotient may still restrict the guards)."""
+    return aut.num_states == 1 and not exclusive
 
 
 def _deterministic_and_reachable(

@@ -725,37 +725,29 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     if n == 0:
         return aut
     marks = _marked(aut)
-    bisim = _deterministic_classes(aut, marks, exclusive, budget)
-    if bisim is not None:
-        # deterministic: mutual simulation is bisimulation, and no two edges of a state
-        # share a letter, so no edge has a brother to lose letters to
-        cls, reps = bisim
-        if len(reps) == n and _edges_kept(aut, marks, exclusive):
-            # no two states merge, and then the loops below keep every edge as it is:
-            # the very automaton (the check at the end, without building it)
-            return aut
-        up = [1 << c for c in range(len(reps))]
+    one = _one_state(aut, exclusive)
+    if one:
+        # one state: the relation is the identity (a simulation is reflexive), so
+        # nothing merges and no initial state is dropped; only the edges are merged and
+        # pruned, by the loops below, with overlaps decided cube-wise (the same decisions
+        # as by letter sets, without the letter classes: 10 µs of G p1 & ... & G p4).
+        # The same automaton as by the paths below: the refinement would find the
+        # identity too, and when the automaton is deterministic (its exit) no two edges
+        # of the state share a letter, so the pruning finds nothing
+        bisim = None
+        cls, reps, up = [0], [0], [1]
     else:
-        if budget is not None:
-            budget.check("direct simulation")
-        start = _Start(aut, exclusive, None)
-        if _nothing_to_reduce(aut, marks, start.first(), exclusive):
-            # the first refinement step already shows that nothing merges or is pruned:
-            # so on the generalized automata of Q(k) (the cover refinement's other rounds
-            # and the pruning were 1.5 ms of Q(4)'s 25 ms)
+        cls, reps, up, bisim = _relation(aut, marks, exclusive, budget)
+        if not up:
             return aut
-        sim = start.relation(budget)
-        cls, reps = mutual_classes(sim)
-        # up[c]: the classes simulating c (with no two states merged, class q is state q)
-        up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
     m = len(reps)
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
         return bool(up[c] >> d & 1)
 
     # letter sets (bitsets over the letter classes of every guard) decide overlaps; a
-    # deterministic automaton has none to decide
-    bits = {} if bisim is not None else _pruning_bits(aut, exclusive)
+    # deterministic automaton has none to decide; neither has one state
+    bits = {} if bisim is not None or one else _pruning_bits(aut, exclusive)
     merged: dict[tuple[int, int, int], tuple[Guard, int]] = {}
     touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
@@ -801,6 +793,48 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _one_state(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+    """Whether :func:`reduce_simulation` takes the one-state path: one state, and all
+    letters read (with ``exclusive`` the other paths restrict guards)."""
+    return aut.num_states == 1 and not exclusive
+
+
+def _relation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    exclusive: bool,
+    budget: Budget | None,
+) -> tuple[list[int], list[int], list[int], tuple[list[int], list[int]] | None]:
+    """What :func:`reduce_simulation` reduces by: ``(cls, reps, up, bisim)``, the classes
+    of mutual simulation, their least members, the classes simulating each class (as
+    bitsets), and the classes of a deterministic ``aut`` (else None); ``up`` empty when
+    ``aut`` is returned itself (shown before the refinement or the loops)."""
+    n = aut.num_states
+    bisim = _deterministic_classes(aut, marks, exclusive, budget)
+    if bisim is not None:
+        # deterministic: mutual simulation is bisimulation, and no two edges of a state
+        # share a letter, so no edge has a brother to lose letters to
+        cls, reps = bisim
+        if len(reps) == n and _edges_kept(aut, marks, exclusive):
+            # no two states merge, and then the loops below keep every edge as it is:
+            # the very automaton (the check at the end, without building it)
+            return cls, reps, [], bisim
+        return cls, reps, [1 << c for c in range(len(reps))], bisim
+    if budget is not None:
+        budget.check("direct simulation")
+    start = _Start(aut, exclusive, None)
+    if _nothing_to_reduce(aut, marks, start.first(), exclusive):
+        # the first refinement step already shows that nothing merges or is pruned:
+        # so on the generalized automata of Q(k) (the cover refinement's other rounds
+        # and the pruning were 1.5 ms of Q(4)'s 25 ms)
+        return [], [], [], None
+    sim = start.relation(budget)
+    cls, reps = mutual_classes(sim)
+    # up[c]: the classes simulating c (with no two states merged, class q is state q)
+    up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
+    return cls, reps, up, None
 
 
 def _edges_kept(

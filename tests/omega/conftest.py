@@ -270,3 +270,44 @@ def shortcut_corpus() -> list[BuchiAutomaton | GeneralizedBuchiAutomaton]:
             )
         )
     return out
+
+
+@pytest.fixture(scope="session")
+def one_state_corpus() -> list[BuchiAutomaton | GeneralizedBuchiAutomaton]:
+    """One-state automata on which the one-state paths of the reductions can fire:
+    the tableau's generalized automata of formulas and their degeneralizations, when of
+    one state, and random one-state automata (generalized ones with up to three
+    sets, parallel edges, overlapping guards, false guards)."""
+    from ltlcomm.omega.degeneralize import degeneralize
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.tableau import tableau
+
+    out: list[BuchiAutomaton | GeneralizedBuchiAutomaton] = []
+    for f in (
+        "G a",
+        "G(a & b)",
+        "G F a",
+        "G F a & G F b",
+        "G F(a | b) & G F c",
+        "G(a | F b)",
+        "G F a | G F b",
+        "G(a -> F b) & G F c",
+        "true",
+    ):
+        gba = tableau(f)
+        out += [a for a in (gba, degeneralize(gba)) if a.num_states == 1]
+    rng = np.random.default_rng(12)
+    for k in range(150):
+        acceptance = ("states", "edges")[k % 3 != 0]
+        out.append(
+            random_automaton(
+                1,
+                1 + k % 3,
+                density=float(rng.uniform(1.0, 6.0)),
+                acceptance=acceptance,
+                sets=1 + k % 3 if acceptance == "edges" else 1,
+                marks=0.6,
+                seed=rng,
+            )
+        )
+    return out

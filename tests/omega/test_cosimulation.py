@@ -394,3 +394,26 @@ def test_the_early_stop_of_reduce_iterated_changes_nothing(exclusive, shortcut_c
         assert len(calls) <= forward, k
         saved += len(calls) < forward
     assert saved >= (20 if exclusive else 40), saved
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_one_state_exit_of_reduce_cosimulation_changes_nothing(
+    exclusive, one_state_corpus, with_and_without
+):
+    # one state: returned at once, as the determinism check or the first refinement
+    # step would show (not with exclusive, where guards may need restricting)
+    from ltlcomm.omega import cosimulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    fired = 0
+    for k, aut in enumerate(one_state_corpus):
+        fast, slow, calls = with_and_without(
+            cosimulation,
+            "_one_state",
+            lambda *args: False,
+            lambda aut=aut: reduce_cosimulation(aut, exclusive=exclusive),
+        )
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        fired += bool(calls and calls[0])
+    assert fired == (0 if exclusive else len(one_state_corpus))

@@ -626,3 +626,31 @@ def test_simulation_cost_at_most_agrees_with_the_cost(exclusive, force, monkeypa
         assert methods == {"cover", "sparse"}  # both refinements' costs were bounded
     else:
         assert above >= 1, above  # (1 now: the forced refinement costs more)
+
+
+@pytest.mark.parametrize("exclusive", [False, True])
+def test_the_one_state_path_of_reduce_simulation_changes_nothing(
+    exclusive, one_state_corpus, with_and_without
+):
+    # on one state the relation is the identity: the very same result as through the
+    # determinism check or the refinement, on automata where the loops merge and prune
+    # edges (the result then differs from the input) and where they keep everything
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    fired = changed = 0
+    for k, aut in enumerate(one_state_corpus):
+        fast, slow, calls = with_and_without(
+            simulation,
+            "_one_state",
+            lambda *args: False,
+            lambda aut=aut: reduce_simulation(aut, exclusive=exclusive),
+        )
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        fired += bool(calls and calls[0])
+        changed += fast is not aut
+    if exclusive:
+        assert fired == 0
+    else:
+        assert fired >= 150 and changed >= 30, (fired, changed)
