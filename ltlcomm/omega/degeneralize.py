@@ -190,7 +190,9 @@ def _choose_levels(
     return best[2]
 
 
-def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None) -> BuchiAutomaton:
+def degeneralize(
+    gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None, names: bool = True
+) -> BuchiAutomaton:
     """An equivalent state-based Büchi automaton (only reachable states are built).
 
     Parameters
@@ -200,21 +202,30 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
     budget
         A running time budget (:class:`~ltlcomm.omega.tableau.Budget`), checked as states
         are built.
+    names
+        Whether to name the states (the translation pipeline, which drops the names,
+        does not).
 
     Returns
     -------
     BuchiAutomaton
-        State names are ``q`` or ``q.l`` (state of ``gba``, counter level); metadata is
-        copied.
+        State names are ``q`` or ``q.l`` (state of ``gba``, counter level), or none
+        without ``names``; metadata is copied.
     """
     if budget is not None:
         budget.check("degeneralization")
     sccs = _Sccs(gba)
     chosen: dict[int, int] = {}
-    for c, qs in _entries(gba, sccs).items():
-        chosen.update(_choose_levels(sccs, c, qs, budget))
+    if _no_sets(gba):
+        # no acceptance set: every accepting SCC has one copy of each state, at level 0
+        # (its accepting level), which _choose_levels would choose for every entry (one
+        # order, of no set, one candidate level)
+        chosen = {q: 0 for q in range(gba.num_states) if sccs.accepting[sccs.comp_of[q]]}
+    else:
+        for c, qs in _entries(gba, sccs).items():
+            chosen.update(_choose_levels(sccs, c, qs, budget))
     ids: dict[tuple[int, int], int] = {}
-    names: list[str] = []
+    labels: list[str] | None = [] if names else None
     accepting: set[int] = set()
     queue: deque[tuple[int, int]] = deque()
 
@@ -222,8 +233,9 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
         key = (q, level)
         v = ids.get(key)
         if v is None:
-            v = ids[key] = len(names)
-            names.append(gba.state_name(q) if level < 0 else f"{gba.state_name(q)}.{level}")
+            v = ids[key] = len(ids)
+            if labels is not None:
+                labels.append(gba.state_name(q) if level < 0 else f"{gba.state_name(q)}.{level}")
             c = sccs.comp_of[q]
             if sccs.accepting[c] and level == len(sccs.relevant[c]):
                 accepting.add(v)
@@ -256,11 +268,16 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
             # the edge itself when its ends keep their numbers (most states have one copy)
             edges.append(e if e.src == src and e.dst == dst else Edge(src, e.guard, dst))
     return BuchiAutomaton(
-        num_states=len(names),
+        num_states=len(ids),
         initial=initial,
         edges=edges,
         accepting=accepting,
         atoms=gba.atoms,
-        names=names,
+        names=labels,
         metadata=gba.metadata,
     )
+
+
+def _no_sets(gba: GeneralizedBuchiAutomaton) -> bool:
+    """Whether :func:`degeneralize` takes its path for no acceptance set."""
+    return gba.num_sets == 0

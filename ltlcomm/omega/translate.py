@@ -224,7 +224,7 @@ def _translate(
         gba = tableau(f, budget=budget, names=False)
         if exclusive:
             gba = restrict_exclusive(gba)
-    ba = degeneralize(gba, budget=budget)
+    ba = degeneralize(gba, budget=budget, names=False)  # the names are dropped at the end
     if not reduced:
         return ba
     # forward simulation and the backward-simulation quotient, alternated

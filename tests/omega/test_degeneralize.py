@@ -121,3 +121,87 @@ def test_against_spot_on_random_generalized_automata(random_hoa):
         gba = read_hoa_all(text, generalized=True)[0]
         ba = degeneralize(gba)
         assert spot.are_equivalent(spot.automaton(ba.to_hoa()), spot.automaton(text)), text
+
+
+def _no_set_corpus():
+    """Generalized automata without acceptance sets: the tableau's for safety formulas,
+    and random ones (several SCCs, trivial ones among them, states off every cycle,
+    unreachable states, false guards, two initial states)."""
+    import numpy as np
+
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.tableau import tableau
+
+    out = [
+        tableau(f)
+        for f in ("G a", "G(a & b)", "a & G b", "G(a | G b)", "a W b", "a R b", "G(a -> G b)")
+    ]
+    rng = np.random.default_rng(4)
+    for k in range(100):
+        n = int(rng.integers(1, 9))
+        aut = random_automaton(
+            n,
+            1 + k % 3,
+            density=float(rng.uniform(0.1, 0.5)),
+            acceptance="edges",
+            sets=1,
+            initial=min(n, 1 + k % 2),
+            seed=rng,
+        )
+        out.append(
+            GeneralizedBuchiAutomaton(
+                num_states=aut.num_states,
+                initial=aut.initial,
+                edges=aut.edges,
+                marks=[set()] * len(aut.edges),
+                num_sets=0,
+                atoms=aut.atoms,
+            )
+        )
+    return out
+
+
+def test_the_no_set_path_changes_nothing(with_and_without):
+    # without acceptance sets every entry is at level 0 (the accepting one): the very
+    # same automaton as by the levels' choice, on automata where SCCs are accepting and
+    # where they are not; not taken with sets
+    import importlib
+
+    from ltlcomm.omega import degeneralize as module_function
+
+    module = importlib.import_module("ltlcomm.omega.degeneralize")
+    assert module_function is module.degeneralize
+    corpus = _no_set_corpus()
+    accepting = rejecting = 0
+    for k, gba in enumerate(corpus):
+        fast, slow, calls = with_and_without(
+            module, "_no_sets", lambda *args: False, lambda gba=gba: degeneralize(gba)
+        )
+        assert calls == [True], k
+        assert fast == slow and fast.names == slow.names, k
+        accepting += bool(fast.accepting)
+        rejecting += fast.num_states > len(fast.accepting)
+    assert accepting >= 50 and rejecting >= 50, (accepting, rejecting)
+    gba = GeneralizedBuchiAutomaton(
+        num_states=1,
+        initial={0},
+        atoms=A,
+        num_sets=1,
+        edges=[Edge(0, Guard.true(A), 0)],
+        marks=[{0}],
+    )
+    _, _, calls = with_and_without(
+        module, "_no_sets", lambda *args: False, lambda: degeneralize(gba)
+    )
+    assert calls == [False]
+
+
+@settings(max_examples=100, deadline=None)
+@given(data=st.data())
+def test_without_names_the_same_automaton(data, automaton_strategy):
+    # names=False (the pipeline's) changes the names only
+    gba = data.draw(automaton_strategy(max_states=4, atoms=A, generalized=True))
+    named = degeneralize(gba)
+    plain = degeneralize(gba, names=False)
+    assert named.names is not None and plain.names is None
+    assert plain == named.replace(names=None)
