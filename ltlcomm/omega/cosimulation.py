@@ -240,7 +240,12 @@ def _quotient(
 
 
 def reduce_iterated(
-    aut: A, *, exclusive: bool = False, max_rounds: int = 6, budget: Budget | None = None
+    aut: A,
+    *,
+    exclusive: bool = False,
+    max_rounds: int = 6,
+    budget: Budget | None = None,
+    trimmed: bool = False,
 ) -> A:
     """Trim, then alternate forward direct-simulation reduction (quotient and little
     brothers, :func:`~ltlcomm.omega.simulation.reduce_simulation`) and the
@@ -248,9 +253,15 @@ def reduce_iterated(
     an edge (at most ``max_rounds`` rounds of both).
 
     The language is unchanged (on exclusive words only, with ``exclusive``). A
-    ``budget`` is checked in every stage.
+    ``budget`` is checked in every stage. With ``trimmed`` (and without ``exclusive``)
+    the caller knows ``trim(aut)`` to be ``aut`` itself, and the first trim is skipped
+    (the pipeline's degeneralization of a trimmed automaton is trimmed:
+    :func:`~ltlcomm.omega.degeneralize.degeneralize`).
     """
-    aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    if exclusive:
+        aut = restrict_exclusive(aut)
+    elif not trimmed:
+        aut = trim(aut)
     stages = (reduce_simulation, reduce_cosimulation)
     clean = 0  # how many stages in a row removed no state and no edge
     for k in range(2 * max_rounds):

@@ -211,6 +211,19 @@ def degeneralize(
     BuchiAutomaton
         State names are ``q`` or ``q.l`` (state of ``gba``, counter level), or none
         without ``names``; metadata is copied.
+
+    Notes
+    -----
+    Trimmed in, trimmed out: when every state of ``gba`` is reachable and reaches an
+    accepting SCC (no false guard), so does every state of the result
+    (:func:`~ltlcomm.omega.trim.trim` returns it itself). Every copy is built from an
+    initial copy, along edges with satisfiable guards. A copy ``(q, l)`` in an accepting
+    SCC reaches an accepting copy: inside the SCC, a walk to an internal edge carrying
+    the set the counter waits for advances it, and so on up to the accepting level (the
+    counter only grows until then); from there, again, so that some accepting copy lies
+    on a cycle. A copy of a state of another SCC follows the edges of ``q``'s path into
+    an accepting SCC (every edge of a state is copied at each of its copies) to a copy
+    there.
     """
     if budget is not None:
         budget.check("degeneralization")

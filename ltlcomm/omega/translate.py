@@ -161,7 +161,8 @@ def _gba_round(
 def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedBuchiAutomaton:
     """The tableau's generalized automaton after one simulation round; for a conjunction
     of parts that share no atom (:func:`~ltlcomm.omega.factoring.translation_parts`),
-    the product of the parts' automata, each reduced until nothing changes.
+    the product of the parts' automata, each reduced until nothing changes. Trimmed
+    (restricted to exclusive letters, with ``exclusive``), either way.
 
     The product is not reduced again: over disjoint atoms, with every state of a part
     live, a pair is simulated by a pair exactly when each component is (a move of one
@@ -227,8 +228,9 @@ def _translate(
     ba = degeneralize(gba, budget=budget, names=False)  # the names are dropped at the end
     if not reduced:
         return ba
-    # forward simulation and the backward-simulation quotient, alternated
-    ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
+    # forward simulation and the backward-simulation quotient, alternated; the
+    # generalized automaton is trimmed (so is its degeneralization: no first trim)
+    ba = reduce_iterated(ba, exclusive=exclusive, budget=budget, trimmed=True)
     g = rewritten(f)
     # on the reduced automaton (cheaper than before the reduction, same counts on R(k)
     # and fair(k), k <= 5): R(k), fair(k) one state fewer, as Spot

@@ -205,3 +205,42 @@ def test_without_names_the_same_automaton(data, automaton_strategy):
     plain = degeneralize(gba, names=False)
     assert named.names is not None and plain.names is None
     assert plain == named.replace(names=None)
+
+
+@settings(max_examples=150, deadline=None)
+@given(data=st.data())
+def test_trimmed_in_trimmed_out(data, automaton_strategy):
+    # the pipeline skips the trim after degeneralizing its trimmed automaton: trimming
+    # the degeneralization of a trimmed automaton returns it itself (random automata
+    # with up to three sets, so that copies at several levels occur)
+    from ltlcomm.omega.trim import trim
+
+    gba = trim(data.draw(automaton_strategy(max_states=5, atoms=A, generalized=True)))
+    ba = degeneralize(gba)
+    assert trim(ba) is ba
+
+
+def test_the_pipelines_automata_are_trimmed(corpus, shortcut_corpus):
+    # the generalized automaton the pipeline degeneralizes is trimmed, and so is its
+    # degeneralization, on random formulas, the families' first members and the
+    # shortcuts' corpus (whose automata trimmed first)
+    import importlib
+
+    from ltlcomm.omega.tableau import Budget
+    from ltlcomm.omega.trim import trim
+
+    tr = importlib.import_module("ltlcomm.omega.translate")
+    formulas = [f for f, _ in corpus[:200]]
+    formulas += ["G p1 & G p2 & G p3", "G F p1 | G F p2", "(G F a | F G b) & G(c -> F d)"]
+    several = 0
+    for f in formulas:
+        gba = tr._reduced_gba(tr.as_formula(f), exclusive=False, budget=Budget(None))
+        assert trim(gba) is gba, str(f)
+        ba = degeneralize(gba, names=False)
+        assert trim(ba) is ba, str(f)
+        several += ba.num_states > gba.num_states
+    assert several >= 20, several
+    for k, aut in enumerate(shortcut_corpus):
+        if isinstance(aut, GeneralizedBuchiAutomaton):
+            ba = degeneralize(trim(aut))
+            assert trim(ba) is ba, k
