@@ -284,6 +284,18 @@ class BuchiAutomaton(_Common):
         fields.update(changes)
         return BuchiAutomaton(**fields)
 
+    def _with_metadata(self, metadata: Mapping[str, object]) -> BuchiAutomaton:
+        """``replace(metadata=metadata, names=None)`` without validating again (6 µs of
+        a translation of ``G p1 & ... & G p4``): the other fields are this automaton's,
+        valid already, and no names are valid names."""
+        copy = object.__new__(BuchiAutomaton)
+        for key in ("num_states", "initial", "edges", "accepting", "atoms"):
+            object.__setattr__(copy, key, getattr(self, key))
+        object.__setattr__(copy, "names", None)
+        object.__setattr__(copy, "metadata", _freeze_metadata(metadata))
+        object.__setattr__(copy, "_out", None)
+        return copy
+
     def to_generalized(self) -> GeneralizedBuchiAutomaton:
         """The same language as a transition-based generalized Büchi automaton with one
         acceptance set: the edges leaving accepting states carry mark 0."""

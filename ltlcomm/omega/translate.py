@@ -258,7 +258,7 @@ def translate_tableau(
     ba = _translate(f, exclusive=exclusive, budget=budget, reduced=reduced)
     budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
-    return _nonempty_shape(ba.replace(metadata=meta, names=None))
+    return _nonempty_shape(ba._with_metadata(meta))
 
 
 def translate(

@@ -74,3 +74,30 @@ def test_generalized_validation():
             edges=[Edge(0, Guard.true(A), 0)],
             marks=[],
         )
+
+
+def test_with_metadata_is_replace_without_validation(shortcut_corpus):
+    # the pipeline's last copy: the same automaton as replace(metadata=..., names=None),
+    # metadata frozen and copied (a later change to the dict changes nothing), the same
+    # successors
+    import types
+
+    from ltlcomm.omega.degeneralize import degeneralize
+
+    corpus = [a if isinstance(a, BuchiAutomaton) else degeneralize(a) for a in shortcut_corpus]
+    named = 0
+    for k, aut in enumerate(corpus):
+        if aut.num_states:
+            aut.successors_mask(0, 0)  # its successors' table built before the copy
+        meta = {"backend": "tableau", "k": k}
+        copy = aut._with_metadata(meta)
+        expected = aut.replace(metadata=meta, names=None)
+        assert copy == expected and copy.names is None, k
+        assert dict(copy.metadata) == meta and isinstance(copy.metadata, types.MappingProxyType)
+        meta["k"] = -1
+        assert copy.metadata["k"] == k
+        for q in range(aut.num_states):
+            for mask in range(1 << len(aut.atoms)):
+                assert copy.successors_mask(q, mask) == expected.successors_mask(q, mask)
+        named += aut.names is not None
+    assert named >= 100, named
