@@ -33,8 +33,44 @@ def is_deterministic(
     ``exclusive``).
 
     The answers for the last few automata are remembered by identity (automata are
-    immutable): the stages of a translation ask up to six times about the same few."""
+    immutable): the stages of a translation ask up to six times about the same few.
+
+    With few edges the cubes decide first, without letter classes (15 µs of the
+    two-state automaton of ``G F(p1 | ... | p4)``; :func:`_disjoint_cubes`): on the whole
+    alphabet, so that a yes holds for the exclusive letters too, and a no is the answer
+    without ``exclusive``."""
+    if len(aut.initial) > 1:
+        return False
+    quick = _disjoint_cubes(aut)
+    if quick is not None and (quick or not exclusive):
+        return quick
     return deterministic_letter_sets(aut, exclusive=exclusive) is not None
+
+
+_CUBE_PAIRS = 64  # the pairs of cubes _disjoint_cubes compares at most
+
+
+def _disjoint_cubes(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> bool | None:
+    """Whether the guards of every state's edges are pairwise disjoint (on the whole
+    alphabet), compared cube by cube: two cubes share a letter exactly when no atom is
+    positive in one and negative in the other (a guard's cubes are satisfiable, the
+    contradictory ones dropped when it is built). None when that would compare more than
+    ``_CUBE_PAIRS`` pairs of cubes."""
+    left = _CUBE_PAIRS
+    seen: dict[int, list[tuple[tuple[int, int], ...]]] = {}
+    for e in aut.edges:
+        cubes = e.guard.cubes
+        if not cubes:
+            continue
+        others = seen.setdefault(e.src, [])
+        for other in others:
+            left -= len(cubes) * len(other)
+            if left < 0:
+                return None
+            if any(not (p1 & n2 or p2 & n1) for p1, n1 in cubes for p2, n2 in other):
+                return False
+        others.append(cubes)
+    return True
 
 
 def deterministic_letter_sets(

@@ -81,3 +81,54 @@ def test_remembered_answers_follow_the_automaton():
                 assert sets == letter_bits(guards, letters), (seed, exclusive)
         assert len(determinism._KNOWN) <= determinism._REMEMBERED
     assert min(seen.values()) >= 100
+
+
+def test_the_cube_wise_answer_agrees_with_the_letters(with_and_without):
+    # the cubes decide first on automata with few edges: with and without that, the
+    # oracle's answer, exclusive or not; the cube-wise check says yes, no, and "too many
+    # cubes" on many automata (guards of several cubes: unions of random guards)
+    import numpy as np
+
+    from ltlcomm.omega import determinism
+
+    rng = np.random.default_rng(3)
+    answers: dict[object, int] = {True: 0, False: 0, None: 0}
+    for seed in range(400):
+        aut = random_automaton(
+            1 + seed % 5,
+            2 + seed % 3,
+            density=(0.15, 0.4, 1.6)[seed % 3],
+            seed=seed,
+            initial=1,
+        )
+        if seed % 4 == 3:  # complete: one edge per minterm (16 of them over 4 atoms)
+            atoms = aut.atoms
+            full = (1 << len(atoms)) - 1
+            aut = aut.replace(
+                edges=[
+                    Edge(q, Guard(((m, full & ~m),), atoms), int(rng.integers(aut.num_states)))
+                    for q in range(aut.num_states)
+                    for m in range(full + 1)
+                ]
+            )
+        elif seed % 2:  # unions of two guards: more cubes, overlaps inside a state
+            edges = list(aut.edges)
+            pick = rng.integers(0, max(1, len(edges)), size=len(edges))
+            unions = [
+                Edge(e.src, e.guard | edges[j].guard, e.dst)
+                for e, j in zip(edges, pick, strict=True)
+            ]
+            aut = aut.replace(edges=unions)
+        for exclusive in (False, True):
+            fast, slow, calls = with_and_without(
+                determinism,
+                "_disjoint_cubes",
+                lambda aut: None,
+                lambda aut=aut, exclusive=exclusive: (
+                    determinism._KNOWN.clear() or is_deterministic(aut, exclusive=exclusive)
+                ),
+            )
+            assert fast == slow == _by_letters(aut, exclusive), (seed, exclusive)
+            for answer in calls:
+                answers[answer] += 1
+    assert min(answers.values()) >= 30, answers
