@@ -33,7 +33,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.determinism import deterministic_letter_sets
+from ltlcomm.omega.determinism import deterministic_letter_sets, is_deterministic
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import _ENUMERATE_LIMIT, letter_bits, letter_classes
 from ltlcomm.omega.tableau import Budget
@@ -801,6 +801,19 @@ def _one_state(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool)
     return aut.num_states == 1 and not exclusive
 
 
+def _apart_by_marks(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int]) -> bool:
+    """Whether no two states have the same set of mark values on their edges with a
+    satisfiable guard (``marks`` those of the edges, as :func:`_marked` gives them)."""
+    n = aut.num_states
+    if n > 1 << len(set(marks)):  # more states than sets of mark values
+        return False
+    per: list[set[int]] = [set() for _ in range(n)]
+    for e, m in zip(aut.edges, marks, strict=True):
+        if e.guard.cubes:
+            per[e.src].add(m)
+    return len({frozenset(x) for x in per}) == n
+
+
 def _relation(
     aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
     marks: list[int],
@@ -812,6 +825,19 @@ def _relation(
     bitsets), and the classes of a deterministic ``aut`` (else None); ``up`` empty when
     ``aut`` is returned itself (shown before the refinement or the loops)."""
     n = aut.num_states
+    if (
+        not exclusive
+        and _apart_by_marks(aut, marks)
+        and is_deterministic(aut)
+        and _edges_kept(aut, marks, exclusive)
+    ):
+        # deterministic, and no two states read the same mark values: in a deterministic
+        # automaton two states that simulate each other read the same letters, each
+        # with the same marks (one edge per letter on either side, each answering the
+        # other with at least its marks), so nothing merges, and then the deterministic
+        # exit below holds without the letter classes and the refinement of
+        # _deterministic_classes (15 µs of the two-state automaton of G F(p1 | ... | p4))
+        return [], [], [], None
     bisim = _deterministic_classes(aut, marks, exclusive, budget)
     if bisim is not None:
         # deterministic: mutual simulation is bisimulation, and no two edges of a state

@@ -6,7 +6,14 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from ltlcomm.omega import BuchiAutomaton, Edge, Guard, direct_simulation, reduce_simulation
+from ltlcomm.omega import (
+    BuchiAutomaton,
+    Edge,
+    GeneralizedBuchiAutomaton,
+    Guard,
+    direct_simulation,
+    reduce_simulation,
+)
 from ltlcomm.omega.guard import exclusive_letters, mask_letter
 from ltlcomm.omega.letters import letter_classes
 
@@ -654,3 +661,63 @@ def test_the_one_state_path_of_reduce_simulation_changes_nothing(
         assert fired == 0
     else:
         assert fired >= 150 and changed >= 30, (fired, changed)
+
+
+def test_the_marks_exit_of_reduce_simulation_changes_nothing(shortcut_corpus, with_and_without):
+    # deterministic, states apart by the mark values they read, edges kept: returned at
+    # once, the very same result as through the letter classes and the refinement; on
+    # the shortcuts' corpus and small random automata (generalized ones with two or
+    # three sets, deterministic or not, parallel edges, false guards), where it fires
+    # and where one of its conditions fails while the others hold
+    import numpy as np
+
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.determinism import is_deterministic
+    from ltlcomm.omega.generate import random_automaton
+    from ltlcomm.omega.hoa import to_hoa
+
+    # 1 and 2 read the same marks (in another order) and merge
+    atoms = ("a",)
+    a, na, t = Guard.parse("a", atoms), Guard.parse("!a", atoms), Guard.true(atoms)
+    twins = GeneralizedBuchiAutomaton(
+        num_states=4,
+        initial={0},
+        edges=[
+            *(Edge(0, a, 1), Edge(0, na, 2), Edge(1, a, 3), Edge(1, na, 1)),
+            *(Edge(2, na, 2), Edge(2, a, 3), Edge(3, t, 3)),
+        ],
+        marks=[set(), set(), {0}, set(), set(), {0}, {0}],
+        num_sets=1,
+        atoms=atoms,
+    )
+    assert reduce_simulation(twins).num_states == 3
+    rng = np.random.default_rng(17)
+    corpus = [twins, *shortcut_corpus]
+    for k in range(300):
+        acceptance = ("states", "edges")[k % 3 != 0]
+        corpus.append(
+            random_automaton(
+                2 + k % 3,
+                1 + k % 2,
+                density=float(rng.uniform(0.2, 0.7)),
+                acceptance=acceptance,
+                sets=2 + k % 2 if acceptance == "edges" else 1,
+                seed=rng,
+            )
+        )
+    fired = apart_only = 0
+    for k, aut in enumerate(corpus):
+        fast, slow, calls = with_and_without(
+            simulation,
+            "_apart_by_marks",
+            lambda *args: False,
+            lambda aut=aut: reduce_simulation(aut),
+        )
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        if calls and calls[0]:
+            if is_deterministic(aut) and fast is aut:
+                fired += 1
+            else:
+                apart_only += 1
+    assert fired >= 30 and apart_only >= 30, (fired, apart_only)
