@@ -88,3 +88,38 @@ def test_useful_states_by_their_definition():
         kept += len(expected)
         dropped += aut.num_states - len(expected)
     assert kept >= 300 and dropped >= 300, (kept, dropped)
+
+
+def _variant(aut, *, initial=None, false=False):
+    """``aut`` with other initial states, or with every guard false."""
+    edges = [Edge(e.src, Guard.false(aut.atoms), e.dst) for e in aut.edges] if false else aut.edges
+    fields = {
+        "num_states": aut.num_states,
+        "initial": aut.initial if initial is None else initial,
+        "edges": edges,
+        "atoms": aut.atoms,
+    }
+    if isinstance(aut, GeneralizedBuchiAutomaton):
+        return GeneralizedBuchiAutomaton(**fields, marks=aut.marks, num_sets=aut.num_sets)
+    return BuchiAutomaton(**fields, accepting=aut.accepting)
+
+
+def test_the_one_state_path_changes_nothing(one_state_corpus, with_and_without):
+    # one state: useful when initial, with a satisfiable loop, accepting (every mark on
+    # the satisfiable loops); the very same states as through the graph, on one-state
+    # automata (and their copies without initial state, and with their guards false)
+    import importlib
+
+    module = importlib.import_module("ltlcomm.omega.trim")
+    corpus = []
+    for aut in one_state_corpus:
+        corpus += [aut, _variant(aut, initial=set()), _variant(aut, false=True)]
+    useful = useless = 0
+    for k, aut in enumerate(corpus):
+        fast, slow, calls = with_and_without(
+            module, "_one_state", lambda *args: False, lambda aut=aut: useful_states(aut)
+        )
+        assert calls == [True] and fast == slow, k
+        useful += bool(fast)
+        useless += not fast
+    assert useful >= 50 and useless >= 50, (useful, useless)
