@@ -284,6 +284,38 @@ class BuchiAutomaton(_Common):
         fields.update(changes)
         return BuchiAutomaton(**fields)
 
+    @classmethod
+    def _trusted(
+        cls,
+        num_states: int,
+        initial: frozenset[int],
+        edges: tuple[Edge, ...],
+        accepting: frozenset[int],
+        atoms: tuple[str, ...],
+        names: tuple[str, ...] | None,
+        metadata: Mapping[str, object],
+    ) -> BuchiAutomaton:
+        """The automaton of fields valid by construction, not validated again (for the
+        pipeline's own constructions: 6 µs of a two-state automaton). The caller
+        guarantees what the constructor would check and do: states ints in
+        ``0 .. num_states-1``; edges :class:`Edge` objects with such ends and guards
+        over ``atoms``, grouped by source in increasing order (the constructor's stable
+        sort would keep them); ``atoms`` a tuple of distinct names; ``names`` None or
+        ``num_states`` strings."""
+        aut = object.__new__(cls)
+        for key, value in (
+            ("num_states", num_states),
+            ("initial", initial),
+            ("edges", edges),
+            ("accepting", accepting),
+            ("atoms", atoms),
+            ("names", names),
+            ("metadata", _freeze_metadata(metadata)),
+            ("_out", None),
+        ):
+            object.__setattr__(aut, key, value)
+        return aut
+
     def _with_metadata(self, metadata: Mapping[str, object]) -> BuchiAutomaton:
         """``replace(metadata=metadata, names=None)`` without validating again (6 µs of
         a translation of ``G p1 & ... & G p4``): the other fields are this automaton's,

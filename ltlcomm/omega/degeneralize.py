@@ -280,14 +280,17 @@ def degeneralize(
             e = old_edges[idx]
             # the edge itself when its ends keep their numbers (most states have one copy)
             edges.append(e if e.src == src and e.dst == dst else Edge(src, e.guard, dst))
-    return BuchiAutomaton(
-        num_states=len(ids),
-        initial=initial,
-        edges=edges,
-        accepting=accepting,
-        atoms=gba.atoms,
-        names=labels,
-        metadata=gba.metadata,
+    # valid by construction: states numbered as built, the edges of ``gba`` (over its
+    # atoms) or copies with new ends, grouped by source in increasing order (the states
+    # leave the queue in the order of their numbers)
+    return BuchiAutomaton._trusted(
+        len(ids),
+        frozenset(initial),
+        tuple(edges),
+        frozenset(accepting),
+        gba.atoms,
+        None if labels is None else tuple(labels),
+        gba.metadata,
     )
 
 

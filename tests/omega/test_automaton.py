@@ -101,3 +101,18 @@ def test_with_metadata_is_replace_without_validation(shortcut_corpus):
                 assert copy.successors_mask(q, mask) == expected.successors_mask(q, mask)
         named += aut.names is not None
     assert named >= 100, named
+
+
+def test_trusted_freezes_a_copy_of_the_metadata():
+    import types
+
+    atoms = ("p",)
+    meta = {"backend": "tableau"}
+    edges = (Edge(0, Guard.true(atoms), 0),)
+    aut = BuchiAutomaton._trusted(1, frozenset({0}), edges, frozenset({0}), atoms, None, meta)
+    meta["backend"] = "other"
+    assert isinstance(aut.metadata, types.MappingProxyType)
+    assert dict(aut.metadata) == {"backend": "tableau"}
+    assert aut == BuchiAutomaton(
+        num_states=1, initial={0}, edges=edges, accepting={0}, atoms=atoms
+    ) and aut.successors(0, set()) == {0}

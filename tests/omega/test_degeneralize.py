@@ -244,3 +244,41 @@ def test_the_pipelines_automata_are_trimmed(corpus, shortcut_corpus):
         if isinstance(aut, GeneralizedBuchiAutomaton):
             ba = degeneralize(trim(aut))
             assert trim(ba) is ba, k
+
+
+def _validated(ba):
+    """``ba`` built again through the validating constructor."""
+    from ltlcomm.omega import BuchiAutomaton
+
+    return BuchiAutomaton(
+        num_states=ba.num_states,
+        initial=ba.initial,
+        edges=ba.edges,
+        accepting=ba.accepting,
+        atoms=ba.atoms,
+        names=ba.names,
+        metadata=ba.metadata,
+    )
+
+
+@settings(max_examples=150, deadline=None)
+@given(data=st.data())
+def test_the_unvalidated_result_is_valid(data, automaton_strategy):
+    # the result is built without validation (BuchiAutomaton._trusted): the validating
+    # constructor gives the same automaton (its fields' types, the edges' order by
+    # source, the states in range), named or not
+    import types
+
+    gba = data.draw(automaton_strategy(max_states=5, atoms=A, generalized=True))
+    for names in (True, False):
+        ba = degeneralize(gba, names=names)
+        again = _validated(ba)
+        assert ba == again and ba.names == again.names and ba.edges == again.edges
+        assert type(ba.initial) is frozenset and type(ba.accepting) is frozenset
+        assert type(ba.edges) is tuple and type(ba.atoms) is tuple
+        assert ba.names is None or type(ba.names) is tuple
+        assert isinstance(ba.metadata, types.MappingProxyType)
+        assert dict(ba.metadata) == dict(gba.metadata)
+        for e in ba.edges:
+            assert type(e) is Edge and e.guard.atoms == ba.atoms
+            assert 0 <= e.src < ba.num_states and 0 <= e.dst < ba.num_states
