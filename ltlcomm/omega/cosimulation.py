@@ -153,7 +153,10 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     (2, True, False)
     """
     n = aut.num_states
-    if n == 0:
+    if n == 0 or _one_state(aut, exclusive):
+        # one state: no two states to merge (the exits below would say so after a
+        # determinism check or a refinement step: 6 µs of G p1 & ... & G p4); with
+        # ``exclusive`` the guards may still need restricting (the quotient does it)
         return aut
     if _deterministic_and_reachable(aut, exclusive) and (
         not exclusive or all(e.guard == e.guard.restrict_exclusive() for e in aut.edges)
@@ -176,6 +179,12 @@ def reduce_cosimulation(aut: A, *, exclusive: bool = False, budget: Budget | Non
     ):
         return aut
     return _quotient(aut, cls, reps, exclusive=exclusive, budget=budget)
+
+
+def _one_state(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+    """Whether :func:`reduce_cosimulation` returns ``aut`` at once for having one state
+    (with ``exclusive`` the quotient may still restrict the guards)."""
+    return aut.num_states == 1 and not exclusive
 
 
 def _deterministic_and_reachable(
@@ -231,7 +240,12 @@ def _quotient(
 
 
 def reduce_iterated(
-    aut: A, *, exclusive: bool = False, max_rounds: int = 6, budget: Budget | None = None
+    aut: A,
+    *,
+    exclusive: bool = False,
+    max_rounds: int = 6,
+    budget: Budget | None = None,
+    trimmed: bool = False,
 ) -> A:
     """Trim, then alternate forward direct-simulation reduction (quotient and little
     brothers, :func:`~ltlcomm.omega.simulation.reduce_simulation`) and the
@@ -239,9 +253,15 @@ def reduce_iterated(
     an edge (at most ``max_rounds`` rounds of both).
 
     The language is unchanged (on exclusive words only, with ``exclusive``). A
-    ``budget`` is checked in every stage.
+    ``budget`` is checked in every stage. With ``trimmed`` (and without ``exclusive``)
+    the caller knows ``trim(aut)`` to be ``aut`` itself, and the first trim is skipped
+    (the pipeline's degeneralization of a trimmed automaton is trimmed:
+    :func:`~ltlcomm.omega.degeneralize.degeneralize`).
     """
-    aut = restrict_exclusive(aut) if exclusive else trim(aut)
+    if exclusive:
+        aut = restrict_exclusive(aut)
+    elif not trimmed:
+        aut = trim(aut)
     stages = (reduce_simulation, reduce_cosimulation)
     clean = 0  # how many stages in a row removed no state and no edge
     for k in range(2 * max_rounds):

@@ -190,7 +190,9 @@ def _choose_levels(
     return best[2]
 
 
-def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None) -> BuchiAutomaton:
+def degeneralize(
+    gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None, names: bool = True
+) -> BuchiAutomaton:
     """An equivalent state-based Büchi automaton (only reachable states are built).
 
     Parameters
@@ -200,21 +202,43 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
     budget
         A running time budget (:class:`~ltlcomm.omega.tableau.Budget`), checked as states
         are built.
+    names
+        Whether to name the states (the translation pipeline, which drops the names,
+        does not).
 
     Returns
     -------
     BuchiAutomaton
-        State names are ``q`` or ``q.l`` (state of ``gba``, counter level); metadata is
-        copied.
+        State names are ``q`` or ``q.l`` (state of ``gba``, counter level), or none
+        without ``names``; metadata is copied.
+
+    Notes
+    -----
+    Trimmed in, trimmed out: when every state of ``gba`` is reachable and reaches an
+    accepting SCC (no false guard), so does every state of the result
+    (:func:`~ltlcomm.omega.trim.trim` returns it itself). Every copy is built from an
+    initial copy, along edges with satisfiable guards. A copy ``(q, l)`` in an accepting
+    SCC reaches an accepting copy: inside the SCC, a walk to an internal edge carrying
+    the set the counter waits for advances it, and so on up to the accepting level (the
+    counter only grows until then); from there, again, so that some accepting copy lies
+    on a cycle. A copy of a state of another SCC follows the edges of ``q``'s path into
+    an accepting SCC (every edge of a state is copied at each of its copies) to a copy
+    there.
     """
     if budget is not None:
         budget.check("degeneralization")
     sccs = _Sccs(gba)
     chosen: dict[int, int] = {}
-    for c, qs in _entries(gba, sccs).items():
-        chosen.update(_choose_levels(sccs, c, qs, budget))
+    if _no_sets(gba):
+        # no acceptance set: every accepting SCC has one copy of each state, at level 0
+        # (its accepting level), which _choose_levels would choose for every entry (one
+        # order, of no set, one candidate level)
+        chosen = {q: 0 for q in range(gba.num_states) if sccs.accepting[sccs.comp_of[q]]}
+    else:
+        for c, qs in _entries(gba, sccs).items():
+            chosen.update(_choose_levels(sccs, c, qs, budget))
     ids: dict[tuple[int, int], int] = {}
-    names: list[str] = []
+    labels: list[str] | None = [] if names else None
     accepting: set[int] = set()
     queue: deque[tuple[int, int]] = deque()
 
@@ -222,8 +246,9 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
         key = (q, level)
         v = ids.get(key)
         if v is None:
-            v = ids[key] = len(names)
-            names.append(gba.state_name(q) if level < 0 else f"{gba.state_name(q)}.{level}")
+            v = ids[key] = len(ids)
+            if labels is not None:
+                labels.append(gba.state_name(q) if level < 0 else f"{gba.state_name(q)}.{level}")
             c = sccs.comp_of[q]
             if sccs.accepting[c] and level == len(sccs.relevant[c]):
                 accepting.add(v)
@@ -255,12 +280,20 @@ def degeneralize(gba: GeneralizedBuchiAutomaton, *, budget: Budget | None = None
             e = old_edges[idx]
             # the edge itself when its ends keep their numbers (most states have one copy)
             edges.append(e if e.src == src and e.dst == dst else Edge(src, e.guard, dst))
-    return BuchiAutomaton(
-        num_states=len(names),
-        initial=initial,
-        edges=edges,
-        accepting=accepting,
-        atoms=gba.atoms,
-        names=names,
-        metadata=gba.metadata,
+    # valid by construction: states numbered as built, the edges of ``gba`` (over its
+    # atoms) or copies with new ends, grouped by source in increasing order (the states
+    # leave the queue in the order of their numbers)
+    return BuchiAutomaton._trusted(
+        len(ids),
+        frozenset(initial),
+        tuple(edges),
+        frozenset(accepting),
+        gba.atoms,
+        None if labels is None else tuple(labels),
+        gba.metadata,
     )
+
+
+def _no_sets(gba: GeneralizedBuchiAutomaton) -> bool:
+    """Whether :func:`degeneralize` takes its path for no acceptance set."""
+    return gba.num_sets == 0

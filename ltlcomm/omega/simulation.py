@@ -33,7 +33,7 @@ from typing import Any, TypeVar, cast
 import numpy as np
 
 from ltlcomm.omega.automaton import BuchiAutomaton, Edge, GeneralizedBuchiAutomaton
-from ltlcomm.omega.determinism import deterministic_letter_sets
+from ltlcomm.omega.determinism import deterministic_letter_sets, is_deterministic
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import _ENUMERATE_LIMIT, letter_bits, letter_classes
 from ltlcomm.omega.tableau import Budget
@@ -46,6 +46,7 @@ __all__ = [
     "quotient_automaton",
     "reduce_simulation",
     "simulation_cost",
+    "simulation_cost_at_most",
 ]
 
 A = TypeVar("A", BuchiAutomaton, GeneralizedBuchiAutomaton)
@@ -426,6 +427,36 @@ def simulation_cost(
     return n * n * len(letters) * max(1, len(set(marks)))
 
 
+def simulation_cost_at_most(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton, limit: int, *, exclusive: bool = False
+) -> bool:
+    """Whether ``simulation_cost(aut, exclusive=exclusive) <= limit``, from the sizes
+    alone when they show it (no letter classes: 20 µs of the 0.6 ms of ``G p1 & ... &
+    G p4``), else by :func:`simulation_cost`.
+
+    The cost is at most ``_SPARSE_SPEED x edges x states``: by the cover refinement it
+    is ``_SPARSE_SPEED x groups x states`` with at most one group per edge; the sparse
+    refinement is chosen (:func:`_method`) only when ``groups x states`` exceeds
+    ``_SPARSE_OVERHEAD + stacked x states^2 / _SPARSE_SPEED``, with ``stacked`` the
+    letter classes times the distinct mark values (at least one of each: with no edge the
+    cover refinement is chosen), so its cost ``states^2 x stacked`` is below
+    ``_SPARSE_SPEED x groups x states`` too. Not when the tests force a refinement
+    (``_FORCE``), which the bound does not follow.
+
+    Examples
+    --------
+    >>> from ltlcomm.omega import BuchiAutomaton, Edge, Guard
+    >>> p = Guard.parse("p", ("p",))
+    >>> aut = BuchiAutomaton(num_states=2, initial={0}, accepting={1},
+    ...     atoms=("p",), edges=[Edge(0, p, 1), Edge(1, ~p, 1)])
+    >>> simulation_cost_at_most(aut, 132), simulation_cost_at_most(aut, 131)
+    (True, False)
+    """
+    if _FORCE is None and _SPARSE_SPEED * len(aut.edges) * aut.num_states <= limit:
+        return True
+    return simulation_cost(aut, exclusive=exclusive) <= limit
+
+
 def _unpack(bitsets: Sequence[int], n: int) -> np.ndarray:
     """The boolean matrix ``m[q, r] = bitsets[q] >> r & 1`` (``len(bitsets)`` rows, ``n``
     columns; every bitset below ``1 << n``)."""
@@ -694,37 +725,29 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     if n == 0:
         return aut
     marks = _marked(aut)
-    bisim = _deterministic_classes(aut, marks, exclusive, budget)
-    if bisim is not None:
-        # deterministic: mutual simulation is bisimulation, and no two edges of a state
-        # share a letter, so no edge has a brother to lose letters to
-        cls, reps = bisim
-        if len(reps) == n and _edges_kept(aut, marks, exclusive):
-            # no two states merge, and then the loops below keep every edge as it is:
-            # the very automaton (the check at the end, without building it)
-            return aut
-        up = [1 << c for c in range(len(reps))]
+    one = _one_state(aut, exclusive)
+    if one:
+        # one state: the relation is the identity (a simulation is reflexive), so
+        # nothing merges and no initial state is dropped; only the edges are merged and
+        # pruned, by the loops below, with overlaps decided cube-wise (the same decisions
+        # as by letter sets, without the letter classes: 10 µs of G p1 & ... & G p4).
+        # The same automaton as by the paths below: the refinement would find the
+        # identity too, and when the automaton is deterministic (its exit) no two edges
+        # of the state share a letter, so the pruning finds nothing
+        bisim = None
+        cls, reps, up = [0], [0], [1]
     else:
-        if budget is not None:
-            budget.check("direct simulation")
-        start = _Start(aut, exclusive, None)
-        if _nothing_to_reduce(aut, marks, start.first(), exclusive):
-            # the first refinement step already shows that nothing merges or is pruned:
-            # so on the generalized automata of Q(k) (the cover refinement's other rounds
-            # and the pruning were 1.5 ms of Q(4)'s 25 ms)
+        cls, reps, up, bisim = _relation(aut, marks, exclusive, budget)
+        if not up:
             return aut
-        sim = start.relation(budget)
-        cls, reps = mutual_classes(sim)
-        # up[c]: the classes simulating c (with no two states merged, class q is state q)
-        up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
     m = len(reps)
 
     def above(c: int, d: int) -> bool:  # d simulates c (on the quotient)
         return bool(up[c] >> d & 1)
 
     # letter sets (bitsets over the letter classes of every guard) decide overlaps; a
-    # deterministic automaton has none to decide
-    bits = {} if bisim is not None else _pruning_bits(aut, exclusive)
+    # deterministic automaton has none to decide; neither has one state
+    bits = {} if bisim is not None or one else _pruning_bits(aut, exclusive)
     merged: dict[tuple[int, int, int], tuple[Guard, int]] = {}
     touched: set[tuple[int, int, int]] = set()  # guards built here, not yet minimal
     for k, e in enumerate(aut.edges):
@@ -770,6 +793,74 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
     return quotient_automaton(
         aut, cls, reps, initial, [(c, g, d) for c, g, d, _ in edges], [mk for *_, mk in edges]
     )
+
+
+def _one_state(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+    """Whether :func:`reduce_simulation` takes the one-state path: one state, and all
+    letters read (with ``exclusive`` the other paths restrict guards)."""
+    return aut.num_states == 1 and not exclusive
+
+
+def _apart_by_marks(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int]) -> bool:
+    """Whether no two states have the same set of mark values on their edges with a
+    satisfiable guard (``marks`` those of the edges, as :func:`_marked` gives them)."""
+    n = aut.num_states
+    if n > 1 << len(set(marks)):  # more states than sets of mark values
+        return False
+    per: list[set[int]] = [set() for _ in range(n)]
+    for e, m in zip(aut.edges, marks, strict=True):
+        if e.guard.cubes:
+            per[e.src].add(m)
+    return len({frozenset(x) for x in per}) == n
+
+
+def _relation(
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    marks: list[int],
+    exclusive: bool,
+    budget: Budget | None,
+) -> tuple[list[int], list[int], list[int], tuple[list[int], list[int]] | None]:
+    """What :func:`reduce_simulation` reduces by: ``(cls, reps, up, bisim)``, the classes
+    of mutual simulation, their least members, the classes simulating each class (as
+    bitsets), and the classes of a deterministic ``aut`` (else None); ``up`` empty when
+    ``aut`` is returned itself (shown before the refinement or the loops)."""
+    n = aut.num_states
+    if (
+        not exclusive
+        and _apart_by_marks(aut, marks)
+        and is_deterministic(aut)
+        and _edges_kept(aut, marks, exclusive)
+    ):
+        # deterministic, and no two states read the same mark values: in a deterministic
+        # automaton two states that simulate each other read the same letters, each
+        # with the same marks (one edge per letter on either side, each answering the
+        # other with at least its marks), so nothing merges, and then the deterministic
+        # exit below holds without the letter classes and the refinement of
+        # _deterministic_classes (15 µs of the two-state automaton of G F(p1 | ... | p4))
+        return [], [], [], None
+    bisim = _deterministic_classes(aut, marks, exclusive, budget)
+    if bisim is not None:
+        # deterministic: mutual simulation is bisimulation, and no two edges of a state
+        # share a letter, so no edge has a brother to lose letters to
+        cls, reps = bisim
+        if len(reps) == n and _edges_kept(aut, marks, exclusive):
+            # no two states merge, and then the loops below keep every edge as it is:
+            # the very automaton (the check at the end, without building it)
+            return cls, reps, [], bisim
+        return cls, reps, [1 << c for c in range(len(reps))], bisim
+    if budget is not None:
+        budget.check("direct simulation")
+    start = _Start(aut, exclusive, None)
+    if _nothing_to_reduce(aut, marks, start.first(), exclusive):
+        # the first refinement step already shows that nothing merges or is pruned:
+        # so on the generalized automata of Q(k) (the cover refinement's other rounds
+        # and the pruning were 1.5 ms of Q(4)'s 25 ms)
+        return [], [], [], None
+    sim = start.relation(budget)
+    cls, reps = mutual_classes(sim)
+    # up[c]: the classes simulating c (with no two states merged, class q is state q)
+    up = sim if len(reps) == n else [_class_bits(sim[q], cls) for q in reps]
+    return cls, reps, up, None
 
 
 def _edges_kept(

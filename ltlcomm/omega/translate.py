@@ -21,7 +21,7 @@ from ltlcomm.omega.determinism import is_deterministic
 from ltlcomm.omega.exclusive import restrict_exclusive
 from ltlcomm.omega.factoring import product_of_parts, shape, translation_parts
 from ltlcomm.omega.relabel import relabel, with_atoms
-from ltlcomm.omega.simulation import reduce_simulation, simulation_cost
+from ltlcomm.omega.simulation import reduce_simulation, simulation_cost_at_most
 from ltlcomm.omega.tableau import Budget, rewritten, tableau
 from ltlcomm.omega.trim import trim
 from ltlcomm.omega.waiting import loops_everywhere, with_waiting_state
@@ -95,8 +95,13 @@ def _with_waiting(
 ) -> BuchiAutomaton:
     """For a pure eventuality ``f``, the reduced automaton again with a waiting initial
     state (:func:`~ltlcomm.omega.waiting.with_waiting_state`: same language) when that
-    reduces to fewer states or edges; else ``ba`` unchanged."""
-    if not ba.num_states or not is_eventual(f):
+    reduces to fewer states or edges; else ``ba`` unchanged.
+
+    The conditions under which ``ba`` is returned at once are tested cheapest first (the
+    order changes no answer: each alone returns ``ba``): the self-loops on every letter
+    before :func:`~ltlcomm.logic.normal.is_eventual` (10 µs of ``G p1 & ... & G p4``,
+    whose automaton has no such loop)."""
+    if not ba.num_states:
         return ba
     loops = loops_everywhere(ba, exclusive=exclusive)
     if loops & ba.initial:  # waits already (waiting.waits_already): nothing to gain
@@ -105,6 +110,8 @@ def _with_waiting(
     if not waiting:
         # a cheap filter: on the benchmark formulas every gain came from a non-accepting
         # state that loops on every letter (it skips E(k), twice the reduction time)
+        return ba
+    if not is_eventual(f):
         return ba
     variant = reduce_iterated(with_waiting_state(ba), exclusive=exclusive, budget=budget)
     return _smaller(ba, variant)
@@ -146,7 +153,7 @@ def _gba_round(
     # final state count of none of 280 benchmark formulas (150 random, the pattern
     # lists, the families up to k = 4); skipped when too costly
     gba = restrict_exclusive(gba) if exclusive else trim(gba)
-    if simulation_cost(gba, exclusive=exclusive) <= GBA_SIMULATION_LIMIT:
+    if simulation_cost_at_most(gba, GBA_SIMULATION_LIMIT, exclusive=exclusive):
         gba = _reduce_trimmed(gba, exclusive=exclusive, budget=budget, max_rounds=rounds)
     return gba
 
@@ -154,7 +161,8 @@ def _gba_round(
 def _reduced_gba(f: Formula, *, exclusive: bool, budget: Budget) -> GeneralizedBuchiAutomaton:
     """The tableau's generalized automaton after one simulation round; for a conjunction
     of parts that share no atom (:func:`~ltlcomm.omega.factoring.translation_parts`),
-    the product of the parts' automata, each reduced until nothing changes.
+    the product of the parts' automata, each reduced until nothing changes. Trimmed
+    (restricted to exclusive letters, with ``exclusive``), either way.
 
     The product is not reduced again: over disjoint atoms, with every state of a part
     live, a pair is simulated by a pair exactly when each component is (a move of one
@@ -217,11 +225,12 @@ def _translate(
         gba = tableau(f, budget=budget, names=False)
         if exclusive:
             gba = restrict_exclusive(gba)
-    ba = degeneralize(gba, budget=budget)
+    ba = degeneralize(gba, budget=budget, names=False)  # the names are dropped at the end
     if not reduced:
         return ba
-    # forward simulation and the backward-simulation quotient, alternated
-    ba = reduce_iterated(ba, exclusive=exclusive, budget=budget)
+    # forward simulation and the backward-simulation quotient, alternated; the
+    # generalized automaton is trimmed (so is its degeneralization: no first trim)
+    ba = reduce_iterated(ba, exclusive=exclusive, budget=budget, trimmed=True)
     g = rewritten(f)
     # on the reduced automaton (cheaper than before the reduction, same counts on R(k)
     # and fair(k), k <= 5): R(k), fair(k) one state fewer, as Spot
@@ -249,7 +258,7 @@ def translate_tableau(
     ba = _translate(f, exclusive=exclusive, budget=budget, reduced=reduced)
     budget.check("the last reduction")
     meta = {**ba.metadata, "backend": "tableau", "formula": str(f), "exclusive": exclusive}
-    return _nonempty_shape(ba.replace(metadata=meta, names=None))
+    return _nonempty_shape(ba._with_metadata(meta))
 
 
 def translate(
