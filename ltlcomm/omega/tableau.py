@@ -494,7 +494,7 @@ def _explore(table: _Table, budget: Budget) -> tuple[list[int], _Grouped]:
     """The states reachable from the initial one, breadth first, and the cubes of the
     edges grouped by (source, target, promises)."""
     root = table.nodes[table.root]
-    start = 0 if root == Constant(True) else 1 << table.root
+    start = 0 if isinstance(root, Constant) and root.value else 1 << table.root
     ids: dict[int, int] = {start: 0}
     order = [start]
     queue = deque([start])
