@@ -62,6 +62,11 @@ _KEYWORDS = {
     "xor": "_XOR",
 }
 _CONSTANTS = {"true": "_TRUE", "false": "_FALSE"}  # case-insensitive, as in Spot
+# the first letters of the operator words, the constants (any case) and prefix runs: a
+# word that starts otherwise is an atom
+_SPECIAL_START = frozenset(
+    {w[0] for w in _KEYWORDS} | {c for w in _CONSTANTS for c in (w[0], w[0].upper())} | set("FGX")
+)
 _PREFIX_RUN = re.compile(r"[FGX]+")
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_.]*")
 
@@ -132,7 +137,9 @@ class _Problem(Exception):
 
 def _retype_word(tok: Token) -> Token:
     """Lexer callback for IDENT: keywords, Spot's prefixed words, and the ban on X."""
-    word = str(tok)
+    word = tok.value
+    if word[0] not in _SPECIAL_START:
+        return tok  # an atom: no operator, no constant and no prefix run starts this way
     kind = classify_word(word)
     if kind == "NEXT":
         raise _Problem("X (next) is not allowed", tok, _NEXT_ADVICE)

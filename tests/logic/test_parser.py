@@ -32,7 +32,7 @@ from ltlcomm.logic import (
     parse,
     random_formula,
 )
-from ltlcomm.logic.parser import split_word
+from ltlcomm.logic.parser import classify_word, split_word
 
 a, b, c, d = Atom("a"), Atom("b"), Atom("c"), Atom("d")
 
@@ -477,7 +477,7 @@ def test_any_input_parses_or_raises_a_located_syntax_error(pieces):
 def test_bare_atoms_are_the_words_read_back_as_one_atom(name):
     # the definition: an identifier that is no operator and no run of prefix operators
     # followed by an atom
-    from ltlcomm.logic.parser import _IDENT, classify_word, is_bare_atom, split_word
+    from ltlcomm.logic.parser import _IDENT, is_bare_atom
 
     expected = (
         _IDENT.fullmatch(name) is not None
@@ -487,3 +487,15 @@ def test_bare_atoms_are_the_words_read_back_as_one_atom(name):
     assert is_bare_atom(name) == expected
     if expected:
         assert parse(name) == Atom(name)
+
+
+@given(st.from_regex(r"[A-Za-z_][A-Za-z0-9_.]{0,5}", fullmatch=True))
+def test_words_the_lexer_passes_as_atoms_are_atoms(word):
+    # the lexer callback returns a word at once when its first letter starts no
+    # operator, constant or prefix run: such a word is an atom, by the slow definition
+    from ltlcomm.logic.parser import _SPECIAL_START
+
+    if word[0] not in _SPECIAL_START:
+        assert classify_word(word) is None
+        assert split_word(word) == ("", word)
+        assert parse(word) == Atom(word)
