@@ -396,7 +396,14 @@ def fold(formula: Formula, combine: Callable[[Formula, tuple[T, ...]], T]) -> T:
         if not children:
             results[key] = combine(node, ())
         elif key in ready:
-            results[key] = combine(node, tuple([results[id(c)] for c in children]))
+            # (no comprehension: it costs a call of its own)
+            if len(children) == 2:
+                got: tuple[T, ...] = (results[id(children[0])], results[id(children[1])])
+            elif len(children) == 1:
+                got = (results[id(children[0])],)
+            else:
+                got = tuple([results[id(c)] for c in children])
+            results[key] = combine(node, got)
         else:
             ready.add(key)
             push(node)

@@ -483,9 +483,7 @@ def simplify(formula: Formula | str) -> Formula:
     def combine(node: Formula, kids: tuple[Formula, ...]) -> Formula:
         if not kids:
             return simplifier.node(node) if at_leaves else node
-        if any(k is not c for k, c in zip(kids, node.children, strict=True)):
-            node = type(node)(*kids)
-        return simplifier.node(node)
+        return simplifier.node(_rebuilt(node, kids))
 
     return fold(as_formula(formula), combine)
 
@@ -503,6 +501,17 @@ def _flatten(node: Formula, cls: type[BinaryOperator]) -> list[Formula]:
         else:
             out.append(g)
     return out
+
+
+def _rebuilt(node: Formula, kids: tuple[Formula, ...]) -> Formula:
+    """``node`` with the children ``kids`` (1 or 2 of them): ``node`` itself when they are
+    its children already."""
+    if len(kids) == 1:
+        if kids[0] is node.operand:  # type: ignore[attr-defined]
+            return node
+    elif kids[0] is node.left and kids[1] is node.right:  # type: ignore[attr-defined]
+        return node
+    return type(node)(*kids)
 
 
 def _distinct_literals(parts: list[Formula]) -> bool:
@@ -920,8 +929,7 @@ def temporal_simplify(formula: Formula | str) -> Formula:
         if not kids:
             return node  # atoms and constants: no rule has them at its root
         within = id(node) in inner
-        if any(k is not c for k, c in zip(kids, node.children, strict=True)):
-            node = type(node)(*kids)
+        node = _rebuilt(node, kids)
         if within or type(node) is Not:
             # an operand of an operand of the same kind: its chain is rewritten once,
             # whole, at the top (rewriting each prefix of a k-operand chain again made
