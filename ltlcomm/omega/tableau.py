@@ -321,9 +321,16 @@ class _Table:
             if children and k not in ready:
                 ready.add(k)
                 stack.append(node)
-                stack.extend(c for c in children if id(c) not in by_obj)
+                for c in children:  # (no generator: a call of its own)
+                    if id(c) not in by_obj:
+                        stack.append(c)
                 continue
-            ch = tuple([by_obj[id(c)] for c in children])
+            if not children:
+                ch: tuple[int, ...] = ()
+            elif len(children) == 1:
+                ch = (by_obj[id(children[0])],)
+            else:
+                ch = (by_obj[id(children[0])], by_obj[id(children[1])])
             key: object = (type(node), ch) if ch else node
             got = keys.get(key)
             if got is None:
@@ -407,9 +414,19 @@ class _Table:
             terms = got
             if not terms:
                 break
+        if not self.with_drops:  # no G with a temporal conjunct: nothing to simplify
+            return _sharpen(terms, self.budget)
         simplified = self.simplified
-        out = [(p, n, simplified(o), r) for p, n, o, r in terms]
-        if any(t[2] != u[2] for t, u in zip(terms, out, strict=True)):
+        out = []
+        changed = False
+        for t in terms:
+            p, n, o, r = t
+            so = simplified(o)
+            if so != o:
+                changed = True
+                t = (p, n, so, r)
+            out.append(t)
+        if changed:
             out = _prune(out, self.budget)
         return _sharpen(out, self.budget)
 
