@@ -243,14 +243,21 @@ class Guard:
     def __post_init__(self) -> None:
         atoms = tuple(self.atoms)
         limit = 1 << len(atoms)
-        cubes = tuple((int(p), int(n)) for p, n in self.cubes)
-        for p, n in cubes:
+        checked = []  # (a loop, not a generator: guards are built everywhere)
+        for p, n in self.cubes:
+            if type(p) is not int or type(n) is not int:
+                p, n = int(p), int(n)  # numpy integers, bools
             if p < 0 or n < 0 or p >= limit or n >= limit:
                 raise AutomatonError(
                     f"guard cube ({p}, {n}) uses a bit outside the {len(atoms)} atoms {atoms}"
                 )
+            checked.append((p, n))
         object.__setattr__(self, "atoms", atoms)
-        cubes = _absorb(cubes)
+        if len(checked) == 1:  # what _absorb gives one cube
+            p, n = checked[0]
+            cubes: tuple[Cube, ...] = () if p & n else ((p, n),)
+        else:
+            cubes = _absorb(checked)
         object.__setattr__(self, "cubes", cubes)
         object.__setattr__(self, "_hash", hash((cubes, atoms)))
 

@@ -115,6 +115,12 @@ def test_absorption_matches_its_definition(cubes):
     assert Guard(tuple(cubes), ATOMS8).cubes == naive_absorb(cubes)
 
 
+@given(st.lists(st.tuples(st.integers(0, 255), st.integers(0, 255)), max_size=3))
+def test_absorption_drops_contradictions(cubes):
+    # contradictory cubes too (a & !a), one cube alone among them
+    assert Guard(tuple(cubes), ATOMS8).cubes == naive_absorb(cubes)
+
+
 def test_absorption_of_a_large_disjunction_is_one_pass():
     # was: cubic (the whole guard re-absorbed at every '|'); the 12-way xor: 2,048 cubes
     atoms = tuple(f"p{i}" for i in range(13))
