@@ -39,6 +39,19 @@ def is_deterministic(
     two-state automaton of ``G F(p1 | ... | p4)``; :func:`_disjoint_cubes`): on the whole
     alphabet, so that a yes holds for the exclusive letters too, and a no is the answer
     without ``exclusive``."""
+    key = (id(aut), exclusive)
+    known = _ANSWERS.get(key)
+    if known is not None and known[0] is aut:
+        return known[1]
+    answer = _decided(aut, exclusive)
+    if len(_ANSWERS) >= _REMEMBERED:
+        _ANSWERS.clear()
+    _ANSWERS[key] = (aut, answer)  # the automaton kept, so that its id is not reused
+    return answer
+
+
+def _decided(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
+    """:func:`is_deterministic`, not remembered."""
     if len(aut.initial) > 1:
         return False
     quick = _disjoint_cubes(aut)
@@ -67,8 +80,10 @@ def _disjoint_cubes(aut: BuchiAutomaton | GeneralizedBuchiAutomaton) -> bool | N
             left -= len(cubes) * len(other)
             if left < 0:
                 return None
-            if any(not (p1 & n2 or p2 & n1) for p1, n1 in cubes for p2, n2 in other):
-                return False
+            for p1, n1 in cubes:
+                for p2, n2 in other:
+                    if not (p1 & n2 or p2 & n1):
+                        return False
         others.append(cubes)
     return True
 
@@ -94,6 +109,7 @@ def deterministic_letter_sets(
 
 
 _REMEMBERED = 16
+_ANSWERS: dict[tuple[int, bool], tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, bool]] = {}
 _KNOWN: dict[
     tuple[int, bool],
     tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, dict[Guard, int] | None],

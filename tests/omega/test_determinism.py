@@ -80,6 +80,7 @@ def test_remembered_answers_follow_the_automaton():
                 letters = letter_classes(guards, aut.atoms, exclusive=exclusive)
                 assert sets == letter_bits(guards, letters), (seed, exclusive)
         assert len(determinism._KNOWN) <= determinism._REMEMBERED
+        assert len(determinism._ANSWERS) <= determinism._REMEMBERED
     assert min(seen.values()) >= 100
 
 
@@ -125,7 +126,9 @@ def test_the_cube_wise_answer_agrees_with_the_letters(with_and_without):
                 "_disjoint_cubes",
                 lambda aut: None,
                 lambda aut=aut, exclusive=exclusive: (
-                    determinism._KNOWN.clear() or is_deterministic(aut, exclusive=exclusive)
+                    determinism._KNOWN.clear()
+                    or determinism._ANSWERS.clear()
+                    or is_deterministic(aut, exclusive=exclusive)
                 ),
             )
             assert fast == slow == _by_letters(aut, exclusive), (seed, exclusive)
