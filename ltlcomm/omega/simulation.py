@@ -734,6 +734,8 @@ def reduce_simulation(aut: A, *, exclusive: bool = False, budget: Budget | None 
         # The same automaton as by the paths below: the refinement would find the
         # identity too, and when the automaton is deterministic (its exit) no two edges
         # of the state share a letter, so the pruning finds nothing
+        if _one_state_kept(aut, marks):
+            return aut  # what the loops below would find, without them
         bisim = None
         cls, reps, up = [0], [0], [1]
     else:
@@ -812,6 +814,27 @@ def _apart_by_marks(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list
         if e.guard.cubes:
             per[e.src].add(m)
     return len({frozenset(x) for x in per}) == n
+
+
+def _one_state_kept(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, marks: list[int]) -> bool:
+    """Whether the loops of :func:`reduce_simulation` keep the one-state ``aut`` as it is
+    (they return it itself exactly then): no two edges with the same marks (they would
+    be united), no false guard (it would be dropped), and no edge sharing a letter with
+    an edge of strictly more marks (it would lose those letters: the only brothers, the
+    relation being the identity)."""
+    if len(set(marks)) < len(marks):
+        return False
+    guards = [e.guard.cubes for e in aut.edges]
+    if not all(guards):
+        return False
+    for i, m1 in enumerate(marks):
+        for j, m2 in enumerate(marks):
+            if i != j and not m1 & ~m2:  # m1 strictly below m2 (the marks differ)
+                for p1, n1 in guards[i]:
+                    for p2, n2 in guards[j]:
+                        if not (p1 & n2 or p2 & n1):
+                            return False
+    return True
 
 
 def _relation(

@@ -721,3 +721,26 @@ def test_the_marks_exit_of_reduce_simulation_changes_nothing(shortcut_corpus, wi
             else:
                 apart_only += 1
     assert fired >= 30 and apart_only >= 30, (fired, apart_only)
+
+
+def test_the_one_state_exit_of_reduce_simulation_changes_nothing(
+    one_state_corpus, with_and_without
+):
+    # one state, nothing to unite, drop or prune: returned before the loops, exactly
+    # when they would return it; on one-state automata where each condition fails
+    from ltlcomm.omega import simulation
+    from ltlcomm.omega.hoa import to_hoa
+
+    answers = {True: 0, False: 0}
+    for k, aut in enumerate(one_state_corpus):
+        fast, slow, calls = with_and_without(
+            simulation,
+            "_one_state_kept",
+            lambda *args: False,
+            lambda aut=aut: reduce_simulation(aut),
+        )
+        assert (fast is aut) == (slow is aut), k
+        assert to_hoa(fast) == to_hoa(slow), k
+        assert calls == [slow is aut], k  # it says yes exactly when the loops keep aut
+        answers[calls[0]] += 1
+    assert min(answers.values()) >= 30, answers
