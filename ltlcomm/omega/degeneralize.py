@@ -60,7 +60,8 @@ class _Sccs:
                 if m is None:
                     m = masks[mk] = sum(1 << x for x in mk)
                 self.out[e.src].append((e.dst, m, idx))
-        comps = tarjan([[d for d, _, _ in o] for o in self.out])
+        # one state: one SCC, as tarjan finds it (with or without a loop)
+        comps = [[0]] if n == 1 else tarjan([[d for d, _, _ in o] for o in self.out])
         self.comp_of = [0] * n
         for c, states in enumerate(comps):
             for q in states:
@@ -262,13 +263,12 @@ def degeneralize(
     edges: list[Edge] = []
     old_edges = gba.edges
     comp_of, accepting_scc = sccs.comp_of, sccs.accepting
-    built = 0
+    src = -1  # the states leave the queue in the order of their numbers
     while queue:
-        built += 1
-        if budget is not None and built % 64 == 0:
+        src += 1
+        if budget is not None and (src + 1) % 64 == 0:
             budget.check("degeneralization")
         q, level = queue.popleft()
-        src = ids[(q, level)]
         c = comp_of[q]
         for d, m, idx in sccs.out[q]:
             if comp_of[d] != c:

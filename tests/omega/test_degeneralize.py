@@ -282,3 +282,23 @@ def test_the_unvalidated_result_is_valid(data, automaton_strategy):
         for e in ba.edges:
             assert type(e) is Edge and e.guard.atoms == ba.atoms
             assert 0 <= e.src < ba.num_states and 0 <= e.dst < ba.num_states
+
+
+def test_one_state_sccs_as_tarjan_finds_them(one_state_corpus):
+    # one state: its SCC without tarjan (a loop or not), as tarjan gives it
+    import importlib
+
+    from ltlcomm.omega.scc import tarjan
+
+    module = importlib.import_module("ltlcomm.omega.degeneralize")
+    corpus = [a for a in one_state_corpus if isinstance(a, GeneralizedBuchiAutomaton)]
+    corpus.append(
+        GeneralizedBuchiAutomaton(
+            num_states=1, initial={0}, edges=[], marks=[], num_sets=1, atoms=A
+        )
+    )
+    for k, gba in enumerate(corpus):
+        sccs = module._Sccs(gba)
+        assert sccs.members == tarjan([[e.dst for e in gba.edges if e.guard.cubes]]), k
+        assert sccs.comp_of == [0], k
+    assert len(corpus) >= 60, len(corpus)
