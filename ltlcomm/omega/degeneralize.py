@@ -169,14 +169,20 @@ def _choose_levels(
     entry into the SCC, and a run enters SCCs finitely often; any order of the sets does
     too. For every order and candidate start level (the accepting level first), the
     entries are seeded in turn, each reusing a copy of its state that the earlier seeds
-    already reach, else the candidate level; the fewest copies win."""
+    already reach, else the candidate level; the fewest copies win (the first of them).
+
+    An SCC of one state ``q`` (its only entry) is entered at the accepting level without
+    trying the others: from any copy of ``q`` a walk inside the SCC reaches an accepting
+    copy (see :func:`degeneralize`), which can only be ``(q, top)``, so every other
+    start's copies include those of ``(q, top)``, tried first."""
     best: tuple[int, list[int], dict[int, int]] | None = None
+    only_top = _one_member(sccs, c)
     for order in _orders(sccs.relevant[c]):
         if budget is not None:
             budget.check("degeneralization (levels)")
         sccs.relevant[c] = order
         top = len(order)
-        for start in [top, *range(top)]:
+        for start in [top] if only_top else [top, *range(top)]:
             seeds: dict[int, int] = {}
             reached: set[tuple[int, int]] = set()
             for q in entries:
@@ -189,6 +195,11 @@ def _choose_levels(
     assert best is not None
     sccs.relevant[c] = best[1]
     return best[2]
+
+
+def _one_member(sccs: _Sccs, c: int) -> bool:
+    """Whether SCC ``c`` has one state (:func:`_choose_levels` tries one level then)."""
+    return len(sccs.members[c]) == 1
 
 
 def degeneralize(

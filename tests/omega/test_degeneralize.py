@@ -302,3 +302,56 @@ def test_one_state_sccs_as_tarjan_finds_them(one_state_corpus):
         assert sccs.members == tarjan([[e.dst for e in gba.edges if e.guard.cubes]]), k
         assert sccs.comp_of == [0], k
     assert len(corpus) >= 60, len(corpus)
+
+
+def _loops_and_chains(rng, n, sets):
+    """A random generalized automaton whose states have self-loops (one to three, random
+    guards and marks) and edges to later states, and sometimes one back to an earlier
+    state (then an SCC has several states)."""
+    atoms = ("a", "b")
+
+    def guard():
+        cubes = [(int(rng.integers(0, 4)), int(rng.integers(0, 4))) for _ in range(2)]
+        return Guard(tuple(cubes), atoms)
+
+    def marks():
+        return {i for i in range(sets) if rng.random() < 0.5}
+
+    edges, marks_of = [], []
+    for q in range(n):
+        for _ in range(int(rng.integers(1, 4))):
+            edges.append(Edge(q, guard(), q))
+            marks_of.append(marks())
+        for d in range(q + 1, n):
+            if rng.random() < 0.5:
+                edges.append(Edge(q, guard(), d))
+                marks_of.append(marks())
+        if q and rng.random() < 0.2:
+            edges.append(Edge(q, guard(), int(rng.integers(0, q))))
+            marks_of.append(marks())
+    return GeneralizedBuchiAutomaton(
+        num_states=n, initial={0}, edges=edges, marks=marks_of, num_sets=sets, atoms=atoms
+    )
+
+
+@pytest.mark.parametrize("sets", [1, 2, 3])
+def test_one_state_sccs_entered_at_the_accepting_level_change_nothing(sets, with_and_without):
+    # an SCC of one state: only the accepting level is tried (every other level's
+    # copies include its copies); the very same automaton as by trying every level and
+    # order, on automata with many SCCs of one state (and some of several), one to three
+    # sets
+    import importlib
+
+    import numpy as np
+
+    module = importlib.import_module("ltlcomm.omega.degeneralize")
+    rng = np.random.default_rng(sets)
+    fired = 0
+    for k in range(150):
+        gba = _loops_and_chains(rng, int(rng.integers(1, 6)), sets)
+        fast, slow, calls = with_and_without(
+            module, "_one_member", lambda *args: False, lambda gba=gba: degeneralize(gba)
+        )
+        assert fast == slow and fast.names == slow.names, k
+        fired += sum(map(bool, calls))
+    assert fired >= 50, fired
