@@ -60,7 +60,8 @@ class _Sccs:
                 if m is None:
                     m = masks[mk] = sum(1 << x for x in mk)
                 self.out[e.src].append((e.dst, m, idx))
-        comps = tarjan([[d for d, _, _ in o] for o in self.out])
+        # one state: one SCC, as tarjan finds it (with or without a loop)
+        comps = [[0]] if n == 1 else tarjan([[d for d, _, _ in o] for o in self.out])
         self.comp_of = [0] * n
         for c, states in enumerate(comps):
             for q in states:
@@ -168,14 +169,20 @@ def _choose_levels(
     entry into the SCC, and a run enters SCCs finitely often; any order of the sets does
     too. For every order and candidate start level (the accepting level first), the
     entries are seeded in turn, each reusing a copy of its state that the earlier seeds
-    already reach, else the candidate level; the fewest copies win."""
+    already reach, else the candidate level; the fewest copies win (the first of them).
+
+    An SCC of one state ``q`` (its only entry) is entered at the accepting level without
+    trying the others: from any copy of ``q`` a walk inside the SCC reaches an accepting
+    copy (see :func:`degeneralize`), which can only be ``(q, top)``, so every other
+    start's copies include those of ``(q, top)``, tried first."""
     best: tuple[int, list[int], dict[int, int]] | None = None
+    only_top = _one_member(sccs, c)
     for order in _orders(sccs.relevant[c]):
         if budget is not None:
             budget.check("degeneralization (levels)")
         sccs.relevant[c] = order
         top = len(order)
-        for start in [top, *range(top)]:
+        for start in [top] if only_top else [top, *range(top)]:
             seeds: dict[int, int] = {}
             reached: set[tuple[int, int]] = set()
             for q in entries:
@@ -188,6 +195,11 @@ def _choose_levels(
     assert best is not None
     sccs.relevant[c] = best[1]
     return best[2]
+
+
+def _one_member(sccs: _Sccs, c: int) -> bool:
+    """Whether SCC ``c`` has one state (:func:`_choose_levels` tries one level then)."""
+    return len(sccs.members[c]) == 1
 
 
 def degeneralize(
@@ -262,13 +274,12 @@ def degeneralize(
     edges: list[Edge] = []
     old_edges = gba.edges
     comp_of, accepting_scc = sccs.comp_of, sccs.accepting
-    built = 0
+    src = -1  # the states leave the queue in the order of their numbers
     while queue:
-        built += 1
-        if budget is not None and built % 64 == 0:
+        src += 1
+        if budget is not None and (src + 1) % 64 == 0:
             budget.check("degeneralization")
         q, level = queue.popleft()
-        src = ids[(q, level)]
         c = comp_of[q]
         for d, m, idx in sccs.out[q]:
             if comp_of[d] != c:
