@@ -473,6 +473,37 @@ class GeneralizedBuchiAutomaton(_Common):
         object.__setattr__(self, "metadata", _freeze_metadata(self.metadata))
         object.__setattr__(self, "_out", None)
 
+    @classmethod
+    def _trusted(
+        cls,
+        num_states: int,
+        initial: frozenset[int],
+        edges: tuple[Edge, ...],
+        marks: tuple[frozenset[int], ...],
+        num_sets: int,
+        atoms: tuple[str, ...],
+        names: tuple[str, ...] | None,
+        metadata: Mapping[str, object],
+    ) -> GeneralizedBuchiAutomaton:
+        """The automaton of fields valid by construction, not validated again (for the
+        tableau's automata: 15 µs of a one-state automaton), as
+        :meth:`BuchiAutomaton._trusted`; also ``marks`` frozensets of ints in ``0 ..
+        num_sets-1``, one per edge."""
+        aut = object.__new__(cls)
+        for key, value in (
+            ("num_states", num_states),
+            ("initial", initial),
+            ("edges", edges),
+            ("marks", marks),
+            ("num_sets", num_sets),
+            ("atoms", atoms),
+            ("names", names),
+            ("metadata", _freeze_metadata(metadata)),
+            ("_out", None),
+        ):
+            object.__setattr__(aut, key, value)
+        return aut
+
     def __repr__(self) -> str:
         return (
             f"GeneralizedBuchiAutomaton(num_states={self.num_states}, "

@@ -477,6 +477,22 @@ def tableau(
     )
     events = _needed(events, grouped)
     edges, marks = _edges(grouped, events, atoms_t, budget)
+    state_names = tuple(_names(table, order)) if names else None
+    metadata = {"backend": "tableau", "formula": str(f0)}
+    if atoms is None:
+        # valid by construction (states numbered as found, edges grouped by source in
+        # that order, guards over the formula's atoms, marks below num_sets): not
+        # validated again
+        return GeneralizedBuchiAutomaton._trusted(
+            len(order),
+            frozenset((0,)),
+            tuple(edges),
+            tuple(marks),
+            len(events),
+            atoms_t,
+            state_names,
+            metadata,
+        )
     return GeneralizedBuchiAutomaton(
         num_states=len(order),
         initial={0},
@@ -484,8 +500,8 @@ def tableau(
         marks=marks,
         num_sets=len(events),
         atoms=atoms_t,
-        names=_names(table, order) if names else None,
-        metadata={"backend": "tableau", "formula": str(f0)},
+        names=state_names,
+        metadata=metadata,
     )
 
 

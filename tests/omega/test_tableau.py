@@ -111,3 +111,37 @@ def test_acceptance_sets_are_distinct_and_none_is_trivial(corpus):
 
 
 EVENTUALITIES = ("Until", "Finally", "StrongRelease")
+
+
+def test_the_unvalidated_automaton_is_valid(corpus):
+    # built without validation (GeneralizedBuchiAutomaton._trusted) unless atoms are
+    # given: the validating constructor gives the same automaton (fields' types, the
+    # edges' order by source, states, marks and guards in range), named or not
+    import types
+
+    from ltlcomm.omega import Edge, GeneralizedBuchiAutomaton
+
+    for f, _ in corpus[:200]:
+        for names in (True, False):
+            gba = tableau(f, names=names)
+            again = GeneralizedBuchiAutomaton(
+                num_states=gba.num_states,
+                initial=gba.initial,
+                edges=gba.edges,
+                marks=gba.marks,
+                num_sets=gba.num_sets,
+                atoms=gba.atoms,
+                names=gba.names,
+                metadata=gba.metadata,
+            )
+            assert gba == again and gba.names == again.names, f
+            assert gba.edges == again.edges and gba.marks == again.marks
+            assert type(gba.initial) is frozenset and type(gba.edges) is tuple
+            assert type(gba.marks) is tuple and all(type(m) is frozenset for m in gba.marks)
+            assert type(gba.atoms) is tuple and gba.atoms == tuple(sorted(f.atoms))
+            assert gba.names is None or type(gba.names) is tuple
+            assert isinstance(gba.metadata, types.MappingProxyType)
+            for e, m in zip(gba.edges, gba.marks, strict=True):
+                assert type(e) is Edge and e.guard.atoms == gba.atoms
+                assert 0 <= e.src < gba.num_states and 0 <= e.dst < gba.num_states
+                assert all(0 <= x < gba.num_sets for x in m)
