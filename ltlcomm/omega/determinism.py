@@ -18,6 +18,9 @@ True
 
 from __future__ import annotations
 
+from collections.abc import Callable
+from typing import Any, TypeVar
+
 from ltlcomm.omega.automaton import BuchiAutomaton, GeneralizedBuchiAutomaton
 from ltlcomm.omega.guard import Guard
 from ltlcomm.omega.letters import letter_bits, letter_classes
@@ -39,15 +42,7 @@ def is_deterministic(
     two-state automaton of ``G F(p1 | ... | p4)``; :func:`_disjoint_cubes`): on the whole
     alphabet, so that a yes holds for the exclusive letters too, and a no is the answer
     without ``exclusive``."""
-    key = (id(aut), exclusive)
-    known = _ANSWERS.get(key)
-    if known is not None and known[0] is aut:
-        return known[1]
-    answer = _decided(aut, exclusive)
-    if len(_ANSWERS) >= _REMEMBERED:
-        _ANSWERS.clear()
-    _ANSWERS[key] = (aut, answer)  # the automaton kept, so that its id is not reused
-    return answer
+    return _remembered(_ANSWERS, aut, exclusive, _decided)
 
 
 def _decided(aut: BuchiAutomaton | GeneralizedBuchiAutomaton, exclusive: bool) -> bool:
@@ -96,19 +91,34 @@ def deterministic_letter_sets(
     :func:`~ltlcomm.omega.letters.letter_classes` of the guards); None when ``aut`` is
     not deterministic. Remembered as :func:`is_deterministic`'s answers are: the
     dictionary is shared, not to be modified."""
-    key = (id(aut), exclusive)
-    known = _KNOWN.get(key)
-    if known is not None and known[0] is aut:
-        return known[1]
-    answer = _letter_sets(aut, exclusive)
-    if len(_KNOWN) >= _REMEMBERED:
-        _KNOWN.clear()
-    # the automaton is kept with its answer, so that its id is not reused meanwhile
-    _KNOWN[key] = (aut, answer)
-    return answer
+    return _remembered(_KNOWN, aut, exclusive, _letter_sets)
 
 
 _REMEMBERED = 16
+
+R = TypeVar("R")
+
+
+def _remembered(
+    cache: dict[tuple[int, bool], tuple[Any, R]],
+    aut: BuchiAutomaton | GeneralizedBuchiAutomaton,
+    exclusive: bool,
+    compute: Callable[[BuchiAutomaton | GeneralizedBuchiAutomaton, bool], R],
+) -> R:
+    """``compute(aut, exclusive)``, remembered in ``cache`` by the automaton's identity
+    (the last :data:`_REMEMBERED` answers); the automaton is kept with its answer, so that
+    its id is not reused meanwhile."""
+    key = (id(aut), exclusive)
+    known = cache.get(key)
+    if known is not None and known[0] is aut:
+        return known[1]
+    answer = compute(aut, exclusive)
+    if len(cache) >= _REMEMBERED:
+        cache.clear()
+    cache[key] = (aut, answer)
+    return answer
+
+
 _ANSWERS: dict[tuple[int, bool], tuple[BuchiAutomaton | GeneralizedBuchiAutomaton, bool]] = {}
 _KNOWN: dict[
     tuple[int, bool],
