@@ -31,7 +31,7 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from types import MappingProxyType
-from typing import Any
+from typing import Any, TypeVar
 
 from ltlcomm.errors import AutomatonError
 from ltlcomm.omega.guard import Guard, letter_mask
@@ -121,6 +121,21 @@ def _check_edges(edges: Iterable[Edge], n: int, atoms: tuple[str, ...]) -> tuple
             e = Edge(e.src, e.guard.with_atoms(atoms), e.dst)
         out.append(e)
     return tuple(out)
+
+
+A_ = TypeVar("A_", bound="_Common")
+
+
+def _unvalidated(cls: type[A_], *, metadata: Mapping[str, object], **fields: object) -> A_:
+    """An automaton of class ``cls`` with these fields, not validated (the callers'
+    ``_trusted`` constructions guarantee what the constructor checks); the metadata
+    frozen and the out-edge index unset, as the constructor leaves them."""
+    aut = object.__new__(cls)
+    for key, value in fields.items():
+        object.__setattr__(aut, key, value)
+    object.__setattr__(aut, "metadata", _freeze_metadata(metadata))
+    object.__setattr__(aut, "_out", None)
+    return aut
 
 
 def _freeze_metadata(metadata: Mapping[str, object] | None) -> Mapping[str, object]:
@@ -302,31 +317,31 @@ class BuchiAutomaton(_Common):
         over ``atoms``, grouped by source in increasing order (the constructor's stable
         sort would keep them); ``atoms`` a tuple of distinct names; ``names`` None or
         ``num_states`` strings."""
-        aut = object.__new__(cls)
-        for key, value in (
-            ("num_states", num_states),
-            ("initial", initial),
-            ("edges", edges),
-            ("accepting", accepting),
-            ("atoms", atoms),
-            ("names", names),
-            ("metadata", _freeze_metadata(metadata)),
-            ("_out", None),
-        ):
-            object.__setattr__(aut, key, value)
-        return aut
+        return _unvalidated(
+            cls,
+            num_states=num_states,
+            initial=initial,
+            edges=edges,
+            accepting=accepting,
+            atoms=atoms,
+            names=names,
+            metadata=metadata,
+        )
 
     def _with_metadata(self, metadata: Mapping[str, object]) -> BuchiAutomaton:
         """``replace(metadata=metadata, names=None)`` without validating again (6 µs of
         a translation of ``G p1 & ... & G p4``): the other fields are this automaton's,
         valid already, and no names are valid names."""
-        copy = object.__new__(BuchiAutomaton)
-        for key in ("num_states", "initial", "edges", "accepting", "atoms"):
-            object.__setattr__(copy, key, getattr(self, key))
-        object.__setattr__(copy, "names", None)
-        object.__setattr__(copy, "metadata", _freeze_metadata(metadata))
-        object.__setattr__(copy, "_out", None)
-        return copy
+        return _unvalidated(
+            BuchiAutomaton,
+            num_states=self.num_states,
+            initial=self.initial,
+            edges=self.edges,
+            accepting=self.accepting,
+            atoms=self.atoms,
+            names=None,
+            metadata=metadata,
+        )
 
     def to_generalized(self) -> GeneralizedBuchiAutomaton:
         """The same language as a transition-based generalized Büchi automaton with one
@@ -489,20 +504,17 @@ class GeneralizedBuchiAutomaton(_Common):
         tableau's automata: 15 µs of a one-state automaton), as
         :meth:`BuchiAutomaton._trusted`; also ``marks`` frozensets of ints in ``0 ..
         num_sets-1``, one per edge."""
-        aut = object.__new__(cls)
-        for key, value in (
-            ("num_states", num_states),
-            ("initial", initial),
-            ("edges", edges),
-            ("marks", marks),
-            ("num_sets", num_sets),
-            ("atoms", atoms),
-            ("names", names),
-            ("metadata", _freeze_metadata(metadata)),
-            ("_out", None),
-        ):
-            object.__setattr__(aut, key, value)
-        return aut
+        return _unvalidated(
+            cls,
+            num_states=num_states,
+            initial=initial,
+            edges=edges,
+            marks=marks,
+            num_sets=num_sets,
+            atoms=atoms,
+            names=names,
+            metadata=metadata,
+        )
 
     def __repr__(self) -> str:
         return (
